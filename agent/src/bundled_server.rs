@@ -1,0 +1,161 @@
+//! The bundled test server (`tests/server/`, flying-squid speaking Minecraft 26.1): started on a
+//! free loopback port for `odyssey exec` without `--server` and for the end-to-end tests.
+
+use std::io::{BufRead, BufReader};
+use std::net::TcpListener;
+use std::path::{Path, PathBuf};
+use std::process::{Child, ChildStdin, Command, Stdio};
+use std::sync::{Arc, Mutex, mpsc};
+use std::time::Duration;
+
+/// The line the server prints once clients can connect.
+const READY_LINE: &str = "odyssey-test-server ready";
+/// flying-squid is ready about a second after start; allow for a cold, loaded machine.
+const READY_TIMEOUT: Duration = Duration::from_secs(60);
+
+#[derive(Debug, thiserror::Error)]
+pub enum ServerError {
+    #[error("the bundled test server is not at {0} (set ODYSSEY_TEST_SERVER_DIR)")]
+    Missing(PathBuf),
+    #[error("`npm ci` in {dir} failed ({status}); is Node.js with npm installed?")]
+    Install { dir: PathBuf, status: String },
+    #[error("could not start `node {script}`: {source}")]
+    Spawn { script: PathBuf, source: std::io::Error },
+    #[error("no free port on 127.0.0.1: {0}")]
+    NoPort(std::io::Error),
+    #[error("the test server did not print its ready line within {timeout:?}; its log:\n{log}")]
+    NotReady { timeout: Duration, log: String },
+    #[error("the test server exited before it was ready; its log:\n{log}")]
+    Exited { log: String },
+}
+
+/// A running test server; dropping it stops the server process.
+pub struct BundledServer {
+    child: Child,
+    /// Held open: the server exits when its stdin closes, so even a killed parent leaves no orphan.
+    _stdin: ChildStdin,
+    port: u16,
+    log: Arc<Mutex<String>>,
+}
+
+impl BundledServer {
+    /// The server folder: `ODYSSEY_TEST_SERVER_DIR`, else `tests/server` of this source tree.
+    pub fn default_dir() -> PathBuf {
+        std::env::var_os("ODYSSEY_TEST_SERVER_DIR")
+            .map(PathBuf::from)
+            .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/server"))
+    }
+
+    /// Installs the server's npm packages when missing, starts it on a free port and waits for
+    /// its ready line.
+    pub fn start() -> Result<Self, ServerError> {
+        Self::start_in(&Self::default_dir())
+    }
+
+    pub fn start_in(dir: &Path) -> Result<Self, ServerError> {
+        let script = dir.join("start.js");
+        if !script.is_file() {
+            return Err(ServerError::Missing(dir.to_path_buf()));
+        }
+        install_packages(dir)?;
+        let port = free_port().map_err(ServerError::NoPort)?;
+        let mut child = Command::new("node")
+            .arg(&script)
+            .args(["--port", &port.to_string()])
+            .current_dir(dir)
+            .stdin(Stdio::piped())
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .map_err(|source| ServerError::Spawn { script: script.clone(), source })?;
+        let stdin = child.stdin.take().expect("stdin is piped");
+        let log = Arc::new(Mutex::new(String::new()));
+        let (ready_tx, ready_rx) = mpsc::channel();
+        let stdout = child.stdout.take().expect("stdout is piped");
+        let stderr = child.stderr.take().expect("stderr is piped");
+        collect_lines(stdout, log.clone(), Some(ready_tx));
+        collect_lines(stderr, log.clone(), None);
+
+        let mut server = BundledServer { child, _stdin: stdin, port, log };
+        match ready_rx.recv_timeout(READY_TIMEOUT) {
+            Ok(()) => Ok(server),
+            Err(mpsc::RecvTimeoutError::Timeout) => {
+                server.stop();
+                Err(ServerError::NotReady { timeout: READY_TIMEOUT, log: server.log() })
+            }
+            Err(mpsc::RecvTimeoutError::Disconnected) => {
+                server.stop();
+                // The pipes are closed, but the stderr thread may still be copying its last lines.
+                std::thread::sleep(Duration::from_millis(100));
+                Err(ServerError::Exited { log: server.log() })
+            }
+        }
+    }
+
+    pub fn port(&self) -> u16 {
+        self.port
+    }
+
+    /// `127.0.0.1:PORT`, as `--server` takes it.
+    pub fn address(&self) -> String {
+        format!("127.0.0.1:{}", self.port)
+    }
+
+    /// Everything the server printed so far.
+    pub fn log(&self) -> String {
+        self.log.lock().expect("log lock").clone()
+    }
+
+    fn stop(&mut self) {
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+    }
+}
+
+impl Drop for BundledServer {
+    fn drop(&mut self) {
+        self.stop();
+    }
+}
+
+fn install_packages(dir: &Path) -> Result<(), ServerError> {
+    if dir.join("node_modules").is_dir() {
+        return Ok(());
+    }
+    tracing::info!(dir = %dir.display(), "installing the test server's npm packages");
+    let status = Command::new("npm")
+        .args(["ci", "--no-audit", "--no-fund"])
+        .current_dir(dir)
+        .stdout(Stdio::null())
+        .status();
+    match status {
+        Ok(status) if status.success() => Ok(()),
+        Ok(status) => Err(ServerError::Install { dir: dir.to_path_buf(), status: status.to_string() }),
+        Err(err) => Err(ServerError::Install { dir: dir.to_path_buf(), status: err.to_string() }),
+    }
+}
+
+fn free_port() -> std::io::Result<u16> {
+    Ok(TcpListener::bind("127.0.0.1:0")?.local_addr()?.port())
+}
+
+/// Copies a pipe into the shared log on a thread (so the pipe never fills), signalling
+/// `ready` at the ready line.
+fn collect_lines(
+    pipe: impl std::io::Read + Send + 'static,
+    log: Arc<Mutex<String>>,
+    ready: Option<mpsc::Sender<()>>,
+) {
+    std::thread::spawn(move || {
+        for line in BufReader::new(pipe).lines().map_while(Result::ok) {
+            if let Some(ready) = &ready
+                && line.starts_with(READY_LINE)
+            {
+                let _ = ready.send(());
+            }
+            let mut log = log.lock().expect("log lock");
+            log.push_str(&line);
+            log.push('\n');
+        }
+    });
+}

@@ -1,0 +1,80 @@
+//! `odyssey exec`: connect, run one skill, report what happened as JSON.
+
+use std::path::PathBuf;
+use std::sync::Arc;
+use std::time::{Duration, Instant};
+
+use engine::{Engine, RunOutcome, SkillLibrary};
+use protocol::{Bot, ConnectOptions, ItemSlot};
+use serde::Serialize;
+
+use crate::bundled_server::BundledServer;
+
+/// What `odyssey exec` needs to know.
+#[derive(Clone, Debug)]
+pub struct ExecRequest {
+    pub skill: String,
+    pub args: Vec<serde_json::Value>,
+    /// `host:port`; `None` starts the bundled test server.
+    pub server: Option<String>,
+    pub username: String,
+    pub skills_dir: PathBuf,
+    pub time_limit: Duration,
+}
+
+/// The JSON report `odyssey exec` prints.
+#[derive(Debug, Serialize)]
+pub struct ExecReport {
+    pub server: String,
+    pub username: String,
+    #[serde(flatten)]
+    pub outcome: RunOutcome,
+    pub inventory_before: Vec<ItemSlot>,
+    pub inventory_after: Vec<ItemSlot>,
+    /// Seconds from the command's start to the skill's first line running.
+    pub startup_seconds: f64,
+}
+
+#[derive(Debug, thiserror::Error)]
+pub enum ExecError {
+    #[error("cannot load skills: {0}")]
+    Skills(#[from] engine::LoadError),
+    #[error(transparent)]
+    Engine(#[from] engine::EngineError),
+    #[error(transparent)]
+    Server(#[from] crate::bundled_server::ServerError),
+    #[error(transparent)]
+    Connection(#[from] protocol::ProtocolError),
+}
+
+/// Parses one command-line skill argument: JSON when it is JSON (`3`, `true`, `"x"`, `[1]`),
+/// otherwise the plain string (`oak_log`).
+pub fn parse_skill_arg(raw: &str) -> serde_json::Value {
+    serde_json::from_str(raw).unwrap_or_else(|_| serde_json::Value::String(raw.to_string()))
+}
+
+/// Loads the skills, connects, runs the skill and disconnects.
+pub async fn exec(request: ExecRequest) -> Result<ExecReport, ExecError> {
+    let started = Instant::now();
+    let library = SkillLibrary::load_dir(&request.skills_dir)?;
+    let bundled = match &request.server {
+        Some(_) => None,
+        None => Some(tokio::task::spawn_blocking(BundledServer::start).await.expect("server start task")?),
+    };
+    let address = request.server.clone().unwrap_or_else(|| bundled.as_ref().expect("started").address());
+    let bot = Arc::new(Bot::connect(ConnectOptions::new(&address, &request.username)).await?);
+    let engine = Engine::start(bot.clone(), library)?;
+    let inventory_before = bot.inventory()?;
+    let startup_seconds = started.elapsed().as_secs_f64();
+    let outcome = engine.run(&request.skill, request.args.clone(), request.time_limit).await?;
+    let inventory_after = bot.inventory().unwrap_or_default();
+    bot.disconnect();
+    Ok(ExecReport {
+        server: address,
+        username: request.username,
+        outcome,
+        inventory_before,
+        inventory_after,
+        startup_seconds,
+    })
+}

@@ -1,0 +1,30 @@
+// Sets up the scope skills run in (`bot`, `Vec3`, the pathfinder goals) and closes every
+// other door: after this, skill code reaches the host only through the bot's methods.
+import * as ops from "ext:core/ops";
+// Every module is imported here and only here: on the QuickJS backend, deno_core's module
+// map mishandles import edges between extension modules other than the entry point's.
+import { Vec3 } from "ext:odyssey/vec3.js";
+import { createBot } from "ext:odyssey/bot.js";
+import * as entity from "ext:odyssey/plugins/entity.js";
+import * as inventory from "ext:odyssey/plugins/inventory.js";
+import * as world from "ext:odyssey/plugins/world.js";
+import * as chat from "ext:odyssey/plugins/chat.js";
+import * as pathfinder from "ext:odyssey/plugins/pathfinder.js";
+
+const { goals } = pathfinder;
+const bot = createBot(ops, [entity, inventory, world, chat, pathfinder], { Vec3 });
+
+Object.assign(globalThis, { bot, Vec3, goals, ...goals });
+
+// The engine takes this function once, then removes it from the global scope.
+globalThis.__odysseyInvoke = async (name, args) => {
+  const skill = globalThis[name];
+  if (typeof skill !== "function") {
+    throw new ReferenceError(`${name} is not a loaded skill`);
+  }
+  return await skill(bot, ...args);
+};
+
+for (const name of ["Deno", "__bootstrap", "__infra", "gc"]) {
+  delete globalThis[name];
+}

@@ -1,0 +1,8 @@
+// Builds the `bot` object that skills receive, one plugin per capability, as Mineflayer does.
+export function createBot(ops, plugins, shared) {
+  const bot = {
+    waitForTicks: (ticks) => ops.op_odyssey_wait_ticks(ticks),
+  };
+  for (const plugin of plugins) plugin.inject(bot, ops, shared);
+  return bot;
+}

@@ -1,0 +1,34 @@
+// Block queries and digging.
+
+export function inject(bot, ops, { Vec3 }) {
+  bot.blockAt = (point) => {
+    const position = new Vec3(point).floored();
+    const block = ops.op_odyssey_block_at(position);
+    return block === null ? null : { ...block, position };
+  };
+
+  /**
+   * Positions of blocks matching `matching` (a name or block id, or a list of them),
+   * nearest first: Mineflayer's findBlocks over the loaded chunks.
+   */
+  bot.findBlocks = ({ matching, maxDistance = 16, count = 1 } = {}) => {
+    const list = (Array.isArray(matching) ? matching : [matching]).filter((m) => m !== undefined);
+    if (list.length === 0 || list.some((m) => typeof m !== "string" && typeof m !== "number")) {
+      throw new TypeError("findBlocks: matching must be a block name or id, or a list of them");
+    }
+    return ops.op_odyssey_find_blocks({ matching: list, maxDistance, count })
+      .map((position) => new Vec3(position));
+  };
+
+  bot.findBlock = (options = {}) => {
+    const [position] = bot.findBlocks({ ...options, count: 1 });
+    return position === undefined ? null : bot.blockAt(position);
+  };
+
+  bot.dig = async (block) => {
+    if (!block || !block.position) {
+      throw new TypeError("bot.dig expects a block, e.g. bot.blockAt(position)");
+    }
+    await ops.op_odyssey_dig(new Vec3(block.position).floored());
+  };
+}

@@ -1,0 +1,65 @@
+//! What skills can make the bot do: the ops reach the bot only through this trait, so engine
+//! tests can run skills on an in-memory bot and the binary on a real connection.
+
+use std::time::Duration;
+
+use async_trait::async_trait;
+use protocol::{BlockInfo, BlockPos, BlockRef, Bot, Goal, ItemSlot, ProtocolError, Vec3};
+
+/// How long one dig or one walk may take when the skill's own limit is longer.
+const DIG_LIMIT: Duration = Duration::from_secs(60);
+const WALK_LIMIT: Duration = Duration::from_secs(120);
+
+#[async_trait]
+pub trait BotBackend: Send + Sync {
+    fn position(&self) -> Result<Vec3, ProtocolError>;
+    fn inventory(&self) -> Result<Vec<ItemSlot>, ProtocolError>;
+    fn block_at(&self, pos: BlockPos) -> Result<Option<BlockInfo>, ProtocolError>;
+    /// Loaded blocks matching any of `matching` within `max_distance`, nearest first.
+    fn find_blocks(&self, matching: &[BlockRef], max_distance: f64, count: usize)
+    -> Result<Vec<BlockPos>, ProtocolError>;
+    /// A chat message, or a command when it starts with `/`.
+    fn chat(&self, message: &str) -> Result<(), ProtocolError>;
+    async fn dig(&self, pos: BlockPos) -> Result<(), ProtocolError>;
+    async fn goto(&self, goal: Goal) -> Result<(), ProtocolError>;
+    async fn wait_ticks(&self, ticks: u32) -> Result<(), ProtocolError>;
+    /// Stops whatever the bot is doing (walking, digging): called when a skill is cancelled.
+    fn stop_actions(&self);
+}
+
+#[async_trait]
+impl BotBackend for Bot {
+    fn position(&self) -> Result<Vec3, ProtocolError> {
+        Bot::position(self)
+    }
+    fn inventory(&self) -> Result<Vec<ItemSlot>, ProtocolError> {
+        Bot::inventory(self)
+    }
+    fn block_at(&self, pos: BlockPos) -> Result<Option<BlockInfo>, ProtocolError> {
+        Bot::block_at(self, pos)
+    }
+    fn find_blocks(
+        &self,
+        matching: &[BlockRef],
+        max_distance: f64,
+        count: usize,
+    ) -> Result<Vec<BlockPos>, ProtocolError> {
+        Bot::find_blocks(self, matching, max_distance, count)
+    }
+    fn chat(&self, message: &str) -> Result<(), ProtocolError> {
+        Bot::chat(self, message)
+    }
+    async fn dig(&self, pos: BlockPos) -> Result<(), ProtocolError> {
+        Bot::dig(self, pos, DIG_LIMIT).await
+    }
+    async fn goto(&self, goal: Goal) -> Result<(), ProtocolError> {
+        Bot::goto(self, &goal, WALK_LIMIT).await
+    }
+    async fn wait_ticks(&self, ticks: u32) -> Result<(), ProtocolError> {
+        Bot::wait_ticks(self, ticks).await
+    }
+    fn stop_actions(&self) {
+        self.stop_moving();
+        self.stop_digging();
+    }
+}

@@ -1,0 +1,120 @@
+//! The ops through which skill JS reaches the bot: the only door from a skill to the host.
+
+use std::cell::RefCell;
+use std::rc::Rc;
+use std::sync::Arc;
+
+use deno_core::{OpState, op2};
+use deno_error::JsErrorBox;
+use protocol::{BlockInfo, BlockPos, BlockRef, Goal, ItemSlot, ProtocolError, Vec3};
+use tokio_util::sync::CancellationToken;
+
+use crate::BotBackend;
+
+/// The bot the ops act on.
+pub(crate) struct Backend(pub Arc<dyn BotBackend>);
+
+/// State of the skill run in progress: its cancellation and what it said.
+#[derive(Default)]
+pub(crate) struct RunScope {
+    pub cancel: CancellationToken,
+    pub chat: Vec<String>,
+}
+
+fn backend(state: &OpState) -> Arc<dyn BotBackend> {
+    state.borrow::<Backend>().0.clone()
+}
+
+fn js_error(err: ProtocolError) -> JsErrorBox {
+    JsErrorBox::generic(err.to_string())
+}
+
+/// Runs an action until it ends or the skill run is cancelled, whichever comes first.
+async fn cancellable<T>(
+    state: &Rc<RefCell<OpState>>,
+    action: impl std::future::Future<Output = Result<T, ProtocolError>>,
+) -> Result<T, JsErrorBox> {
+    let cancel = state.borrow().borrow::<RunScope>().cancel.clone();
+    tokio::select! {
+        result = action => result.map_err(js_error),
+        () = cancel.cancelled() => Err(JsErrorBox::generic("cancelled: the skill was stopped")),
+    }
+}
+
+#[op2]
+#[serde]
+fn op_odyssey_position(state: &mut OpState) -> Result<Vec3, JsErrorBox> {
+    backend(state).position().map_err(js_error)
+}
+
+#[op2]
+#[serde]
+fn op_odyssey_inventory(state: &mut OpState) -> Result<Vec<ItemSlot>, JsErrorBox> {
+    backend(state).inventory().map_err(js_error)
+}
+
+#[op2]
+#[serde]
+fn op_odyssey_block_at(state: &mut OpState, #[serde] pos: BlockPos) -> Result<Option<BlockInfo>, JsErrorBox> {
+    backend(state).block_at(pos).map_err(js_error)
+}
+
+/// `bot.findBlocks` options, after the JS side has normalised `matching` to a list.
+#[derive(serde::Deserialize)]
+#[serde(rename_all = "camelCase")]
+struct FindBlocksQuery {
+    matching: Vec<BlockRef>,
+    max_distance: f64,
+    count: usize,
+}
+
+#[op2]
+#[serde]
+fn op_odyssey_find_blocks(state: &mut OpState, #[serde] query: FindBlocksQuery) -> Result<Vec<BlockPos>, JsErrorBox> {
+    backend(state).find_blocks(&query.matching, query.max_distance, query.count).map_err(js_error)
+}
+
+#[op2(fast)]
+fn op_odyssey_chat(state: &mut OpState, #[string] message: &str) -> Result<(), JsErrorBox> {
+    backend(state).chat(message).map_err(js_error)?;
+    state.borrow_mut::<RunScope>().chat.push(message.to_string());
+    Ok(())
+}
+
+#[op2(fast)]
+fn op_odyssey_stop_moving(state: &mut OpState) {
+    backend(state).stop_actions();
+}
+
+#[op2]
+async fn op_odyssey_dig(state: Rc<RefCell<OpState>>, #[serde] pos: BlockPos) -> Result<(), JsErrorBox> {
+    let bot = backend(&state.borrow());
+    cancellable(&state, bot.dig(pos)).await
+}
+
+#[op2]
+async fn op_odyssey_goto(state: Rc<RefCell<OpState>>, #[serde] goal: Goal) -> Result<(), JsErrorBox> {
+    let bot = backend(&state.borrow());
+    cancellable(&state, bot.goto(goal)).await
+}
+
+#[op2]
+async fn op_odyssey_wait_ticks(state: Rc<RefCell<OpState>>, ticks: u32) -> Result<(), JsErrorBox> {
+    let bot = backend(&state.borrow());
+    cancellable(&state, bot.wait_ticks(ticks)).await
+}
+
+deno_core::extension!(
+    odyssey,
+    ops = [
+        op_odyssey_position,
+        op_odyssey_inventory,
+        op_odyssey_block_at,
+        op_odyssey_find_blocks,
+        op_odyssey_chat,
+        op_odyssey_stop_moving,
+        op_odyssey_dig,
+        op_odyssey_goto,
+        op_odyssey_wait_ticks,
+    ],
+);

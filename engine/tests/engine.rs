@@ -1,0 +1,176 @@
+//! The engine on an in-memory bot: loading, results, errors, limits and the sandbox.
+
+use std::path::Path;
+use std::sync::Arc;
+use std::time::Duration;
+
+use engine::fake_backend::FakeBot;
+use engine::{Engine, LoadError, SkillErrorKind, SkillLibrary};
+use protocol::BlockPos;
+use serde_json::json;
+
+const LIMIT: Duration = Duration::from_secs(5);
+
+fn write_skills(dir: &Path, skills: &[(&str, &str)]) {
+    for (name, source) in skills {
+        std::fs::write(dir.join(format!("{name}.js")), source).unwrap();
+    }
+}
+
+fn start(skills: &[(&str, &str)]) -> (Arc<FakeBot>, Engine, tempfile::TempDir) {
+    let dir = tempfile::tempdir().unwrap();
+    write_skills(dir.path(), skills);
+    let bot = Arc::new(FakeBot::new());
+    let engine = Engine::start(bot.clone(), SkillLibrary::load_dir(dir.path()).unwrap()).unwrap();
+    (bot, engine, dir)
+}
+
+fn block_on<T>(future: impl std::future::Future<Output = T>) -> T {
+    tokio::runtime::Builder::new_current_thread().enable_all().build().unwrap().block_on(future)
+}
+
+const SAY: &str = "async function say(bot, text) { bot.chat(text); return text.length; }";
+
+#[test]
+fn runs_a_skill_and_returns_its_result_and_chat() {
+    let (bot, engine, _dir) = start(&[("say", SAY)]);
+    let outcome = block_on(engine.run("say", vec![json!("hello")], LIMIT)).unwrap();
+    assert!(outcome.success, "{:?}", outcome.error);
+    assert_eq!(outcome.result, json!(5));
+    assert_eq!(outcome.chat, vec!["hello"]);
+    assert_eq!(bot.said(), vec!["hello"]);
+}
+
+#[test]
+fn skills_call_each_other_and_use_the_bot_api() {
+    let mine = r#"
+async function mineOne(bot, name) {
+  const block = bot.findBlock({ matching: name, maxDistance: 16 });
+  if (!block) { bot.chat(`No ${name} nearby`); return 0; }
+  await bot.pathfinder.goto(new GoalBlock(block.position.x, block.position.y + 1, block.position.z));
+  await bot.dig(bot.blockAt(block.position));
+  return bot.inventory.count(name);
+}"#;
+    let twice = "async function mineTwo(bot) { await mineOne(bot, 'stone'); return await mineOne(bot, 'stone'); }";
+    let (bot, engine, _dir) = start(&[("mineOne", mine), ("mineTwo", twice)]);
+    bot.set_block(BlockPos::new(2, 4, 0), "stone");
+    bot.set_block(BlockPos::new(-3, 4, 1), "stone");
+    let outcome = block_on(engine.run("mineTwo", vec![], LIMIT)).unwrap();
+    assert!(outcome.success, "{:?}", outcome.error);
+    assert_eq!(outcome.result, json!(2));
+    let third = block_on(engine.run("mineOne", vec![json!("stone")], LIMIT)).unwrap();
+    assert_eq!(third.chat, vec!["No stone nearby"]);
+}
+
+#[test]
+fn vec3_behaves_like_the_vec3_package() {
+    let skill = r#"
+async function vectors(bot) {
+  const a = new Vec3(1, 2, 3);
+  const b = a.offset(1, 0, 0).plus(new Vec3(0, 1, 0));
+  return [b.toArray(), a.distanceTo(new Vec3(1, 2, 6)), a.equals(a.clone()), a.floored().x];
+}"#;
+    let (_bot, engine, _dir) = start(&[("vectors", skill)]);
+    let outcome = block_on(engine.run("vectors", vec![], LIMIT)).unwrap();
+    assert_eq!(outcome.result, json!([[2, 3, 3], 3, true, 1]));
+}
+
+#[test]
+fn an_unknown_skill_names_the_closest_ones() {
+    let (_bot, engine, _dir) = start(&[("say", SAY), ("mineBlock", "async function mineBlock(bot) {}")]);
+    let outcome = block_on(engine.run("mineBlok", vec![], LIMIT)).unwrap();
+    let error = outcome.error.unwrap();
+    assert_eq!(error.kind, SkillErrorKind::UnknownSkill);
+    assert!(error.message.contains("did you mean mineBlock"), "{}", error.message);
+}
+
+#[test]
+fn a_throwing_skill_reports_its_file_and_line() {
+    let skill = "async function broken(bot) {\n  const x = 1;\n  throw new Error('no pickaxe');\n}\n";
+    let (_bot, engine, dir) = start(&[("broken", skill)]);
+    let error = block_on(engine.run("broken", vec![], LIMIT)).unwrap().error.unwrap();
+    assert_eq!(error.kind, SkillErrorKind::Threw);
+    assert!(error.message.contains("no pickaxe"), "{}", error.message);
+    assert_eq!(error.file.as_deref(), Some(dir.path().join("broken.js").to_str().unwrap()));
+    assert_eq!(error.line, Some(3));
+}
+
+#[test]
+fn an_error_from_the_bot_reaches_the_skill_as_an_exception() {
+    let skill = "async function digAir(bot) {\n  await bot.dig(bot.blockAt(new Vec3(0, 9, 0)));\n}\n";
+    let (_bot, engine, _dir) = start(&[("digAir", skill)]);
+    let error = block_on(engine.run("digAir", vec![], LIMIT)).unwrap().error.unwrap();
+    assert!(error.message.contains("there is no block there"), "{}", error.message);
+    assert_eq!(error.line, Some(2));
+}
+
+#[test]
+fn a_skill_awaiting_forever_is_stopped_and_the_next_one_runs() {
+    let hang = "async function hang(bot) { bot.chat('waiting'); await bot.waitForTicks(1000000); }";
+    let (bot, engine, _dir) = start(&[("hang", hang), ("say", SAY)]);
+    let outcome = block_on(engine.run("hang", vec![], Duration::from_millis(300))).unwrap();
+    assert_eq!(outcome.error.unwrap().kind, SkillErrorKind::Timeout);
+    assert_eq!(outcome.chat, vec!["waiting"]);
+    assert_eq!(bot.stops(), 1, "the bot is told to stop what it was doing");
+    let next = block_on(engine.run("say", vec![json!("after")], LIMIT)).unwrap();
+    assert!(next.success, "{:?}", next.error);
+}
+
+#[test]
+fn a_busy_loop_is_stopped_and_the_next_skill_runs() {
+    let spin = "async function spin(bot) { bot.chat('spinning'); while (true) {} }";
+    let spin_later = "async function spinLater(bot) { await bot.waitForTicks(1); for (;;) {} }";
+    let (_bot, engine, _dir) = start(&[("spin", spin), ("spinLater", spin_later), ("say", SAY)]);
+    for skill in ["spin", "spinLater"] {
+        let outcome = block_on(engine.run(skill, vec![], Duration::from_millis(300))).unwrap();
+        assert_eq!(outcome.error.unwrap().kind, SkillErrorKind::Timeout, "{skill}");
+        let next = block_on(engine.run("say", vec![json!("still here")], LIMIT)).unwrap();
+        assert!(next.success, "after {skill}: {:?}", next.error);
+        assert_eq!(next.chat, vec!["still here"]);
+    }
+}
+
+#[test]
+fn a_promise_nothing_can_settle_is_reported_at_once() {
+    let stuck = "async function stuck(bot) { await new Promise(() => {}); }";
+    let (_bot, engine, _dir) = start(&[("stuck", stuck), ("say", SAY)]);
+    let outcome = block_on(engine.run("stuck", vec![], LIMIT)).unwrap();
+    assert_eq!(outcome.error.unwrap().kind, SkillErrorKind::NeverSettles);
+    assert!(outcome.elapsed < LIMIT);
+    assert!(block_on(engine.run("say", vec![json!("x")], LIMIT)).unwrap().success);
+}
+
+#[test]
+fn skills_reach_no_file_system_network_or_process() {
+    let probe = r#"
+async function probe(bot) {
+  return ["Deno", "require", "process", "fetch", "XMLHttpRequest", "WebSocket", "__odysseyInvoke"]
+    .filter((name) => typeof globalThis[name] !== "undefined");
+}"#;
+    let (_bot, engine, _dir) = start(&[("probe", probe)]);
+    let outcome = block_on(engine.run("probe", vec![], LIMIT)).unwrap();
+    assert_eq!(outcome.result, json!([]), "globals a skill must not see");
+}
+
+#[test]
+fn a_syntax_error_names_the_file_and_line() {
+    let dir = tempfile::tempdir().unwrap();
+    write_skills(dir.path(), &[("good", SAY), ("bad", "async function bad(bot) {\n  const = 3;\n}\n")]);
+    let library = SkillLibrary::load_dir(dir.path()).unwrap();
+    let err = Engine::start(Arc::new(FakeBot::new()), library).err().expect("load fails");
+    let engine::EngineError::Load(LoadError::Script { path, line, .. }) = err else {
+        panic!("expected a script error, got {err}");
+    };
+    assert_eq!(path, dir.path().join("bad.js"));
+    assert_eq!(line, 2);
+}
+
+#[test]
+fn a_file_without_its_function_is_rejected() {
+    let dir = tempfile::tempdir().unwrap();
+    write_skills(dir.path(), &[("mineBlock", "async function mine(bot) {}")]);
+    let err = Engine::start(Arc::new(FakeBot::new()), SkillLibrary::load_dir(dir.path()).unwrap())
+        .err()
+        .expect("load fails");
+    assert!(err.to_string().contains("defines no top-level function named mineBlock"), "{err}");
+}

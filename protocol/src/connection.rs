@@ -1,0 +1,210 @@
+//! Connecting an offline account, tracking whether the connection is alive, disconnecting.
+
+use std::sync::{Arc, Mutex};
+use std::time::Duration;
+
+use azalea::account::Account;
+use azalea::{Client, Event};
+use tokio::sync::{oneshot, watch};
+
+use crate::ProtocolError;
+
+/// Where and as whom to connect.
+#[derive(Clone, Debug)]
+pub struct ConnectOptions {
+    /// `host:port`.
+    pub address: String,
+    /// Offline-mode username.
+    pub username: String,
+    /// How long to wait from connecting to standing in a loaded chunk.
+    pub spawn_timeout: Duration,
+}
+
+impl ConnectOptions {
+    pub fn new(address: impl Into<String>, username: impl Into<String>) -> Self {
+        ConnectOptions {
+            address: address.into(),
+            username: username.into(),
+            spawn_timeout: Duration::from_secs(30),
+        }
+    }
+}
+
+/// The connection's life as the event loop sees it.
+#[derive(Clone, Debug, Default)]
+struct LinkState {
+    spawned: bool,
+    /// Why the connection ended, once it has.
+    lost: Option<String>,
+}
+
+/// A bot connected to a server. Its methods are safe to call from any thread; the azalea
+/// client itself runs on a thread of its own.
+pub struct Bot {
+    pub(crate) client: Client,
+    address: String,
+    username: String,
+    link: watch::Receiver<LinkState>,
+    pub(crate) received_chat: Arc<Mutex<Vec<String>>>,
+    closed: std::sync::atomic::AtomicBool,
+}
+
+impl Bot {
+    /// Connects with an offline account and waits until the bot has spawned.
+    pub async fn connect(opts: ConnectOptions) -> Result<Bot, ProtocolError> {
+        let (client_tx, client_rx) = oneshot::channel();
+        let (link_tx, mut link) = watch::channel(LinkState::default());
+        let received_chat = Arc::new(Mutex::new(Vec::new()));
+        let chat_sink = received_chat.clone();
+        let (address, username) = (opts.address.clone(), opts.username.clone());
+        std::thread::Builder::new()
+            .name(format!("azalea {username}@{address}"))
+            .spawn(move || run_client(address, username, client_tx, link_tx, chat_sink))
+            .map_err(|err| connect_error(&opts.address, err))?;
+
+        let client = client_rx
+            .await
+            .map_err(|_| connect_error(&opts.address, "the client thread stopped"))?
+            .map_err(|reason| connect_error(&opts.address, reason))?;
+        let failure = match tokio::time::timeout(
+            opts.spawn_timeout,
+            link.wait_for(|state| state.spawned || state.lost.is_some()),
+        )
+        .await
+        {
+            Err(_) => Some(ProtocolError::SpawnTimeout {
+                address: opts.address.clone(),
+                timeout: opts.spawn_timeout,
+            }),
+            Ok(Err(_)) => Some(connect_error(&opts.address, "the client thread stopped")),
+            Ok(Ok(state)) => state.lost.clone().map(|reason| connect_error(&opts.address, reason)),
+        };
+        if let Some(err) = failure {
+            client.exit();
+            return Err(err);
+        }
+        Ok(Bot {
+            client,
+            address: opts.address,
+            username: opts.username,
+            link,
+            received_chat,
+            closed: Default::default(),
+        })
+    }
+
+    pub fn address(&self) -> &str {
+        &self.address
+    }
+
+    pub fn username(&self) -> &str {
+        &self.username
+    }
+
+    /// The entity id the server gave the bot: it changes only when the bot reconnects.
+    pub fn entity_id(&self) -> Result<i32, ProtocolError> {
+        self.ensure_connected()?;
+        self.client
+            .get_component::<azalea::core::entity_id::MinecraftEntityId>()
+            .map(|id| id.0)
+            .ok_or_else(|| self.lost("the bot has no entity"))
+    }
+
+    /// Whether the connection is still up.
+    pub fn is_connected(&self) -> bool {
+        self.link.borrow().lost.is_none()
+    }
+
+    /// Fails with the reason the connection ended, if it has.
+    pub fn ensure_connected(&self) -> Result<(), ProtocolError> {
+        match &self.link.borrow().lost {
+            Some(reason) => Err(self.lost(reason)),
+            None => Ok(()),
+        }
+    }
+
+    pub(crate) fn lost(&self, reason: impl std::fmt::Display) -> ProtocolError {
+        ProtocolError::Disconnected { address: self.address.clone(), reason: reason.to_string() }
+    }
+
+    /// Waits for `ticks` game ticks (a twentieth of a second each on a healthy server).
+    pub async fn wait_ticks(&self, ticks: u32) -> Result<(), ProtocolError> {
+        self.ensure_connected()?;
+        self.client.wait_ticks(ticks as usize).await;
+        self.ensure_connected()
+    }
+
+    /// Leaves the server and stops the client.
+    pub fn disconnect(&self) {
+        if self.closed.swap(true, std::sync::atomic::Ordering::SeqCst) {
+            return;
+        }
+        if self.is_connected() {
+            self.client.disconnect();
+        }
+        self.client.exit();
+    }
+}
+
+impl Drop for Bot {
+    fn drop(&mut self) {
+        self.disconnect();
+    }
+}
+
+fn connect_error(address: &str, reason: impl std::fmt::Display) -> ProtocolError {
+    ProtocolError::Connect { address: address.to_string(), reason: reason.to_string() }
+}
+
+/// Owns the azalea client: its ECS runs on this thread's LocalSet until the client exits.
+fn run_client(
+    address: String,
+    username: String,
+    client_tx: oneshot::Sender<Result<Client, String>>,
+    link_tx: watch::Sender<LinkState>,
+    received_chat: Arc<Mutex<Vec<String>>>,
+) {
+    let runtime = match tokio::runtime::Builder::new_current_thread().enable_all().build() {
+        Ok(runtime) => runtime,
+        Err(err) => {
+            let _ = client_tx.send(Err(format!("cannot start the client runtime: {err}")));
+            return;
+        }
+    };
+    let local = tokio::task::LocalSet::new();
+    local.block_on(&runtime, async move {
+        let (client, mut events) = match Client::join(Account::offline(&username), address.as_str()).await {
+            Ok(joined) => joined,
+            Err(err) => {
+                let _ = client_tx.send(Err(err.to_string()));
+                return;
+            }
+        };
+        // A bot framework reports a lost connection; reconnecting is the caller's decision.
+        client.ecs.write().remove_resource::<azalea::auto_reconnect::AutoReconnectDelay>();
+        let _ = client_tx.send(Ok(client));
+        while let Some(event) = events.recv().await {
+            match event {
+                Event::Spawn => link_tx.send_modify(|state| state.spawned = true),
+                Event::Chat(message) => {
+                    received_chat.lock().expect("chat lock").push(message.message().to_string());
+                }
+                Event::ConnectionFailed(err) => {
+                    link_tx.send_modify(|state| state.lost = Some(err.to_string()));
+                }
+                Event::Disconnect(reason) => {
+                    let reason = reason
+                        .map(|text| format!("disconnected: {text}"))
+                        .unwrap_or_else(|| "the server closed the connection".to_string());
+                    link_tx.send_modify(|state| {
+                        state.lost.get_or_insert(reason);
+                    });
+                }
+                _ => {}
+            }
+        }
+        link_tx.send_modify(|state| {
+            state.lost.get_or_insert_with(|| "the client stopped".to_string());
+        });
+    });
+}

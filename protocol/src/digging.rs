@@ -1,0 +1,63 @@
+//! Breaking blocks.
+
+use std::time::{Duration, Instant};
+
+use azalea::mining::StopMiningBlockEvent;
+
+use crate::world::to_azalea;
+use crate::{BlockPos, Bot, ProtocolError};
+
+/// How far from the eyes a survival player can break blocks (vanilla's block interaction range).
+const REACH: f64 = 4.5;
+/// How often a dig's progress is checked: once a game tick.
+const POLL: Duration = Duration::from_millis(50);
+/// How long a dig may go without progress before the server is taken to have refused it.
+const START_GRACE: Duration = Duration::from_millis(1500);
+
+impl Bot {
+    /// Digs the block at `pos` and waits until the server has removed it. Fails when the block
+    /// is out of reach, is air already, is refused by the server, or takes longer than `limit`.
+    pub async fn dig(&self, pos: BlockPos, limit: Duration) -> Result<(), ProtocolError> {
+        let block = self.block_at(pos)?.ok_or(ProtocolError::ChunkNotLoaded(pos))?.name;
+        let fail = |reason: String| ProtocolError::Dig { pos, block: block.clone(), reason };
+        if is_air(&block) {
+            return Err(fail("there is no block there".into()));
+        }
+        let eyes = self.client.eye_position();
+        let distance = pos.center().distance_to(crate::Vec3 { x: eyes.x, y: eyes.y, z: eyes.z });
+        if distance > REACH + 0.5 {
+            return Err(fail(format!("it is {distance:.1} blocks away; reach is {REACH}")));
+        }
+
+        self.client.look_at(to_azalea(pos).center());
+        self.client.start_mining(to_azalea(pos));
+        let started = Instant::now();
+        loop {
+            tokio::time::sleep(POLL).await;
+            self.ensure_connected()?;
+            match self.block_at(pos)? {
+                Some(now) if is_air(&now.name) => return Ok(()),
+                Some(now) if now.name != block => return Ok(()), // replaced: the dig is moot
+                _ => {}
+            }
+            if started.elapsed() > limit {
+                self.stop_digging();
+                return Err(ProtocolError::Timeout { action: format!("digging {block} at {pos}"), timeout: limit });
+            }
+            if !self.client.is_mining() && started.elapsed() > START_GRACE {
+                return Err(fail("the server did not break it (out of reach, protected, or wrong game mode)".into()));
+            }
+        }
+    }
+
+    /// Abandons a dig in progress.
+    pub fn stop_digging(&self) {
+        if self.is_connected() {
+            self.client.ecs.write().write_message(StopMiningBlockEvent { entity: self.client.entity });
+        }
+    }
+}
+
+fn is_air(name: &str) -> bool {
+    matches!(name, "air" | "cave_air" | "void_air")
+}

@@ -1,0 +1,24 @@
+use std::time::Duration;
+
+use crate::BlockPos;
+
+/// What went wrong talking to the server; each names the server's address or the target.
+#[derive(Debug, thiserror::Error)]
+pub enum ProtocolError {
+    #[error("cannot connect to {address}: {reason}")]
+    Connect { address: String, reason: String },
+    #[error("connected to {address} but did not spawn within {timeout:?}")]
+    SpawnTimeout { address: String, timeout: Duration },
+    #[error("the connection to {address} was lost: {reason}")]
+    Disconnected { address: String, reason: String },
+    #[error("no block is named {0} in this Minecraft version")]
+    UnknownBlock(String),
+    #[error("the chunk holding {0} is not loaded")]
+    ChunkNotLoaded(BlockPos),
+    #[error("cannot dig {block} at {pos}: {reason}")]
+    Dig { pos: BlockPos, block: String, reason: String },
+    #[error("no path to {goal}: {reason}")]
+    NoPath { goal: String, reason: String },
+    #[error("{action} did not finish within {timeout:?}")]
+    Timeout { action: String, timeout: Duration },
+}

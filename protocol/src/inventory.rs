@@ -1,0 +1,46 @@
+//! The player's inventory window.
+
+use azalea::entity::inventory::Inventory;
+use azalea::registry::Registry;
+
+use crate::{Bot, ItemSlot, ProtocolError};
+
+impl Bot {
+    /// The occupied slots of the player's inventory window, in Mineflayer's slot numbering
+    /// (which is the protocol's numbering of that window).
+    pub fn inventory(&self) -> Result<Vec<ItemSlot>, ProtocolError> {
+        self.ensure_connected()?;
+        let menu = self
+            .client
+            .get_component::<Inventory>()
+            .map(|inventory| inventory.inventory_menu.clone())
+            .ok_or_else(|| self.lost("the bot has no inventory"))?;
+        Ok(menu
+            .slots()
+            .iter()
+            .enumerate()
+            .filter(|(_, stack)| stack.is_present())
+            .map(|(slot, stack)| ItemSlot {
+                slot: slot as u16,
+                name: bare_name(stack.kind().to_str()).to_string(),
+                id: stack.kind().to_u32(),
+                count: stack.count().max(0) as u32,
+            })
+            .collect())
+    }
+
+    /// How many of the named item the bot holds in its main inventory, hotbar and off-hand.
+    pub fn count_item(&self, name: &str) -> Result<u32, ProtocolError> {
+        Ok(self
+            .inventory()?
+            .iter()
+            .filter(|item| item.slot >= 9 && item.name == name)
+            .map(|item| item.count)
+            .sum())
+    }
+}
+
+/// `minecraft:oak_log` -> `oak_log`.
+pub(crate) fn bare_name(name: &str) -> &str {
+    name.strip_prefix("minecraft:").unwrap_or(name)
+}

@@ -1,0 +1,18 @@
+//! Everything azalea: a Minecraft bot's connection, its view of the world and its inventory,
+//! and the actions it takes. Nothing else in odyssey imports azalea; the rest of the
+//! project sees the plain types of this crate.
+
+mod chat;
+mod connection;
+mod digging;
+mod error;
+mod inventory;
+mod movement;
+mod types;
+mod world;
+
+pub use connection::{Bot, ConnectOptions};
+pub use error::ProtocolError;
+pub use movement::Goal;
+pub use world::BlockRef;
+pub use types::{BlockInfo, BlockPos, ItemSlot, Vec3};

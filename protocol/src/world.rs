@@ -1,0 +1,87 @@
+//! What the bot knows of the world: its position and the blocks in loaded chunks.
+
+use azalea::block::BlockTrait;
+use azalea::entity::Position;
+use azalea::registry::Registry;
+use azalea::registry::builtin::BlockKind;
+
+use crate::{BlockInfo, BlockPos, Bot, ProtocolError, Vec3};
+
+impl Bot {
+    /// The bot's feet position.
+    pub fn position(&self) -> Result<Vec3, ProtocolError> {
+        self.ensure_connected()?;
+        let position = self
+            .client
+            .get_component::<Position>()
+            .map(|position| **position)
+            .ok_or_else(|| self.lost("the bot has no position"))?;
+        Ok(Vec3 { x: position.x, y: position.y, z: position.z })
+    }
+
+    /// The block at `pos`, or `None` where the chunk is not loaded.
+    pub fn block_at(&self, pos: BlockPos) -> Result<Option<BlockInfo>, ProtocolError> {
+        let state = self.shared_world()?.read().get_block_state(to_azalea(pos));
+        Ok(state.map(|state| {
+            let kind = BlockKind::from(state);
+            BlockInfo {
+                name: Box::<dyn BlockTrait>::from(state).id().to_string(),
+                id: kind.to_u32(),
+                state_id: state.id() as u32,
+            }
+        }))
+    }
+}
+
+pub(crate) fn to_azalea(pos: BlockPos) -> azalea::BlockPos {
+    azalea::BlockPos::new(pos.x, pos.y, pos.z)
+}
+
+
+/// A block named or numbered as in Mineflayer's `matching` option.
+#[derive(Clone, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(untagged)]
+pub enum BlockRef {
+    Name(String),
+    Id(u32),
+}
+
+impl Bot {
+    /// Positions of loaded blocks matching any of `matching` within `max_distance` of the
+    /// bot, nearest first, at most `count`.
+    pub fn find_blocks(
+        &self,
+        matching: &[BlockRef],
+        max_distance: f64,
+        count: usize,
+    ) -> Result<Vec<BlockPos>, ProtocolError> {
+        let kinds = matching.iter().map(block_kind).collect::<Result<Vec<_>, _>>()?;
+        let states = azalea::block::BlockStates::from(kinds.as_slice());
+        let origin = self.position()?;
+        let world = self.shared_world()?;
+        let world = world.read();
+        let mut found: Vec<(f64, BlockPos)> = world
+            .find_blocks(azalea::BlockPos::from(azalea::Vec3::new(origin.x, origin.y, origin.z)), &states)
+            .map(|pos| BlockPos::new(pos.x, pos.y, pos.z))
+            .map(|pos| (pos.center().distance_to(origin), pos))
+            .filter(|(distance, _)| *distance <= max_distance)
+            .collect();
+        found.sort_by(|a, b| a.0.total_cmp(&b.0));
+        Ok(found.into_iter().take(count).map(|(_, pos)| pos).collect())
+    }
+
+    pub(crate) fn shared_world(&self) -> Result<std::sync::Arc<parking_lot::RwLock<azalea::world::World>>, ProtocolError> {
+        self.ensure_connected()?;
+        self.client
+            .get_component::<azalea::local_player::WorldHolder>()
+            .map(|holder| holder.shared.clone())
+            .ok_or_else(|| self.lost("the bot is in no world"))
+    }
+}
+
+fn block_kind(block: &BlockRef) -> Result<BlockKind, ProtocolError> {
+    match block {
+        BlockRef::Name(name) => name.parse().map_err(|_| ProtocolError::UnknownBlock(name.clone())),
+        BlockRef::Id(id) => BlockKind::from_u32(*id).ok_or_else(|| ProtocolError::UnknownBlock(id.to_string())),
+    }
+}

@@ -1,0 +1,42 @@
+//! What the end-to-end tests share: a bot of the test's own, the binary, waiting.
+
+use std::process::{Command, Output};
+use std::time::{Duration, Instant};
+
+use protocol::{Bot, ConnectOptions};
+
+pub fn runtime() -> tokio::runtime::Runtime {
+    tokio::runtime::Builder::new_multi_thread().worker_threads(2).enable_all().build().unwrap()
+}
+
+/// A bot the test itself drives, e.g. to set the scene with commands.
+pub fn connect(runtime: &tokio::runtime::Runtime, address: &str, username: &str) -> Bot {
+    runtime
+        .block_on(Bot::connect(ConnectOptions::new(address, username)))
+        .unwrap_or_else(|err| panic!("{username} cannot connect: {err}"))
+}
+
+/// Runs the `odyssey` binary built for these tests.
+pub fn odyssey(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_odyssey")).args(args).output().expect("odyssey runs")
+}
+
+/// The JSON report `odyssey exec` printed.
+pub fn exec_report(output: &Output) -> serde_json::Value {
+    serde_json::from_slice(&output.stdout).unwrap_or_else(|err| {
+        panic!(
+            "stdout is no JSON report ({err}):\n{}\nstderr:\n{}",
+            String::from_utf8_lossy(&output.stdout),
+            String::from_utf8_lossy(&output.stderr)
+        )
+    })
+}
+
+/// Polls `condition` until it holds, failing the test with `what` after `limit`.
+pub fn wait_until(what: &str, limit: Duration, mut condition: impl FnMut() -> bool) {
+    let started = Instant::now();
+    while !condition() {
+        assert!(started.elapsed() < limit, "timed out after {limit:?} waiting until {what}");
+        std::thread::sleep(Duration::from_millis(50));
+    }
+}

@@ -1,0 +1,74 @@
+// Rewrites what flying-squid 1.12 sends so that a strict, vanilla-like client (azalea)
+// accepts it: flying-squid writes some packets in pre-1.21.2 shapes that minecraft-protocol
+// then serialises into bytes a 26.1 client cannot parse.
+'use strict'
+
+const SOUND_PACKETS = new Set(['sound_effect', 'entity_sound_effect'])
+// 26.1 heightmaps pack 256 nine-bit entries (world height 384) into 37 longs.
+const HEIGHTMAP_LONGS = 37
+
+function rewritePacket (serv, name, params) {
+  if (SOUND_PACKETS.has(name)) return null // malformed for 1.21+: clients fail to parse them
+  switch (name) {
+    case 'spawn_entity': {
+      const entity = serv.entities[params.entityId]
+      if (entity?.type === 'player' && !params.type) {
+        return { ...params, type: serv.registry.entitiesByName.player.id }
+      }
+      return params
+    }
+    case 'entity_teleport':
+      if ('flags' in params) return params
+      return {
+        entityId: params.entityId,
+        x: params.x,
+        y: params.y,
+        z: params.z,
+        dx: 0,
+        dy: 0,
+        dz: 0,
+        yaw: params.yaw,
+        pitch: params.pitch,
+        flags: {},
+        onGround: params.onGround
+      }
+    case 'map_chunk':
+      if (Array.isArray(params.heightmaps)) return params
+      return {
+        ...params,
+        heightmaps: [{ type: 'motion_blocking', data: new Array(HEIGHTMAP_LONGS).fill([0, 0]) }]
+      }
+    case 'spawn_position':
+      if ('globalPos' in params) return params
+      return {
+        globalPos: { dimensionName: 'minecraft:overworld', location: params.location },
+        yaw: 0,
+        pitch: 0
+      }
+    case 'update_time':
+      if ('clockUpdates' in params) return params
+      return { age: params.age, clockUpdates: [] }
+    default:
+      return params
+  }
+}
+
+module.exports.server = function (serv) {
+  serv._server.on('connection', (client) => {
+    const write = client.write.bind(client)
+    client.write = (name, params) => {
+      const rewritten = rewritePacket(serv, name, params)
+      if (rewritten !== null) write(name, rewritten)
+    }
+  })
+}
+
+module.exports.player = function (player) {
+  // flying-squid tells only the other players about a finished dig; the digger's client
+  // then rolls the block back when the dig is acknowledged, so tell the digger too.
+  const changeBlock = player.changeBlock
+  player.changeBlock = async (position, blockType, blockData) => {
+    await changeBlock(position, blockType, blockData)
+    player.sendBlock(position, await player.world.getBlockStateId(position))
+  }
+}

@@ -1,0 +1,87 @@
+#!/usr/bin/env node
+// odyssey's test server: flying-squid serving Minecraft 26.1 offline on 127.0.0.1.
+// Usage: node start.js [--port N] [--version 26.1]
+// Prints exactly one line starting with READY_LINE once clients can connect; exits when
+// its standard input closes, so a test that dies never leaves a server behind.
+'use strict'
+
+const fs = require('fs')
+const os = require('os')
+const path = require('path')
+const { liftVersionCheck, registerChunkCodec } = require('./lib/compat')
+
+const READY_LINE = 'odyssey-test-server ready'
+
+function parseArgs (argv) {
+  const args = { port: 25565, version: '26.1' }
+  for (let i = 0; i < argv.length; i++) {
+    const flag = argv[i]
+    const value = argv[i + 1]
+    if (flag === '--port') { args.port = Number(value); i++ } else if (flag === '--version') { args.version = value; i++ } else {
+      throw new Error(`unknown argument '${flag}' (expected --port N or --version V)`)
+    }
+  }
+  if (!Number.isInteger(args.port) || args.port < 0 || args.port > 65535) {
+    throw new Error(`--port must be an integer from 0 to 65535, got '${argv[argv.indexOf('--port') + 1]}'`)
+  }
+  return args
+}
+
+function main () {
+  const args = parseArgs(process.argv.slice(2))
+  liftVersionCheck(args.version)
+  registerChunkCodec(args.version)
+  const { createMCServer } = require('flying-squid')
+
+  // A fresh world folder per start: flying-squid otherwise keeps players' positions and
+  // inventories between runs.
+  const worldFolder = fs.mkdtempSync(path.join(os.tmpdir(), 'odyssey-world-'))
+  const removeWorld = () => fs.rmSync(worldFolder, { recursive: true, force: true })
+
+  const server = createMCServer({
+    'online-mode': false,
+    host: '127.0.0.1',
+    port: args.port,
+    version: args.version,
+    motd: 'odyssey test server',
+    'max-players': 20,
+    gameMode: 0,
+    difficulty: 1,
+    generation: { name: 'superflat', options: {} },
+    'everybody-op': true,
+    'view-distance': 4,
+    'max-entities': 200,
+    kickTimeout: 30000,
+    worldFolder,
+    logging: false,
+    plugins: {
+      [path.join(__dirname, 'plugins', 'protocol-fixes.js')]: {}
+    }
+  })
+
+  let stopping = false
+  const stop = (code) => {
+    if (stopping) return
+    stopping = true
+    removeWorld()
+    process.exit(code)
+  }
+  server.on('error', (err) => { console.error('server error:', err); stop(1) })
+  server.on('listening', (port) => {
+    server.waitForReady(10000).then(() => {
+      console.log(`${READY_LINE} port=${port} version=${args.version}`)
+    }, (err) => { console.error('server never became ready:', err); stop(1) })
+  })
+  process.stdin.on('end', () => stop(0))
+  process.stdin.on('error', () => stop(0))
+  process.stdin.resume()
+  process.on('SIGTERM', () => stop(0))
+  process.on('SIGINT', () => stop(0))
+}
+
+try {
+  main()
+} catch (err) {
+  console.error(`odyssey-test-server: ${err.message}`)
+  process.exit(2)
+}
