@@ -148,14 +148,16 @@ fn collect_lines(
 ) {
     std::thread::spawn(move || {
         for line in BufReader::new(pipe).lines().map_while(Result::ok) {
+            {
+                let mut log = log.lock().expect("log lock");
+                log.push_str(&line);
+                log.push('\n');
+            }
             if let Some(ready) = &ready
                 && line.starts_with(READY_LINE)
             {
                 let _ = ready.send(());
             }
-            let mut log = log.lock().expect("log lock");
-            log.push_str(&line);
-            log.push('\n');
         }
     });
 }

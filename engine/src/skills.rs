@@ -34,6 +34,8 @@ pub enum LoadError {
 impl SkillLibrary {
     /// Reads every `*.js` file directly inside `dir`.
     pub fn load_dir(dir: &Path) -> Result<SkillLibrary, LoadError> {
+        // Absolute paths make error locations usable from any working directory.
+        let dir = &std::fs::canonicalize(dir).map_err(|source| LoadError::ReadDir { path: dir.to_path_buf(), source })?;
         let entries =
             std::fs::read_dir(dir).map_err(|source| LoadError::ReadDir { path: dir.to_path_buf(), source })?;
         let mut files = Vec::new();

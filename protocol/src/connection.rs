@@ -9,6 +9,13 @@ use tokio::sync::{oneshot, watch};
 
 use crate::ProtocolError;
 
+/// How many chunks around the bot's own must be loaded before `connect` returns.
+const NEARBY_CHUNKS: i32 = 2;
+/// How long the server may take to accept the TCP connection.
+const TCP_TIMEOUT: Duration = Duration::from_secs(10);
+/// The most `connect` waits for them after spawning.
+const CHUNK_WAIT: Duration = Duration::from_secs(5);
+
 /// Where and as whom to connect.
 #[derive(Clone, Debug)]
 pub struct ConnectOptions {
@@ -52,6 +59,12 @@ pub struct Bot {
 impl Bot {
     /// Connects with an offline account and waits until the bot has spawned.
     pub async fn connect(opts: ConnectOptions) -> Result<Bot, ProtocolError> {
+        // azalea reports a refused connection only through an event it may send before anyone
+        // listens; a plain TCP connect first gives the clear error at once.
+        tokio::time::timeout(TCP_TIMEOUT, tokio::net::TcpStream::connect(opts.address.as_str()))
+            .await
+            .map_err(|_| connect_error(&opts.address, format!("no answer within {TCP_TIMEOUT:?}")))?
+            .map_err(|err| connect_error(&opts.address, err))?;
         let (client_tx, client_rx) = oneshot::channel();
         let (link_tx, mut link) = watch::channel(LinkState::default());
         let received_chat = Arc::new(Mutex::new(Vec::new()));
@@ -83,14 +96,40 @@ impl Bot {
             client.exit();
             return Err(err);
         }
-        Ok(Bot {
+        let bot = Bot {
             client,
             address: opts.address,
             username: opts.username,
             link,
             received_chat,
             closed: Default::default(),
-        })
+        };
+        bot.wait_for_nearby_chunks(opts.spawn_timeout.min(CHUNK_WAIT)).await;
+        Ok(bot)
+    }
+
+    /// Spawning needs only the bot's own chunk; skills expect to see around them, so give
+    /// the server a moment to send the chunks next to it (servers with a smaller view
+    /// distance send fewer: then this just waits out `limit`).
+    async fn wait_for_nearby_chunks(&self, limit: Duration) {
+        let started = std::time::Instant::now();
+        while started.elapsed() < limit && self.is_connected() {
+            let Ok(centre) = self.position().map(crate::BlockPos::from) else { return };
+            let Ok(world) = self.shared_world() else { return };
+            let loaded = {
+                let world = world.read();
+                (-NEARBY_CHUNKS..=NEARBY_CHUNKS).all(|dx| {
+                    (-NEARBY_CHUNKS..=NEARBY_CHUNKS).all(|dz| {
+                        let pos = azalea::core::position::ChunkPos::new(centre.x.div_euclid(16) + dx, centre.z.div_euclid(16) + dz);
+                        world.chunks.get(&pos).is_some()
+                    })
+                })
+            };
+            if loaded {
+                return;
+            }
+            tokio::time::sleep(Duration::from_millis(50)).await;
+        }
     }
 
     pub fn address(&self) -> &str {

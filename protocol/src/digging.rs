@@ -7,7 +7,8 @@ use azalea::mining::StopMiningBlockEvent;
 use crate::world::to_azalea;
 use crate::{BlockPos, Bot, ProtocolError};
 
-/// How far from the eyes a survival player can break blocks (vanilla's block interaction range).
+/// How far from the eyes a survival player can break blocks (vanilla's block interaction
+/// range, measured to the nearest point of the block).
 const REACH: f64 = 4.5;
 /// How often a dig's progress is checked: once a game tick.
 const POLL: Duration = Duration::from_millis(50);
@@ -24,8 +25,8 @@ impl Bot {
             return Err(fail("there is no block there".into()));
         }
         let eyes = self.client.eye_position();
-        let distance = pos.center().distance_to(crate::Vec3 { x: eyes.x, y: eyes.y, z: eyes.z });
-        if distance > REACH + 0.5 {
+        let distance = distance_to_block(crate::Vec3 { x: eyes.x, y: eyes.y, z: eyes.z }, pos);
+        if distance > REACH {
             return Err(fail(format!("it is {distance:.1} blocks away; reach is {REACH}")));
         }
 
@@ -52,7 +53,8 @@ impl Bot {
 
     /// Abandons a dig in progress.
     pub fn stop_digging(&self) {
-        if self.is_connected() {
+        // azalea panics on a stop event when nothing is being mined.
+        if self.is_connected() && self.client.is_mining() {
             self.client.ecs.write().write_message(StopMiningBlockEvent { entity: self.client.entity });
         }
     }
@@ -60,4 +62,24 @@ impl Bot {
 
 fn is_air(name: &str) -> bool {
     matches!(name, "air" | "cave_air" | "void_air")
+}
+
+/// Distance from `point` to the nearest point of the block's cube.
+fn distance_to_block(point: crate::Vec3, pos: BlockPos) -> f64 {
+    let axis = |p: f64, min: i32| p - p.clamp(min as f64, min as f64 + 1.0);
+    let (dx, dy, dz) = (axis(point.x, pos.x), axis(point.y, pos.y), axis(point.z, pos.z));
+    (dx * dx + dy * dy + dz * dz).sqrt()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn distance_is_measured_to_the_nearest_face() {
+        let block = BlockPos::new(0, 0, 0);
+        assert_eq!(distance_to_block(crate::Vec3 { x: 0.5, y: 0.5, z: 0.5 }, block), 0.0);
+        assert_eq!(distance_to_block(crate::Vec3 { x: 3.0, y: 0.5, z: 0.5 }, block), 2.0);
+        assert!((distance_to_block(crate::Vec3 { x: 2.0, y: 2.0, z: 0.5 }, block) - 2f64.sqrt()).abs() < 1e-9);
+    }
 }

@@ -2,7 +2,7 @@
 
 use std::time::{Duration, Instant};
 
-use azalea::pathfinder::goals::{self, BlockPosGoal, RadiusGoal, ReachBlockPosGoal, XZGoal, YGoal};
+use azalea::pathfinder::goals::{self, BlockPosGoal, RadiusGoal, XZGoal, YGoal};
 use azalea::pathfinder::{Pathfinder, PathfinderClientExt, PathfinderOpts};
 use serde::{Deserialize, Serialize};
 
@@ -25,7 +25,8 @@ pub enum Goal {
     NearXZ { x: i32, z: i32, range: f32 },
     /// At this height.
     Y { y: i32 },
-    /// Close enough to dig or use this block.
+    /// Right next to this block (feet or head beside, above or below it), as
+    /// mineflayer-pathfinder's GoalGetToBlock: in reach to dig or use it.
     GetToBlock { x: i32, y: i32, z: i32 },
 }
 
@@ -57,6 +58,23 @@ impl goals::Goal for NearXZGoal {
     fn success(&self, n: azalea::BlockPos) -> bool {
         let (dx, dz) = ((n.x - self.x) as f32, (n.z - self.z) as f32);
         dx * dx + dz * dz <= self.range * self.range
+    }
+}
+
+/// Feet or head in a cell sharing a face with the block: mineflayer's GoalGetToBlock.
+#[derive(Debug)]
+struct AdjacentGoal(azalea::BlockPos);
+
+impl goals::Goal for AdjacentGoal {
+    fn heuristic(&self, n: azalea::BlockPos) -> f32 {
+        BlockPosGoal(self.0).heuristic(n)
+    }
+    fn success(&self, n: azalea::BlockPos) -> bool {
+        let touches = |cell: azalea::BlockPos| {
+            let d = cell - self.0;
+            d.x.abs() + d.y.abs() + d.z.abs() == 1
+        };
+        touches(n) || touches(n.up(1))
     }
 }
 
@@ -120,6 +138,7 @@ impl Bot {
     }
 
     fn azalea_goal(&self, goal: &Goal) -> Result<std::sync::Arc<dyn goals::Goal>, ProtocolError> {
+        self.ensure_connected()?;
         let block = |x, y, z| to_azalea(BlockPos::new(x, y, z));
         Ok(match *goal {
             Goal::Block { x, y, z } => std::sync::Arc::new(BlockPosGoal(block(x, y, z))),
@@ -129,10 +148,7 @@ impl Bot {
             Goal::XZ { x, z } => std::sync::Arc::new(XZGoal { x, z }),
             Goal::NearXZ { x, z, range } => std::sync::Arc::new(NearXZGoal { x, z, range }),
             Goal::Y { y } => std::sync::Arc::new(YGoal { y }),
-            Goal::GetToBlock { x, y, z } => {
-                let chunks = self.shared_world()?.read().chunks.clone();
-                std::sync::Arc::new(ReachBlockPosGoal::new(block(x, y, z), chunks))
-            }
+            Goal::GetToBlock { x, y, z } => std::sync::Arc::new(AdjacentGoal(block(x, y, z))),
         })
     }
 }

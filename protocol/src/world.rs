@@ -1,7 +1,9 @@
 //! What the bot knows of the world: its position and the blocks in loaded chunks.
 
 use azalea::block::BlockTrait;
+use azalea::core::position::ChunkPos;
 use azalea::entity::Position;
+use azalea::world::find_blocks::find_blocks_in_chunk;
 use azalea::registry::Registry;
 use azalea::registry::builtin::BlockKind;
 
@@ -48,7 +50,7 @@ pub enum BlockRef {
 
 impl Bot {
     /// Positions of loaded blocks matching any of `matching` within `max_distance` of the
-    /// bot, nearest first, at most `count`.
+    /// bot (block centres, straight-line distance), nearest first, at most `count`.
     pub fn find_blocks(
         &self,
         matching: &[BlockRef],
@@ -59,13 +61,27 @@ impl Bot {
         let states = azalea::block::BlockStates::from(kinds.as_slice());
         let origin = self.position()?;
         let world = self.shared_world()?;
-        let world = world.read();
-        let mut found: Vec<(f64, BlockPos)> = world
-            .find_blocks(azalea::BlockPos::from(azalea::Vec3::new(origin.x, origin.y, origin.z)), &states)
-            .map(|pos| BlockPos::new(pos.x, pos.y, pos.z))
-            .map(|pos| (pos.center().distance_to(origin), pos))
-            .filter(|(distance, _)| *distance <= max_distance)
-            .collect();
+        let chunks = &world.read().chunks;
+        let reach = max_distance.max(0.0).ceil() as i32;
+        let centre = BlockPos::from(origin);
+        let (min_chunk, max_chunk) = (
+            ChunkPos::new((centre.x - reach).div_euclid(16), (centre.z - reach).div_euclid(16)),
+            ChunkPos::new((centre.x + reach).div_euclid(16), (centre.z + reach).div_euclid(16)),
+        );
+        let mut found = Vec::new();
+        for chunk_x in min_chunk.x..=max_chunk.x {
+            for chunk_z in min_chunk.z..=max_chunk.z {
+                let chunk_pos = ChunkPos::new(chunk_x, chunk_z);
+                let Some(chunk) = chunks.get(&chunk_pos) else { continue };
+                find_blocks_in_chunk(&states, chunk_pos, &chunk.read(), chunks.min_y(), |pos| {
+                    let pos = BlockPos::new(pos.x, pos.y, pos.z);
+                    let distance = pos.center().distance_to(origin);
+                    if distance <= max_distance {
+                        found.push((distance, pos));
+                    }
+                });
+            }
+        }
         found.sort_by(|a, b| a.0.total_cmp(&b.0));
         Ok(found.into_iter().take(count).map(|(_, pos)| pos).collect())
     }

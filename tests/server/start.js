@@ -52,6 +52,8 @@ function main () {
     'view-distance': 4,
     'max-entities': 200,
     kickTimeout: 30000,
+    modpe: false,
+    'player-list-text': { header: { text: 'odyssey' }, footer: { text: 'test server' } },
     worldFolder,
     logging: false,
     plugins: {
