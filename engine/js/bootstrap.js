@@ -10,11 +10,14 @@ import * as inventory from "ext:odyssey/plugins/inventory.js";
 import * as world from "ext:odyssey/plugins/world.js";
 import * as chat from "ext:odyssey/plugins/chat.js";
 import * as pathfinder from "ext:odyssey/plugins/pathfinder.js";
+import * as registry from "ext:odyssey/plugins/registry.js";
 
 const { goals } = pathfinder;
-const bot = createBot(ops, [entity, inventory, world, chat, pathfinder], { Vec3 });
+const bot = createBot(ops, [registry, entity, inventory, world, chat, pathfinder], { Vec3 });
 
 Object.assign(globalThis, { bot, Vec3, goals, ...goals });
+// Voyager's skills read `mcData` as a global; it is built on first use.
+Object.defineProperty(globalThis, "mcData", { get: () => bot.registry, configurable: true });
 
 // The engine takes this function once, then removes it from the global scope.
 globalThis.__odysseyInvoke = async (name, args) => {

@@ -57,7 +57,8 @@ impl BotBackend for FakeBot {
     fn block_at(&self, pos: BlockPos) -> Result<Option<BlockInfo>, ProtocolError> {
         let world = self.world.lock().unwrap();
         let name = world.blocks.get(&pos).cloned().unwrap_or_else(|| "air".to_string());
-        Ok(Some(BlockInfo { name, id: 0, state_id: 0 }))
+        let id = protocol::registry::registry().block(&name).map(|block| block.id).unwrap_or_default();
+        Ok(Some(BlockInfo { name, id, state_id: 0 }))
     }
 
     fn find_blocks(
@@ -91,7 +92,10 @@ impl BotBackend for FakeBot {
         let next_slot = 36 + world.items.len() as u16;
         match world.items.iter_mut().find(|item| item.name == name) {
             Some(item) => item.count += 1,
-            None => world.items.push(ItemSlot { slot: next_slot, name, id: 0, count: 1 }),
+            None => {
+                let id = protocol::registry::registry().item(&name).map(|item| item.id).unwrap_or_default();
+                world.items.push(ItemSlot { slot: next_slot, name, id, count: 1 })
+            }
         }
         Ok(())
     }

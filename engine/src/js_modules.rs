@@ -19,6 +19,10 @@ pub(crate) fn sources() -> Vec<ExtensionFileSource> {
             "ext:odyssey/plugins/pathfinder.js",
             ascii_str_include!("../js/plugins/pathfinder.js"),
         ),
+        ExtensionFileSource::new(
+            "ext:odyssey/plugins/registry.js",
+            ascii_str_include!("../js/plugins/registry.js"),
+        ),
         ExtensionFileSource::new("ext:odyssey/bot.js", ascii_str_include!("../js/bot.js")),
         ExtensionFileSource::new(ENTRY_POINT, ascii_str_include!("../js/bootstrap.js")),
     ]

@@ -81,6 +81,24 @@ fn op_odyssey_chat(state: &mut OpState, #[string] message: &str) -> Result<(), J
     Ok(())
 }
 
+/// The registry JSON behind `mcData` / `bot.registry` (asked for once, on first use).
+#[op2]
+#[string]
+fn op_odyssey_registry() -> String {
+    protocol::registry::REGISTRY_JSON.to_string()
+}
+
+/// An item's id by name (aliases included); an unknown name is an error naming the closest.
+#[op2(fast)]
+fn op_odyssey_item_id(#[string] name: &str) -> Result<u32, JsErrorBox> {
+    protocol::registry::registry().item(name).map(|item| item.id).map_err(|err| JsErrorBox::type_error(err.to_string()))
+}
+
+#[op2(fast)]
+fn op_odyssey_block_id(#[string] name: &str) -> Result<u32, JsErrorBox> {
+    protocol::registry::registry().block(name).map(|block| block.id).map_err(|err| JsErrorBox::type_error(err.to_string()))
+}
+
 #[op2(fast)]
 fn op_odyssey_stop_moving(state: &mut OpState) {
     backend(state).stop_actions();
@@ -113,6 +131,9 @@ deno_core::extension!(
         op_odyssey_find_blocks,
         op_odyssey_chat,
         op_odyssey_stop_moving,
+        op_odyssey_registry,
+        op_odyssey_item_id,
+        op_odyssey_block_id,
         op_odyssey_dig,
         op_odyssey_goto,
         op_odyssey_wait_ticks,

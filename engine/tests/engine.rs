@@ -174,3 +174,45 @@ fn a_file_without_its_function_is_rejected() {
         .expect("load fails");
     assert!(err.to_string().contains("defines no top-level function named mineBlock"), "{err}");
 }
+
+#[test]
+fn pathfinder_goals_reach_rust_with_their_kind_and_coordinates() {
+    let skill = r#"
+async function walk(bot) {
+  await bot.pathfinder.goto(new GoalNear(3.7, 4, -5.2, 2));
+  const here = bot.entity.position;
+  try {
+    await bot.pathfinder.goto(new GoalNearXZ(1, 2, 3));
+  } catch (err) {
+    return [here.toArray(), String(err.message)];
+  }
+}"#;
+    let (_bot, engine, _dir) = start(&[("walk", skill)]);
+    let outcome = block_on(engine.run("walk", vec![], LIMIT)).unwrap();
+    assert_eq!(outcome.result[0], json!([3.5, 4.5, -5.5]), "GoalNear floors its block");
+    let message = outcome.result[1].as_str().unwrap();
+    assert!(message.contains("within 3 of column (1, 2)"), "{message}");
+}
+
+#[test]
+fn mc_data_has_26_1_ids_and_the_old_names() {
+    let skill = r#"
+async function data(bot) {
+  return [mcData.itemsByName.oak_log.id, mcData.blocksByName.oak_log.id, mcData.items[934].name,
+    mcData.itemsByName.leather_cap.name, "leather_cap" in mcData.itemsByName,
+    Object.keys(mcData.itemsByName).includes("leather_cap"), bot.registry === mcData,
+    mcData.version.minecraftVersion];
+}"#;
+    let (_bot, engine, _dir) = start(&[("data", skill)]);
+    let outcome = block_on(engine.run("data", vec![], LIMIT)).unwrap();
+    assert_eq!(outcome.result, json!([134, 49, "iron_pickaxe", "leather_helmet", true, false, true, "26.1"]));
+}
+
+#[test]
+fn an_unknown_item_name_is_an_error_naming_the_closest() {
+    let skill = "async function typo(bot) {\n  return bot.inventory.count('oak_lgo');\n}\n";
+    let (_bot, engine, _dir) = start(&[("typo", skill)]);
+    let error = block_on(engine.run("typo", vec![], LIMIT)).unwrap().error.unwrap();
+    assert!(error.message.contains("no item is named oak_lgo") && error.message.contains("did you mean oak_log"), "{}", error.message);
+    assert_eq!(error.line, Some(2));
+}

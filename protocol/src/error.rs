@@ -11,8 +11,10 @@ pub enum ProtocolError {
     SpawnTimeout { address: String, timeout: Duration },
     #[error("the connection to {address} was lost: {reason}")]
     Disconnected { address: String, reason: String },
-    #[error("no block is named {0} in this Minecraft version")]
-    UnknownBlock(String),
+    #[error(transparent)]
+    UnknownName(#[from] crate::registry::UnknownName),
+    #[error("no block has id {0} in Minecraft 26.1")]
+    UnknownBlockId(u32),
     #[error("the chunk holding {0} is not loaded")]
     ChunkNotLoaded(BlockPos),
     #[error("cannot dig {block} at {pos}: {reason}")]

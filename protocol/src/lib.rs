@@ -8,6 +8,7 @@ mod digging;
 mod error;
 mod inventory;
 mod movement;
+pub mod registry;
 mod types;
 mod world;
 

@@ -96,8 +96,9 @@ impl Bot {
 }
 
 fn block_kind(block: &BlockRef) -> Result<BlockKind, ProtocolError> {
-    match block {
-        BlockRef::Name(name) => name.parse().map_err(|_| ProtocolError::UnknownBlock(name.clone())),
-        BlockRef::Id(id) => BlockKind::from_u32(*id).ok_or_else(|| ProtocolError::UnknownBlock(id.to_string())),
-    }
+    let id = match block {
+        BlockRef::Name(name) => crate::registry::registry().block(name)?.id,
+        BlockRef::Id(id) => *id,
+    };
+    BlockKind::from_u32(id).ok_or(ProtocolError::UnknownBlockId(id))
 }

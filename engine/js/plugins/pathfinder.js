@@ -1,25 +1,39 @@
 // mineflayer-pathfinder's surface: goals are plain descriptions that Rust turns into
 // azalea pathfinder goals; `goto` resolves when the bot arrives and rejects when no path
 // is found or the move times out.
-export class GoalBlock {
-  constructor(x, y, z) {
-    this.kind = "block";
+/** A goal about one block: `kind` tells Rust which. */
+class BlockGoal {
+  constructor(kind, x, y, z) {
+    this.kind = kind;
     this.x = Math.floor(x);
     this.y = Math.floor(y);
     this.z = Math.floor(z);
   }
 }
 
-export class GoalNear {
+/** Feet in this block. */
+export class GoalBlock extends BlockGoal {
+  constructor(x, y, z) {
+    super("block", x, y, z);
+  }
+}
+
+/** Within `range` blocks of this block. */
+export class GoalNear extends BlockGoal {
   constructor(x, y, z, range = 1) {
-    this.kind = "near";
-    this.x = Math.floor(x);
-    this.y = Math.floor(y);
-    this.z = Math.floor(z);
+    super("near", x, y, z);
     this.range = range;
   }
 }
 
+/** Right next to the block, close enough to dig or use it. */
+export class GoalGetToBlock extends BlockGoal {
+  constructor(x, y, z) {
+    super("getToBlock", x, y, z);
+  }
+}
+
+/** In this column, at any height. */
 export class GoalXZ {
   constructor(x, z) {
     this.kind = "xz";
@@ -28,29 +42,20 @@ export class GoalXZ {
   }
 }
 
-export class GoalNearXZ {
+/** Within `range` blocks of this column. */
+export class GoalNearXZ extends GoalXZ {
   constructor(x, z, range = 1) {
+    super(x, z);
     this.kind = "nearXZ";
-    this.x = Math.floor(x);
-    this.z = Math.floor(z);
     this.range = range;
   }
 }
 
+/** At this height. */
 export class GoalY {
   constructor(y) {
     this.kind = "y";
     this.y = Math.floor(y);
-  }
-}
-
-/** Stand next to the block, close enough to dig or use it. */
-export class GoalGetToBlock {
-  constructor(x, y, z) {
-    this.kind = "getToBlock";
-    this.x = Math.floor(x);
-    this.y = Math.floor(y);
-    this.z = Math.floor(z);
   }
 }
 
