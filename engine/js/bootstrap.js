@@ -11,9 +11,11 @@ import * as world from "ext:odyssey/plugins/world.js";
 import * as chat from "ext:odyssey/plugins/chat.js";
 import * as pathfinder from "ext:odyssey/plugins/pathfinder.js";
 import * as registry from "ext:odyssey/plugins/registry.js";
+import * as equipment from "ext:odyssey/plugins/equipment.js";
+import * as entities from "ext:odyssey/plugins/entities.js";
 
 const { goals } = pathfinder;
-const bot = createBot(ops, [registry, entity, inventory, world, chat, pathfinder], { Vec3 });
+const bot = createBot(ops, [registry, entity, inventory, equipment, entities, world, chat, pathfinder], { Vec3 });
 
 Object.assign(globalThis, { bot, Vec3, goals, ...goals });
 // Voyager's skills read `mcData` as a global; it is built on first use.

@@ -4,7 +4,9 @@
 use std::time::Duration;
 
 use async_trait::async_trait;
-use protocol::{BlockInfo, BlockPos, BlockRef, Bot, Goal, ItemSlot, ProtocolError, Vec3};
+use protocol::{
+    BlockInfo, BlockPos, BlockRef, Bot, Destination, EntityInfo, Face, Goal, ItemSlot, ProtocolError, SelfState, Vec3,
+};
 
 /// How long one dig or one walk may take when the skill's own limit is longer.
 const DIG_LIMIT: Duration = Duration::from_secs(60);
@@ -13,7 +15,9 @@ const WALK_LIMIT: Duration = Duration::from_secs(120);
 #[async_trait]
 pub trait BotBackend: Send + Sync {
     fn position(&self) -> Result<Vec3, ProtocolError>;
+    fn state(&self) -> Result<SelfState, ProtocolError>;
     fn inventory(&self) -> Result<Vec<ItemSlot>, ProtocolError>;
+    fn entities(&self) -> Result<Vec<EntityInfo>, ProtocolError>;
     fn block_at(&self, pos: BlockPos) -> Result<Option<BlockInfo>, ProtocolError>;
     /// Loaded blocks matching any of `matching` within `max_distance`, nearest first.
     fn find_blocks(&self, matching: &[BlockRef], max_distance: f64, count: usize)
@@ -21,7 +25,16 @@ pub trait BotBackend: Send + Sync {
     /// A chat message, or a command when it starts with `/`.
     fn chat(&self, message: &str) -> Result<(), ProtocolError>;
     async fn dig(&self, pos: BlockPos) -> Result<(), ProtocolError>;
+    async fn place_block(&self, against: BlockPos, face: Face) -> Result<BlockPos, ProtocolError>;
     async fn goto(&self, goal: Goal) -> Result<(), ProtocolError>;
+    async fn look_at(&self, point: Vec3) -> Result<(), ProtocolError>;
+    /// Yaw and pitch in Minecraft's degrees.
+    async fn look(&self, yaw: f32, pitch: f32) -> Result<(), ProtocolError>;
+    /// Moves the item in player-window slot `from` to `destination`.
+    async fn equip(&self, from: u16, destination: Destination) -> Result<(), ProtocolError>;
+    async fn unequip(&self, destination: Destination) -> Result<(), ProtocolError>;
+    async fn attack(&self, entity_id: i32) -> Result<(), ProtocolError>;
+    async fn interact(&self, entity_id: i32) -> Result<(), ProtocolError>;
     async fn wait_ticks(&self, ticks: u32) -> Result<(), ProtocolError>;
     /// Stops whatever the bot is doing (walking, digging): called when a skill is cancelled.
     fn stop_actions(&self);
@@ -32,8 +45,14 @@ impl BotBackend for Bot {
     fn position(&self) -> Result<Vec3, ProtocolError> {
         Bot::position(self)
     }
+    fn state(&self) -> Result<SelfState, ProtocolError> {
+        Bot::state(self)
+    }
     fn inventory(&self) -> Result<Vec<ItemSlot>, ProtocolError> {
         Bot::inventory(self)
+    }
+    fn entities(&self) -> Result<Vec<EntityInfo>, ProtocolError> {
+        Bot::entities(self)
     }
     fn block_at(&self, pos: BlockPos) -> Result<Option<BlockInfo>, ProtocolError> {
         Bot::block_at(self, pos)
@@ -52,8 +71,29 @@ impl BotBackend for Bot {
     async fn dig(&self, pos: BlockPos) -> Result<(), ProtocolError> {
         Bot::dig(self, pos, DIG_LIMIT).await
     }
+    async fn place_block(&self, against: BlockPos, face: Face) -> Result<BlockPos, ProtocolError> {
+        Bot::place_block(self, against, face).await
+    }
     async fn goto(&self, goal: Goal) -> Result<(), ProtocolError> {
         Bot::goto(self, &goal, WALK_LIMIT).await
+    }
+    async fn look_at(&self, point: Vec3) -> Result<(), ProtocolError> {
+        Bot::look_at(self, point).await
+    }
+    async fn look(&self, yaw: f32, pitch: f32) -> Result<(), ProtocolError> {
+        Bot::look(self, yaw, pitch).await
+    }
+    async fn equip(&self, from: u16, destination: Destination) -> Result<(), ProtocolError> {
+        Bot::equip(self, from, destination).await
+    }
+    async fn unequip(&self, destination: Destination) -> Result<(), ProtocolError> {
+        Bot::unequip(self, destination).await
+    }
+    async fn attack(&self, entity_id: i32) -> Result<(), ProtocolError> {
+        Bot::attack(self, entity_id).await
+    }
+    async fn interact(&self, entity_id: i32) -> Result<(), ProtocolError> {
+        Bot::interact(self, entity_id).await
     }
     async fn wait_ticks(&self, ticks: u32) -> Result<(), ProtocolError> {
         Bot::wait_ticks(self, ticks).await

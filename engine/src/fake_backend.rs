@@ -1,20 +1,28 @@
-//! An in-memory bot for engine tests and benchmarks: a few blocks, an inventory, a position.
+//! An in-memory bot for engine tests and benchmarks: a few blocks, an inventory, entities.
 //! It is no proof that a skill works in Minecraft; the end-to-end tests are.
 
 use std::collections::HashMap;
 use std::sync::Mutex;
 
 use async_trait::async_trait;
-use protocol::{BlockInfo, BlockPos, BlockRef, Goal, ItemSlot, ProtocolError, Vec3};
+use protocol::registry::registry;
+use protocol::{
+    BlockInfo, BlockPos, BlockRef, Destination, EntityInfo, Face, Goal, ItemSlot, ProtocolError, SelfState, Vec3,
+};
 
 use crate::BotBackend;
 
 #[derive(Default)]
 struct FakeWorld {
     position: Vec3,
+    yaw: f32,
+    pitch: f32,
+    selected: u8,
     blocks: HashMap<BlockPos, String>,
     items: Vec<ItemSlot>,
+    entities: Vec<EntityInfo>,
     said: Vec<String>,
+    attacked: Vec<i32>,
     stops: usize,
 }
 
@@ -33,9 +41,26 @@ impl FakeBot {
         self.world.lock().unwrap().blocks.insert(pos, name.to_string());
     }
 
+    /// Puts `count` of the named item into player-window slot `slot`.
+    pub fn give(&self, slot: u16, name: &str, count: u32) {
+        let id = registry().item(name).expect("a known item").id;
+        let mut world = self.world.lock().unwrap();
+        world.items.retain(|item| item.slot != slot);
+        world.items.push(ItemSlot::new(slot, id, count));
+    }
+
+    pub fn add_entity(&self, entity: EntityInfo) {
+        self.world.lock().unwrap().entities.push(entity);
+    }
+
     /// Everything sent through `chat`, commands included.
     pub fn said(&self) -> Vec<String> {
         self.world.lock().unwrap().said.clone()
+    }
+
+    /// The ids of the entities attacked, in order.
+    pub fn attacked(&self) -> Vec<i32> {
+        self.world.lock().unwrap().attacked.clone()
     }
 
     /// How often the engine asked the bot to stop what it was doing.
@@ -44,21 +69,47 @@ impl FakeBot {
     }
 }
 
+fn block_info(name: &str) -> BlockInfo {
+    let id = registry().block(name).map(|block| block.id).unwrap_or_default();
+    BlockInfo { name: name.to_string(), id, state_id: 0 }
+}
+
 #[async_trait]
 impl BotBackend for FakeBot {
     fn position(&self) -> Result<Vec3, ProtocolError> {
         Ok(self.world.lock().unwrap().position)
     }
 
+    fn state(&self) -> Result<SelfState, ProtocolError> {
+        let world = self.world.lock().unwrap();
+        Ok(SelfState {
+            entity_id: 1,
+            username: "fake".into(),
+            position: world.position,
+            velocity: Vec3::default(),
+            yaw: world.yaw,
+            pitch: world.pitch,
+            on_ground: true,
+            health: 20.0,
+            food: 20,
+            food_saturation: 5.0,
+            oxygen: 300,
+            game_mode: "survival",
+            quick_bar_slot: world.selected,
+        })
+    }
+
     fn inventory(&self) -> Result<Vec<ItemSlot>, ProtocolError> {
         Ok(self.world.lock().unwrap().items.clone())
     }
 
+    fn entities(&self) -> Result<Vec<EntityInfo>, ProtocolError> {
+        Ok(self.world.lock().unwrap().entities.clone())
+    }
+
     fn block_at(&self, pos: BlockPos) -> Result<Option<BlockInfo>, ProtocolError> {
         let world = self.world.lock().unwrap();
-        let name = world.blocks.get(&pos).cloned().unwrap_or_else(|| "air".to_string());
-        let id = protocol::registry::registry().block(&name).map(|block| block.id).unwrap_or_default();
-        Ok(Some(BlockInfo { name, id, state_id: 0 }))
+        Ok(Some(block_info(world.blocks.get(&pos).map(String::as_str).unwrap_or("air"))))
     }
 
     fn find_blocks(
@@ -68,10 +119,17 @@ impl BotBackend for FakeBot {
         count: usize,
     ) -> Result<Vec<BlockPos>, ProtocolError> {
         let world = self.world.lock().unwrap();
+        let wanted = |name: &str| {
+            let id = block_info(name).id;
+            matching.iter().any(|m| match m {
+                BlockRef::Name(n) => n == name,
+                BlockRef::Id(i) => *i == id,
+            })
+        };
         let mut found: Vec<(f64, BlockPos)> = world
             .blocks
             .iter()
-            .filter(|(_, name)| matching.iter().any(|m| matches!(m, BlockRef::Name(n) if n == *name)))
+            .filter(|(_, name)| wanted(name))
             .map(|(pos, _)| (pos.center().distance_to(world.position), *pos))
             .filter(|(distance, _)| *distance <= max_distance)
             .collect();
@@ -93,11 +151,26 @@ impl BotBackend for FakeBot {
         match world.items.iter_mut().find(|item| item.name == name) {
             Some(item) => item.count += 1,
             None => {
-                let id = protocol::registry::registry().item(&name).map(|item| item.id).unwrap_or_default();
-                world.items.push(ItemSlot { slot: next_slot, name, id, count: 1 })
+                let id = registry().item(&name).map(|item| item.id).unwrap_or_default();
+                world.items.push(ItemSlot::new(next_slot, id, 1))
             }
         }
         Ok(())
+    }
+
+    async fn place_block(&self, against: BlockPos, face: Face) -> Result<BlockPos, ProtocolError> {
+        let mut world = self.world.lock().unwrap();
+        let (dx, dy, dz) = face.offset();
+        let target = BlockPos::new(against.x + dx, against.y + dy, against.z + dz);
+        let hand = 36 + world.selected as u16;
+        let Some(held) = world.items.iter_mut().find(|item| item.slot == hand) else {
+            return Err(ProtocolError::Place { pos: target, reason: "the bot holds nothing".into() });
+        };
+        held.count -= 1;
+        let name = held.name.clone();
+        world.items.retain(|item| item.count > 0);
+        world.blocks.insert(target, name);
+        Ok(target)
     }
 
     async fn goto(&self, goal: Goal) -> Result<(), ProtocolError> {
@@ -106,9 +179,69 @@ impl BotBackend for FakeBot {
             Goal::Block { x, y, z } | Goal::Near { x, y, z, .. } | Goal::GetToBlock { x, y, z } => {
                 BlockPos::new(x, y, z).center()
             }
-            other => return Err(ProtocolError::NoPath { goal: other.to_string(), reason: "the fake bot only walks to blocks".into() }),
+            other => {
+                return Err(ProtocolError::NoPath {
+                    goal: other.to_string(),
+                    reason: "the fake bot only walks to blocks".into(),
+                });
+            }
         };
         Ok(())
+    }
+
+    async fn look_at(&self, point: Vec3) -> Result<(), ProtocolError> {
+        let mut world = self.world.lock().unwrap();
+        let (dx, dz) = (point.x - world.position.x, point.z - world.position.z);
+        world.yaw = (-dx.atan2(dz)).to_degrees() as f32;
+        Ok(())
+    }
+
+    async fn look(&self, yaw: f32, pitch: f32) -> Result<(), ProtocolError> {
+        let mut world = self.world.lock().unwrap();
+        (world.yaw, world.pitch) = (yaw, pitch);
+        Ok(())
+    }
+
+    async fn equip(&self, from: u16, destination: Destination) -> Result<(), ProtocolError> {
+        let mut world = self.world.lock().unwrap();
+        if destination == Destination::Hand && (36..=44).contains(&from) {
+            world.selected = (from - 36) as u8;
+            return Ok(());
+        }
+        let to = destination.slot(world.selected);
+        for item in world.items.iter_mut() {
+            if item.slot == from {
+                item.slot = to;
+            } else if item.slot == to {
+                item.slot = from;
+            }
+        }
+        Ok(())
+    }
+
+    async fn unequip(&self, destination: Destination) -> Result<(), ProtocolError> {
+        let mut world = self.world.lock().unwrap();
+        let from = destination.slot(world.selected);
+        let free = (9..=44).find(|slot| world.items.iter().all(|item| item.slot != *slot)).unwrap_or(9);
+        world.items.iter_mut().filter(|item| item.slot == from).for_each(|item| item.slot = free);
+        Ok(())
+    }
+
+    async fn attack(&self, entity_id: i32) -> Result<(), ProtocolError> {
+        let mut world = self.world.lock().unwrap();
+        if !world.entities.iter().any(|entity| entity.id == entity_id) {
+            return Err(ProtocolError::NoEntity(entity_id));
+        }
+        world.attacked.push(entity_id);
+        Ok(())
+    }
+
+    async fn interact(&self, entity_id: i32) -> Result<(), ProtocolError> {
+        let world = self.world.lock().unwrap();
+        match world.entities.iter().any(|entity| entity.id == entity_id) {
+            true => Ok(()),
+            false => Err(ProtocolError::NoEntity(entity_id)),
+        }
     }
 
     async fn wait_ticks(&self, ticks: u32) -> Result<(), ProtocolError> {

@@ -14,6 +14,14 @@ pub(crate) fn sources() -> Vec<ExtensionFileSource> {
             ascii_str_include!("../js/plugins/inventory.js"),
         ),
         ExtensionFileSource::new("ext:odyssey/plugins/world.js", ascii_str_include!("../js/plugins/world.js")),
+        ExtensionFileSource::new(
+            "ext:odyssey/plugins/equipment.js",
+            ascii_str_include!("../js/plugins/equipment.js"),
+        ),
+        ExtensionFileSource::new(
+            "ext:odyssey/plugins/entities.js",
+            ascii_str_include!("../js/plugins/entities.js"),
+        ),
         ExtensionFileSource::new("ext:odyssey/plugins/chat.js", ascii_str_include!("../js/plugins/chat.js")),
         ExtensionFileSource::new(
             "ext:odyssey/plugins/pathfinder.js",

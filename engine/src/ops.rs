@@ -6,7 +6,9 @@ use std::sync::Arc;
 
 use deno_core::{OpState, op2};
 use deno_error::JsErrorBox;
-use protocol::{BlockInfo, BlockPos, BlockRef, Goal, ItemSlot, ProtocolError, Vec3};
+use protocol::{
+    BlockInfo, BlockPos, BlockRef, Destination, EntityInfo, Face, Goal, ItemSlot, ProtocolError, SelfState, Vec3,
+};
 use tokio_util::sync::CancellationToken;
 
 use crate::BotBackend;
@@ -45,6 +47,18 @@ async fn cancellable<T>(
 #[serde]
 fn op_odyssey_position(state: &mut OpState) -> Result<Vec3, JsErrorBox> {
     backend(state).position().map_err(js_error)
+}
+
+#[op2]
+#[serde]
+fn op_odyssey_state(state: &mut OpState) -> Result<SelfState, JsErrorBox> {
+    backend(state).state().map_err(js_error)
+}
+
+#[op2]
+#[serde]
+fn op_odyssey_entities(state: &mut OpState) -> Result<Vec<EntityInfo>, JsErrorBox> {
+    backend(state).entities().map_err(js_error)
 }
 
 #[op2]
@@ -111,6 +125,57 @@ async fn op_odyssey_dig(state: Rc<RefCell<OpState>>, #[serde] pos: BlockPos) -> 
 }
 
 #[op2]
+#[serde]
+async fn op_odyssey_place_block(
+    state: Rc<RefCell<OpState>>,
+    #[serde] against: BlockPos,
+    #[serde] face: Face,
+) -> Result<BlockPos, JsErrorBox> {
+    let bot = backend(&state.borrow());
+    cancellable(&state, bot.place_block(against, face)).await
+}
+
+#[op2]
+async fn op_odyssey_look_at(state: Rc<RefCell<OpState>>, #[serde] point: Vec3) -> Result<(), JsErrorBox> {
+    let bot = backend(&state.borrow());
+    cancellable(&state, bot.look_at(point)).await
+}
+
+#[op2]
+async fn op_odyssey_look(state: Rc<RefCell<OpState>>, yaw: f32, pitch: f32) -> Result<(), JsErrorBox> {
+    let bot = backend(&state.borrow());
+    cancellable(&state, bot.look(yaw, pitch)).await
+}
+
+#[op2]
+async fn op_odyssey_equip(
+    state: Rc<RefCell<OpState>>,
+    #[smi] from: u16,
+    #[serde] destination: Destination,
+) -> Result<(), JsErrorBox> {
+    let bot = backend(&state.borrow());
+    cancellable(&state, bot.equip(from, destination)).await
+}
+
+#[op2]
+async fn op_odyssey_unequip(state: Rc<RefCell<OpState>>, #[serde] destination: Destination) -> Result<(), JsErrorBox> {
+    let bot = backend(&state.borrow());
+    cancellable(&state, bot.unequip(destination)).await
+}
+
+#[op2]
+async fn op_odyssey_attack(state: Rc<RefCell<OpState>>, entity_id: i32) -> Result<(), JsErrorBox> {
+    let bot = backend(&state.borrow());
+    cancellable(&state, bot.attack(entity_id)).await
+}
+
+#[op2]
+async fn op_odyssey_interact(state: Rc<RefCell<OpState>>, entity_id: i32) -> Result<(), JsErrorBox> {
+    let bot = backend(&state.borrow());
+    cancellable(&state, bot.interact(entity_id)).await
+}
+
+#[op2]
 async fn op_odyssey_goto(state: Rc<RefCell<OpState>>, #[serde] goal: Goal) -> Result<(), JsErrorBox> {
     let bot = backend(&state.borrow());
     cancellable(&state, bot.goto(goal)).await
@@ -126,6 +191,8 @@ deno_core::extension!(
     odyssey,
     ops = [
         op_odyssey_position,
+        op_odyssey_state,
+        op_odyssey_entities,
         op_odyssey_inventory,
         op_odyssey_block_at,
         op_odyssey_find_blocks,
@@ -135,6 +202,13 @@ deno_core::extension!(
         op_odyssey_item_id,
         op_odyssey_block_id,
         op_odyssey_dig,
+        op_odyssey_place_block,
+        op_odyssey_look_at,
+        op_odyssey_look,
+        op_odyssey_equip,
+        op_odyssey_unequip,
+        op_odyssey_attack,
+        op_odyssey_interact,
         op_odyssey_goto,
         op_odyssey_wait_ticks,
     ],

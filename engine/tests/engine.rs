@@ -216,3 +216,90 @@ fn an_unknown_item_name_is_an_error_naming_the_closest() {
     assert!(error.message.contains("no item is named oak_lgo") && error.message.contains("did you mean oak_log"), "{}", error.message);
     assert_eq!(error.line, Some(2));
 }
+
+#[test]
+fn equipping_moves_items_and_held_item_follows() {
+    let skill = r#"
+async function gear(bot) {
+  const before = bot.inventory.emptySlotCount();
+  await bot.equip(bot.inventory.findInventoryItem("stone_pickaxe"), "hand");
+  const held = bot.heldItem.name;
+  await bot.equip(mcData.itemsByName.iron_helmet.id, "head");
+  const head = bot.inventory.slots[5]?.name;
+  let missing;
+  try { await bot.equip("diamond_sword", "hand"); } catch (err) { missing = err.message; }
+  return [before, held, bot.quickBarSlot, head, bot.inventory.slots.length, missing];
+}"#;
+    let (bot, engine, _dir) = start(&[("gear", skill)]);
+    bot.give(20, "stone_pickaxe", 1);
+    bot.give(38, "iron_helmet", 1);
+    let outcome = block_on(engine.run("gear", vec![], LIMIT)).unwrap();
+    assert!(outcome.success, "{:?}", outcome.error);
+    assert_eq!(
+        outcome.result,
+        json!([34, "stone_pickaxe", 0, "iron_helmet", 46, "cannot equip diamond_sword: none in the inventory"])
+    );
+}
+
+#[test]
+fn entities_are_found_nearest_first_and_can_be_attacked() {
+    use protocol::{EntityInfo, Vec3};
+    let entity = |id, name: &str, x| EntityInfo {
+        id,
+        name: name.into(),
+        username: None,
+        position: Vec3 { x, y: 0.0, z: 0.0 },
+        velocity: Vec3::default(),
+        health: Some(20.0),
+        item: None,
+    };
+    let skill = r#"
+async function hunt(bot) {
+  const golem = bot.nearestEntity((e) => e.name === "iron_golem");
+  const any = bot.nearestEntity();
+  await bot.attack(golem);
+  return [golem.id, golem.type, golem.displayName, any.id, Object.keys(bot.entities).length,
+    bot.nearestEntity((e) => e.name === "zombie")];
+}"#;
+    let (bot, engine, _dir) = start(&[("hunt", skill)]);
+    bot.add_entity(entity(7, "iron_golem", 9.0));
+    bot.add_entity(entity(8, "iron_golem", 4.0));
+    bot.add_entity(entity(9, "pig", 2.0));
+    let outcome = block_on(engine.run("hunt", vec![], LIMIT)).unwrap();
+    assert!(outcome.success, "{:?}", outcome.error);
+    assert_eq!(outcome.result, json!([8, "mob", "Iron Golem", 9, 3, null]));
+    assert_eq!(bot.attacked(), vec![8]);
+}
+
+#[test]
+fn placing_a_block_takes_it_from_the_hand() {
+    let skill = r#"
+async function build(bot) {
+  await bot.placeBlock(bot.blockAt(new Vec3(0, 4, 0)), new Vec3(0, 1, 0));
+  let bad;
+  try { await bot.placeBlock(bot.blockAt(new Vec3(0, 4, 0)), new Vec3(1, 1, 0)); } catch (err) { bad = err.message; }
+  return [bot.blockAt(new Vec3(0, 5, 0)).name, bot.inventory.count("dirt"), bad];
+}"#;
+    let (bot, engine, _dir) = start(&[("build", skill)]);
+    bot.set_block(BlockPos::new(0, 4, 0), "grass_block");
+    bot.give(36, "dirt", 3);
+    let outcome = block_on(engine.run("build", vec![], LIMIT)).unwrap();
+    assert!(outcome.success, "{:?}", outcome.error);
+    assert_eq!(outcome.result[0], "dirt");
+    assert_eq!(outcome.result[1], 2);
+    assert!(outcome.result[2].as_str().unwrap().contains("unit vector"));
+}
+
+#[test]
+fn self_state_and_angles_use_mineflayer_units() {
+    let skill = r#"
+async function status(bot) {
+  await bot.look(Math.PI / 2, 0.5);
+  return [bot.health, bot.food, bot.oxygenLevel, bot.game.gameMode, bot.username, bot.version,
+    Math.round(bot.entity.yaw * 1000) / 1000, Math.round(bot.entity.pitch * 1000) / 1000, bot.entity.onGround];
+}"#;
+    let (_bot, engine, _dir) = start(&[("status", skill)]);
+    let outcome = block_on(engine.run("status", vec![], LIMIT)).unwrap();
+    assert!(outcome.success, "{:?}", outcome.error);
+    assert_eq!(outcome.result, json!([20, 20, 20, "survival", "fake", "26.1", 1.571, 0.5, true]));
+}

@@ -19,6 +19,16 @@ pub enum ProtocolError {
     ChunkNotLoaded(BlockPos),
     #[error("cannot dig {block} at {pos}: {reason}")]
     Dig { pos: BlockPos, block: String, reason: String },
+    #[error("cannot equip to {destination}: {reason}")]
+    Equip { destination: &'static str, reason: String },
+    #[error("another window is open; close it first")]
+    WindowOpen,
+    #[error("cannot place a block at {pos}: {reason}")]
+    Place { pos: BlockPos, reason: String },
+    #[error("no entity with id {0} is loaded")]
+    NoEntity(i32),
+    #[error("{name} (entity {id}) is {distance:.1} blocks away, out of reach")]
+    EntityOutOfReach { id: i32, name: String, distance: f64 },
     #[error("no path to {goal}: {reason}")]
     NoPath { goal: String, reason: String },
     #[error("{action} did not finish within {timeout:?}")]

@@ -20,12 +20,7 @@ impl Bot {
             .iter()
             .enumerate()
             .filter(|(_, stack)| stack.is_present())
-            .map(|(slot, stack)| ItemSlot {
-                slot: slot as u16,
-                name: bare_name(stack.kind().to_str()).to_string(),
-                id: stack.kind().to_u32(),
-                count: stack.count().max(0) as u32,
-            })
+            .map(|(slot, stack)| ItemSlot::new(slot as u16, stack.kind().to_u32(), stack.count().max(0) as u32))
             .collect())
     }
 

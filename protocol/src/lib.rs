@@ -5,15 +5,23 @@
 mod chat;
 mod connection;
 mod digging;
+mod entities;
+mod equipment;
+mod placing;
 mod error;
 mod inventory;
 mod movement;
 pub mod registry;
+mod state;
 mod types;
 mod world;
 
 pub use connection::{Bot, ConnectOptions};
+pub use entities::EntityInfo;
+pub use equipment::Destination;
 pub use error::ProtocolError;
+pub use placing::Face;
+pub use state::SelfState;
 pub use movement::Goal;
 pub use world::BlockRef;
 pub use types::{BlockInfo, BlockPos, ItemSlot, Vec3};

@@ -60,6 +60,25 @@ pub struct ItemSlot {
     #[serde(rename = "type")]
     pub id: u32,
     pub count: u32,
+    #[serde(rename = "displayName")]
+    pub display_name: String,
+    #[serde(rename = "stackSize")]
+    pub stack_size: u32,
+}
+
+impl ItemSlot {
+    /// A slot holding `count` of the item with this registry id.
+    pub fn new(slot: u16, id: u32, count: u32) -> ItemSlot {
+        let info = crate::registry::registry().item_by_id(id);
+        ItemSlot {
+            slot,
+            name: info.map(|item| item.name.clone()).unwrap_or_else(|| format!("item_{id}")),
+            id,
+            count,
+            display_name: info.map(|item| item.display_name.clone()).unwrap_or_default(),
+            stack_size: info.map(|item| item.stack_size).unwrap_or(64),
+        }
+    }
 }
 
 /// A block as a skill sees it.
