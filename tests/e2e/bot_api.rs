@@ -1,0 +1,75 @@
+//! The Mineflayer-style bot API on a live connection: state, equipment, placing, entities.
+
+use std::sync::Arc;
+use std::time::Duration;
+
+use agent::bundled_server::BundledServer;
+use engine::{Engine, SkillLibrary};
+use serde_json::json;
+
+use crate::support::{connect, runtime};
+
+const GEAR_UP: &str = r#"
+async function gearUp(bot) {
+  bot.chat(`/give ${bot.username} iron_helmet 1`);
+  bot.chat(`/give ${bot.username} dirt 5`);
+  for (let tick = 0; tick < 60 && (bot.inventory.count("dirt") < 5 || bot.inventory.count("iron_helmet") < 1); tick++) {
+    await bot.waitForTicks(1);
+  }
+  await bot.equip(bot.inventory.findInventoryItem("iron_helmet"), "head");
+  await bot.equip("dirt", "hand");
+  const feet = bot.entity.position.floored();
+  const ground = bot.blockAt(feet.offset(2, -1, 0));
+  await bot.placeBlock(ground, new Vec3(0, 1, 0));
+  let wrong;
+  try { await bot.equip("dirt", "feet"); } catch (err) { wrong = err.message; }
+  return {
+    head: bot.inventory.slots[5]?.name,
+    held: bot.heldItem?.name,
+    placed: bot.blockAt(feet.offset(2, 0, 0)).name,
+    dirt: bot.inventory.count("dirt"),
+    wrong,
+    health: bot.health,
+    food: bot.food,
+    mode: bot.game.gameMode,
+  };
+}"#;
+
+const FIND_GOLEM: &str = r#"
+async function findGolem(bot) {
+  bot.chat("/summon iron_golem");
+  let golem = null;
+  for (let tick = 0; tick < 100 && !golem; tick++) {
+    await bot.waitForTicks(1);
+    golem = bot.nearestEntity((entity) => entity.name === "iron_golem");
+  }
+  if (!golem) return null;
+  await bot.lookAt(golem.position.offset(0, 1, 0));
+  return { name: golem.name, type: golem.type, listed: golem.id in bot.entities };
+}"#;
+
+#[test]
+fn state_equipment_placing_and_entities_work_on_the_test_server() {
+    let skills = tempfile::tempdir().unwrap();
+    std::fs::write(skills.path().join("gearUp.js"), GEAR_UP).unwrap();
+    std::fs::write(skills.path().join("findGolem.js"), FIND_GOLEM).unwrap();
+    let server = BundledServer::start().unwrap();
+    let runtime = runtime();
+    let bot = Arc::new(connect(&runtime, &server.address(), "builder"));
+    let engine = Engine::start(bot.clone(), SkillLibrary::load_dir(skills.path()).unwrap()).unwrap();
+
+    let outcome = runtime.block_on(engine.run("gearUp", vec![], Duration::from_secs(30))).unwrap();
+    assert!(outcome.success, "{:?}\nserver log:\n{}", outcome.error, server.log());
+    let result = &outcome.result;
+    assert_eq!(result["head"], "iron_helmet");
+    assert_eq!(result["held"], "dirt");
+    assert_eq!(result["placed"], "dirt", "the server placed the block: {result}");
+    assert_eq!(result["dirt"], 4);
+    assert!(result["wrong"].as_str().unwrap().contains("dirt cannot be worn there"), "{result}");
+    assert_eq!(result["health"], 20);
+    assert_eq!(result["mode"], "survival");
+
+    let outcome = runtime.block_on(engine.run("findGolem", vec![], Duration::from_secs(30))).unwrap();
+    assert!(outcome.success, "{:?}", outcome.error);
+    assert_eq!(outcome.result, json!({ "name": "iron_golem", "type": "mob", "listed": true }));
+}
