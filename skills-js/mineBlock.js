@@ -1,30 +1,18 @@
-// Mines `count` blocks named `name` (e.g. "oak_log", "stone"), nearest first, walking to
-// each one, digging it and picking up what it drops. Needs the block within 32 blocks;
-// yields its drops. Reports progress and failures through chat.
+// Mines `count` blocks named `name` (e.g. "oak_log", "stone"), nearest first: walks next to
+// each, digs it with the best tool at hand and picks up what it drops. Needs the blocks
+// within 32 blocks; yields their drops. Reports progress and failures through chat.
 async function mineBlock(bot, name, count = 1) {
-  const PICKUP_TICKS = 40;
-  const totalItems = () => bot.inventory.items().reduce((total, item) => total + item.count, 0);
-  let mined = 0;
-  while (mined < count) {
-    const block = bot.findBlock({ matching: name, maxDistance: 32 });
-    if (!block) {
-      bot.chat(`No ${name} nearby, please explore first`);
-      break;
-    }
-    const { x, y, z } = block.position;
-    await bot.pathfinder.goto(new GoalGetToBlock(x, y, z));
-    const itemsBefore = totalItems();
-    await bot.dig(block);
-    mined += 1;
-    // The drop lands in the dug cell: step into it and wait for the pickup.
-    await bot.pathfinder.goto(new GoalBlock(x, y, z)).catch(() => {});
-    for (let tick = 0; tick < PICKUP_TICKS && totalItems() <= itemsBefore; tick++) {
-      await bot.waitForTicks(1);
-    }
+  const blocks = bot.findBlocks({ matching: mcData.blocksByName[name]?.id ?? name, maxDistance: 32, count })
+    .map((position) => bot.blockAt(position));
+  if (blocks.length === 0) {
+    bot.chat(`No ${name} nearby, please explore first`);
+    return 0;
   }
-  if (mined > 0) {
+  const mined = await bot.collectBlock.collect(blocks, { ignoreNoPath: true });
+  if (mined < count) {
+    bot.chat(`I could only mine ${mined} of ${count} ${name}`);
+  } else {
     bot.chat(`I mined ${mined} ${name}`);
   }
   return mined;
 }
-

@@ -13,9 +13,12 @@ import * as pathfinder from "ext:odyssey/plugins/pathfinder.js";
 import * as registry from "ext:odyssey/plugins/registry.js";
 import * as equipment from "ext:odyssey/plugins/equipment.js";
 import * as entities from "ext:odyssey/plugins/entities.js";
+import * as tool from "ext:odyssey/plugins/tool.js";
+import * as collectBlock from "ext:odyssey/plugins/collectBlock.js";
 
 const { goals } = pathfinder;
-const bot = createBot(ops, [registry, entity, inventory, equipment, entities, world, chat, pathfinder], { Vec3 });
+const plugins = [registry, entity, inventory, equipment, entities, world, chat, pathfinder, tool, collectBlock];
+const bot = createBot(ops, plugins, { Vec3, goals });
 
 Object.assign(globalThis, { bot, Vec3, goals, ...goals });
 // Voyager's skills read `mcData` as a global; it is built on first use.
@@ -27,6 +30,7 @@ globalThis.__odysseyInvoke = async (name, args) => {
   if (typeof skill !== "function") {
     throw new ReferenceError(`${name} is not a loaded skill`);
   }
+  pathfinder.beginRun();
   return await skill(bot, ...args);
 };
 

@@ -27,6 +27,8 @@ pub trait BotBackend: Send + Sync {
     async fn dig(&self, pos: BlockPos) -> Result<(), ProtocolError>;
     async fn place_block(&self, against: BlockPos, face: Face) -> Result<BlockPos, ProtocolError>;
     async fn goto(&self, goal: Goal) -> Result<(), ProtocolError>;
+    /// Whether the pathfinder is computing or following a path.
+    fn is_moving(&self) -> bool;
     async fn look_at(&self, point: Vec3) -> Result<(), ProtocolError>;
     /// Yaw and pitch in Minecraft's degrees.
     async fn look(&self, yaw: f32, pitch: f32) -> Result<(), ProtocolError>;
@@ -76,6 +78,9 @@ impl BotBackend for Bot {
     }
     async fn goto(&self, goal: Goal) -> Result<(), ProtocolError> {
         Bot::goto(self, &goal, WALK_LIMIT).await
+    }
+    fn is_moving(&self) -> bool {
+        Bot::is_moving(self)
     }
     async fn look_at(&self, point: Vec3) -> Result<(), ProtocolError> {
         Bot::look_at(self, point).await

@@ -189,6 +189,10 @@ impl BotBackend for FakeBot {
         Ok(())
     }
 
+    fn is_moving(&self) -> bool {
+        false // the fake bot arrives the moment it sets off
+    }
+
     async fn look_at(&self, point: Vec3) -> Result<(), ProtocolError> {
         let mut world = self.world.lock().unwrap();
         let (dx, dz) = (point.x - world.position.x, point.z - world.position.z);

@@ -22,6 +22,11 @@ pub(crate) fn sources() -> Vec<ExtensionFileSource> {
             "ext:odyssey/plugins/entities.js",
             ascii_str_include!("../js/plugins/entities.js"),
         ),
+        ExtensionFileSource::new("ext:odyssey/plugins/tool.js", ascii_str_include!("../js/plugins/tool.js")),
+        ExtensionFileSource::new(
+            "ext:odyssey/plugins/collectBlock.js",
+            ascii_str_include!("../js/plugins/collectBlock.js"),
+        ),
         ExtensionFileSource::new("ext:odyssey/plugins/chat.js", ascii_str_include!("../js/plugins/chat.js")),
         ExtensionFileSource::new(
             "ext:odyssey/plugins/pathfinder.js",

@@ -114,6 +114,11 @@ fn op_odyssey_block_id(#[string] name: &str) -> Result<u32, JsErrorBox> {
 }
 
 #[op2(fast)]
+fn op_odyssey_is_moving(state: &mut OpState) -> bool {
+    backend(state).is_moving()
+}
+
+#[op2(fast)]
 fn op_odyssey_stop_moving(state: &mut OpState) {
     backend(state).stop_actions();
 }
@@ -198,6 +203,7 @@ deno_core::extension!(
         op_odyssey_find_blocks,
         op_odyssey_chat,
         op_odyssey_stop_moving,
+        op_odyssey_is_moving,
         op_odyssey_registry,
         op_odyssey_item_id,
         op_odyssey_block_id,

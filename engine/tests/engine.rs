@@ -303,3 +303,65 @@ async function status(bot) {
     assert!(outcome.success, "{:?}", outcome.error);
     assert_eq!(outcome.result, json!([20, 20, 20, "survival", "fake", "26.1", 1.571, 0.5, true]));
 }
+
+#[test]
+fn the_best_tool_is_equipped_for_a_block() {
+    let skill = r#"
+async function pickTool(bot) {
+  const stone = bot.blockAt(new Vec3(1, 4, 0));
+  const chosen = (await bot.tool.equipForBlock(stone)).name;
+  const dirtTool = await bot.tool.equipForBlock(bot.blockAt(new Vec3(2, 4, 0)));
+  let refused;
+  try { await bot.tool.equipForBlock(bot.blockAt(new Vec3(3, 4, 0)), { requireHarvest: true }); }
+  catch (err) { refused = err.message; }
+  return [chosen, bot.heldItem.name, dirtTool, refused];
+}"#;
+    let (bot, engine, _dir) = start(&[("pickTool", skill)]);
+    bot.set_block(BlockPos::new(1, 4, 0), "stone");
+    bot.set_block(BlockPos::new(2, 4, 0), "dirt");
+    bot.set_block(BlockPos::new(3, 4, 0), "obsidian");
+    bot.give(20, "wooden_pickaxe", 1);
+    bot.give(21, "golden_pickaxe", 1);
+    bot.give(22, "stone_pickaxe", 1);
+    let outcome = block_on(engine.run("pickTool", vec![], LIMIT)).unwrap();
+    assert!(outcome.success, "{:?}", outcome.error);
+    assert_eq!(outcome.result[0], "stone_pickaxe");
+    assert_eq!(outcome.result[1], "stone_pickaxe");
+    assert_eq!(outcome.result[2], json!(null), "no tool helps with dirt among pickaxes");
+    let refused = outcome.result[3].as_str().unwrap();
+    assert!(refused.contains("can harvest obsidian") && refused.contains("diamond_pickaxe"), "{refused}");
+}
+
+#[test]
+fn collect_block_digs_each_target_and_counts_them() {
+    let skill = r#"
+async function collect(bot) {
+  const targets = bot.findBlocks({ matching: "oak_log", maxDistance: 16, count: 5 }).map((p) => bot.blockAt(p));
+  const dug = await bot.collectBlock.collect(targets);
+  return [targets.length, dug, bot.inventory.count("oak_log")];
+}"#;
+    let (bot, engine, _dir) = start(&[("collect", skill)]);
+    bot.set_block(BlockPos::new(2, 4, 0), "oak_log");
+    bot.set_block(BlockPos::new(2, 5, 0), "oak_log");
+    let outcome = block_on(engine.run("collect", vec![], LIMIT)).unwrap();
+    assert!(outcome.success, "{:?}", outcome.error);
+    assert_eq!(outcome.result, json!([2, 2, 2]));
+}
+
+#[test]
+fn set_goal_walks_in_the_background_and_stop_forgets_it() {
+    let skill = r#"
+async function wander(bot) {
+  bot.pathfinder.setGoal(new GoalBlock(4, 5, 4));
+  const set = bot.pathfinder.goal instanceof GoalBlock;
+  await bot.waitForTicks(1);
+  const arrived = bot.entity.position.floored().toArray();
+  bot.pathfinder.setGoal(new GoalCompositeAny([new GoalY(3), new GoalInvert(new GoalXZ(0, 0))]));
+  bot.pathfinder.stop();
+  return [set, arrived, bot.pathfinder.goal, bot.pathfinder.isMoving()];
+}"#;
+    let (_bot, engine, _dir) = start(&[("wander", skill)]);
+    let outcome = block_on(engine.run("wander", vec![], LIMIT)).unwrap();
+    assert!(outcome.success, "{:?}", outcome.error);
+    assert_eq!(outcome.result, json!([true, [4, 5, 4], null, false]));
+}

@@ -2,7 +2,9 @@
 
 use std::time::{Duration, Instant};
 
-use azalea::pathfinder::goals::{self, BlockPosGoal, RadiusGoal, XZGoal, YGoal};
+use azalea::pathfinder::goals::{
+    self, AndGoals, BlockPosGoal, OrGoals, RadiusGoal, ReachBlockPosGoal, XZGoal, YGoal,
+};
 use azalea::pathfinder::{Pathfinder, PathfinderClientExt, PathfinderOpts};
 use serde::{Deserialize, Serialize};
 
@@ -28,6 +30,16 @@ pub enum Goal {
     /// Right next to this block (feet or head beside, above or below it), as
     /// mineflayer-pathfinder's GoalGetToBlock: in reach to dig or use it.
     GetToBlock { x: i32, y: i32, z: i32 },
+    /// Within reach of the block, to look at and use it.
+    LookAtBlock { x: i32, y: i32, z: i32 },
+    /// Within reach of the cell, standing outside it, to place a block there.
+    PlaceBlock { x: i32, y: i32, z: i32 },
+    /// Anywhere the inner goal is not met.
+    Invert { goal: Box<Goal> },
+    /// Any one of the goals.
+    CompositeAny { goals: Vec<Goal> },
+    /// All of the goals at once.
+    CompositeAll { goals: Vec<Goal> },
 }
 
 impl std::fmt::Display for Goal {
@@ -38,9 +50,18 @@ impl std::fmt::Display for Goal {
             Goal::XZ { x, z } => write!(f, "column ({x}, {z})"),
             Goal::NearXZ { x, z, range } => write!(f, "within {range} of column ({x}, {z})"),
             Goal::Y { y } => write!(f, "height {y}"),
-            Goal::GetToBlock { x, y, z } => write!(f, "reach of block ({x}, {y}, {z})"),
+            Goal::GetToBlock { x, y, z } => write!(f, "next to block ({x}, {y}, {z})"),
+            Goal::LookAtBlock { x, y, z } => write!(f, "reach of block ({x}, {y}, {z})"),
+            Goal::PlaceBlock { x, y, z } => write!(f, "a spot to place a block at ({x}, {y}, {z})"),
+            Goal::Invert { goal } => write!(f, "away from {goal}"),
+            Goal::CompositeAny { goals } => write!(f, "any of [{}]", list(goals)),
+            Goal::CompositeAll { goals } => write!(f, "all of [{}]", list(goals)),
         }
     }
+}
+
+fn list(goals: &[Goal]) -> String {
+    goals.iter().map(Goal::to_string).collect::<Vec<_>>().join(", ")
 }
 
 /// Within `range` of a column: mineflayer's GoalNearXZ, which azalea lacks.
@@ -75,6 +96,36 @@ impl goals::Goal for AdjacentGoal {
             d.x.abs() + d.y.abs() + d.z.abs() == 1
         };
         touches(n) || touches(n.up(1))
+    }
+}
+
+/// In reach of a cell without standing in it (feet or head): where a block can be placed.
+#[derive(Debug)]
+struct PlaceSpotGoal {
+    reach: ReachBlockPosGoal,
+    cell: azalea::BlockPos,
+}
+
+impl goals::Goal for PlaceSpotGoal {
+    fn heuristic(&self, n: azalea::BlockPos) -> f32 {
+        self.reach.heuristic(n)
+    }
+    fn success(&self, n: azalea::BlockPos) -> bool {
+        n != self.cell && n.up(1) != self.cell && self.reach.success(n)
+    }
+}
+
+/// Wherever the inner goal fails. A zero heuristic keeps the search exact: the nearest such
+/// spot is found (a negated heuristic, as some pathfinders use, misleads A*).
+#[derive(Debug)]
+struct AwayGoal(std::sync::Arc<dyn goals::Goal>);
+
+impl goals::Goal for AwayGoal {
+    fn heuristic(&self, _: azalea::BlockPos) -> f32 {
+        0.0
+    }
+    fn success(&self, n: azalea::BlockPos) -> bool {
+        !self.0.success(n)
     }
 }
 
@@ -130,6 +181,11 @@ impl Bot {
         });
     }
 
+    /// Whether the pathfinder is computing or following a path.
+    pub fn is_moving(&self) -> bool {
+        self.is_connected() && (self.client.is_executing_path() || self.client.is_calculating_path())
+    }
+
     fn goto_id(&self) -> usize {
         self.client
             .get_component::<Pathfinder>()
@@ -149,7 +205,21 @@ impl Bot {
             Goal::NearXZ { x, z, range } => std::sync::Arc::new(NearXZGoal { x, z, range }),
             Goal::Y { y } => std::sync::Arc::new(YGoal { y }),
             Goal::GetToBlock { x, y, z } => std::sync::Arc::new(AdjacentGoal(block(x, y, z))),
+            Goal::LookAtBlock { x, y, z } => {
+                std::sync::Arc::new(ReachBlockPosGoal::new(block(x, y, z), self.shared_world()?.read().chunks.clone()))
+            }
+            Goal::PlaceBlock { x, y, z } => {
+                let reach = ReachBlockPosGoal::new(block(x, y, z), self.shared_world()?.read().chunks.clone());
+                std::sync::Arc::new(PlaceSpotGoal { reach, cell: block(x, y, z) })
+            }
+            Goal::Invert { ref goal } => std::sync::Arc::new(AwayGoal(self.azalea_goal(goal)?)),
+            Goal::CompositeAny { ref goals } => std::sync::Arc::new(OrGoals(self.azalea_goals(goals)?)),
+            Goal::CompositeAll { ref goals } => std::sync::Arc::new(AndGoals(self.azalea_goals(goals)?)),
         })
+    }
+
+    fn azalea_goals(&self, goals: &[Goal]) -> Result<Vec<ArcGoal>, ProtocolError> {
+        goals.iter().map(|goal| self.azalea_goal(goal).map(ArcGoal)).collect()
     }
 }
 

@@ -48,6 +48,38 @@ async function findGolem(bot) {
   return { name: golem.name, type: golem.type, listed: golem.id in bot.entities };
 }"#;
 
+const WALK: &str = r#"
+async function walkGoals(bot) {
+  const start = bot.entity.position.floored();
+  const target = start.offset(6, 0, 3);
+  await bot.pathfinder.goto(new GoalNear(target.x, target.y, target.z, 1));
+  const near = bot.entity.position.distanceTo(target.offset(0.5, 0, 0.5)) <= 2;
+  const spot = start.offset(-4, 0, 0);
+  await bot.pathfinder.goto(new GoalPlaceBlock(spot, bot.world, {}));
+  const here = bot.entity.position.floored();
+  const outsideSpot = !here.equals(spot);
+  await bot.pathfinder.goto(new GoalLookAtBlock(start.offset(0, -1, -5), bot.world));
+  bot.pathfinder.setGoal(new GoalXZ(start.x + 12, start.z));
+  let moving = false;
+  for (let tick = 0; tick < 20 && !moving; tick++) { await bot.waitForTicks(1); moving = bot.pathfinder.isMoving(); }
+  bot.pathfinder.stop();
+  await bot.waitForTicks(5);
+  return { near, outsideSpot, moving, stopped: !bot.pathfinder.isMoving() };
+}"#;
+
+#[test]
+fn pathfinder_goals_and_background_goals_work_on_the_test_server() {
+    let skills = tempfile::tempdir().unwrap();
+    std::fs::write(skills.path().join("walkGoals.js"), WALK).unwrap();
+    let server = BundledServer::start().unwrap();
+    let runtime = runtime();
+    let bot = Arc::new(connect(&runtime, &server.address(), "walker"));
+    let engine = Engine::start(bot.clone(), SkillLibrary::load_dir(skills.path()).unwrap()).unwrap();
+    let outcome = runtime.block_on(engine.run("walkGoals", vec![], Duration::from_secs(60))).unwrap();
+    assert!(outcome.success, "{:?}", outcome.error);
+    assert_eq!(outcome.result, json!({ "near": true, "outsideSpot": true, "moving": true, "stopped": true }));
+}
+
 #[test]
 fn state_equipment_placing_and_entities_work_on_the_test_server() {
     let skills = tempfile::tempdir().unwrap();

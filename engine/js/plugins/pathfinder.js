@@ -1,6 +1,7 @@
 // mineflayer-pathfinder's surface: goals are plain descriptions that Rust turns into
 // azalea pathfinder goals; `goto` resolves when the bot arrives and rejects when no path
 // is found or the move times out.
+
 /** A goal about one block: `kind` tells Rust which. */
 class BlockGoal {
   constructor(kind, x, y, z) {
@@ -33,6 +34,20 @@ export class GoalGetToBlock extends BlockGoal {
   }
 }
 
+/** Within reach of the block at `pos` (a Vec3), to look at and use it. */
+export class GoalLookAtBlock extends BlockGoal {
+  constructor(pos, _world, _options = {}) {
+    super("lookAtBlock", pos.x, pos.y, pos.z);
+  }
+}
+
+/** Within reach of the cell at `pos`, standing outside it, to place a block there. */
+export class GoalPlaceBlock extends BlockGoal {
+  constructor(pos, _world, _options = {}) {
+    super("placeBlock", pos.x, pos.y, pos.z);
+  }
+}
+
 /** In this column, at any height. */
 export class GoalXZ {
   constructor(x, z) {
@@ -59,17 +74,111 @@ export class GoalY {
   }
 }
 
-export const goals = { GoalBlock, GoalNear, GoalXZ, GoalNearXZ, GoalY, GoalGetToBlock };
+/** Anywhere the goal is not met. */
+export class GoalInvert {
+  constructor(goal) {
+    this.kind = "invert";
+    this.goal = goal;
+  }
+}
+
+/** Any one of the goals. */
+export class GoalCompositeAny {
+  constructor(goals = []) {
+    this.kind = "compositeAny";
+    this.goals = goals;
+  }
+}
+
+/** All the goals at once. */
+export class GoalCompositeAll {
+  constructor(goals = []) {
+    this.kind = "compositeAll";
+    this.goals = goals;
+  }
+}
+
+/** Within `range` of an entity; it moves, so the goal is taken afresh at each step. */
+export class GoalFollow {
+  constructor(entity, range = 1) {
+    this.kind = "follow";
+    this.entity = entity;
+    this.range = range;
+  }
+}
+
+export const goals = {
+  GoalBlock, GoalNear, GoalXZ, GoalNearXZ, GoalY, GoalGetToBlock, GoalLookAtBlock, GoalPlaceBlock,
+  GoalInvert, GoalCompositeAny, GoalCompositeAll, GoalFollow,
+};
+
+/** The goal as Rust takes it: a follow goal becomes "near where the entity is now". */
+function resolve(goal, bot) {
+  if (!goal || typeof goal.kind !== "string") {
+    throw new TypeError("pathfinder expects a goal, e.g. new GoalBlock(x, y, z)");
+  }
+  switch (goal.kind) {
+    case "follow": {
+      const entity = bot.entities[goal.entity?.id] ?? goal.entity;
+      const { x, y, z } = entity.position;
+      return { kind: "near", x: Math.floor(x), y: Math.floor(y), z: Math.floor(z), range: goal.range };
+    }
+    case "invert":
+      return { kind: "invert", goal: resolve(goal.goal, bot) };
+    case "compositeAny":
+    case "compositeAll":
+      return { kind: goal.kind, goals: goal.goals.map((inner) => resolve(inner, bot)) };
+    default:
+      return { ...goal };
+  }
+}
+
+// What setGoal is pursuing, and which skill run set it: a run's background pursuit ends
+// when the next run begins.
+let current = null;
+let run = 0;
+
+/** Called as each skill run starts. */
+export function beginRun() {
+  current = null;
+  run += 1;
+}
 
 export function inject(bot, ops) {
+  const goto = (goal) => ops.op_odyssey_goto(resolve(goal, bot));
   bot.pathfinder = {
+    get goal() {
+      return current;
+    },
     async goto(goal) {
-      if (!goal || typeof goal.kind !== "string") {
-        throw new TypeError("pathfinder.goto expects a goal, e.g. new GoalBlock(x, y, z)");
+      await goto(goal);
+    },
+    /**
+     * Walks toward `goal` without waiting; with `dynamic`, keeps re-aiming (for goals that
+     * move, like GoalFollow) until another goal is set. `null` stops.
+     */
+    setGoal(goal, dynamic = false) {
+      current = goal;
+      if (goal === null) {
+        ops.op_odyssey_stop_moving();
+        return;
       }
-      await ops.op_odyssey_goto({ ...goal });
+      const mine = run;
+      const active = () => current === goal && run === mine;
+      const pursue = async () => {
+        do {
+          await goto(goal).catch(() => {});
+          if (dynamic && active()) await bot.waitForTicks(10);
+        } while (dynamic && active());
+        if (active()) current = null;
+      };
+      pursue();
+    },
+    isMoving() {
+      return ops.op_odyssey_is_moving();
     },
     stop() {
+      current = null;
       ops.op_odyssey_stop_moving();
     },
   };
