@@ -5,7 +5,8 @@ use std::time::Duration;
 
 use async_trait::async_trait;
 use protocol::{
-    BlockInfo, BlockPos, BlockRef, Bot, Destination, EntityInfo, Face, Goal, ItemSlot, ProtocolError, SelfState, Vec3,
+    BlockInfo, BlockPos, BlockRef, Bot, BotEvent, Destination, EntityInfo, Face, Goal, ItemSlot, ProtocolError,
+    SelfState, Vec3, WorldTime,
 };
 
 /// How long one dig or one walk may take when the skill's own limit is longer.
@@ -38,6 +39,12 @@ pub trait BotBackend: Send + Sync {
     async fn attack(&self, entity_id: i32) -> Result<(), ProtocolError>;
     async fn interact(&self, entity_id: i32) -> Result<(), ProtocolError>;
     async fn wait_ticks(&self, ticks: u32) -> Result<(), ProtocolError>;
+    /// The world's clock, once the server has sent it.
+    fn time(&self) -> Option<WorldTime>;
+    /// Waits for at least one event and returns all that are queued.
+    async fn next_events(&self) -> Result<Vec<BotEvent>, ProtocolError>;
+    /// Drops queued events; called as each skill run starts.
+    fn discard_events(&self);
     /// Stops whatever the bot is doing (walking, digging): called when a skill is cancelled.
     fn stop_actions(&self);
 }
@@ -102,6 +109,15 @@ impl BotBackend for Bot {
     }
     async fn wait_ticks(&self, ticks: u32) -> Result<(), ProtocolError> {
         Bot::wait_ticks(self, ticks).await
+    }
+    fn time(&self) -> Option<WorldTime> {
+        Bot::time(self)
+    }
+    async fn next_events(&self) -> Result<Vec<BotEvent>, ProtocolError> {
+        Bot::next_events(self).await
+    }
+    fn discard_events(&self) {
+        Bot::discard_events(self)
     }
     fn stop_actions(&self) {
         self.stop_moving();

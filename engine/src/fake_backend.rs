@@ -7,7 +7,8 @@ use std::sync::Mutex;
 use async_trait::async_trait;
 use protocol::registry::registry;
 use protocol::{
-    BlockInfo, BlockPos, BlockRef, Destination, EntityInfo, Face, Goal, ItemSlot, ProtocolError, SelfState, Vec3,
+    BlockInfo, BlockPos, BlockRef, BotEvent, Destination, EntityInfo, Face, Goal, ItemSlot, ProtocolError, SelfState,
+    Vec3, WorldTime,
 };
 
 use crate::BotBackend;
@@ -23,6 +24,7 @@ struct FakeWorld {
     entities: Vec<EntityInfo>,
     said: Vec<String>,
     attacked: Vec<i32>,
+    events: Vec<BotEvent>,
     stops: usize,
 }
 
@@ -30,6 +32,7 @@ struct FakeWorld {
 #[derive(Default)]
 pub struct FakeBot {
     world: Mutex<FakeWorld>,
+    event_ready: tokio::sync::Notify,
 }
 
 impl FakeBot {
@@ -51,6 +54,12 @@ impl FakeBot {
 
     pub fn add_entity(&self, entity: EntityInfo) {
         self.world.lock().unwrap().entities.push(entity);
+    }
+
+    /// Queues an event for the skills' listeners.
+    pub fn push_event(&self, event: BotEvent) {
+        self.world.lock().unwrap().events.push(event);
+        self.event_ready.notify_one();
     }
 
     /// Everything sent through `chat`, commands included.
@@ -254,6 +263,25 @@ impl BotBackend for FakeBot {
         }
         tokio::time::sleep(std::time::Duration::from_millis(50) * ticks).await;
         Ok(())
+    }
+
+    fn time(&self) -> Option<WorldTime> {
+        Some(WorldTime { age: 24_000, time_of_day: 1_000 })
+    }
+
+    async fn next_events(&self) -> Result<Vec<BotEvent>, ProtocolError> {
+        loop {
+            let ready = self.event_ready.notified();
+            let events = std::mem::take(&mut self.world.lock().unwrap().events);
+            if !events.is_empty() {
+                return Ok(events);
+            }
+            ready.await;
+        }
+    }
+
+    fn discard_events(&self) {
+        self.world.lock().unwrap().events.clear();
     }
 
     fn stop_actions(&self) {

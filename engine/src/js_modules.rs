@@ -22,6 +22,7 @@ pub(crate) fn sources() -> Vec<ExtensionFileSource> {
             "ext:odyssey/plugins/entities.js",
             ascii_str_include!("../js/plugins/entities.js"),
         ),
+        ExtensionFileSource::new("ext:odyssey/plugins/events.js", ascii_str_include!("../js/plugins/events.js")),
         ExtensionFileSource::new("ext:odyssey/plugins/tool.js", ascii_str_include!("../js/plugins/tool.js")),
         ExtensionFileSource::new(
             "ext:odyssey/plugins/collectBlock.js",

@@ -7,7 +7,8 @@ use std::sync::Arc;
 use deno_core::{OpState, op2};
 use deno_error::JsErrorBox;
 use protocol::{
-    BlockInfo, BlockPos, BlockRef, Destination, EntityInfo, Face, Goal, ItemSlot, ProtocolError, SelfState, Vec3,
+    BlockInfo, BlockPos, BlockRef, BotEvent, Destination, EntityInfo, Face, Goal, ItemSlot, ProtocolError, SelfState,
+    Vec3, WorldTime,
 };
 use tokio_util::sync::CancellationToken;
 
@@ -53,6 +54,20 @@ fn op_odyssey_position(state: &mut OpState) -> Result<Vec3, JsErrorBox> {
 #[serde]
 fn op_odyssey_state(state: &mut OpState) -> Result<SelfState, JsErrorBox> {
     backend(state).state().map_err(js_error)
+}
+
+#[op2]
+#[serde]
+fn op_odyssey_time(state: &mut OpState) -> Option<WorldTime> {
+    backend(state).time()
+}
+
+/// Resolves with the next batch of bot events (the JS side pumps it while anyone listens).
+#[op2]
+#[serde]
+async fn op_odyssey_next_events(state: Rc<RefCell<OpState>>) -> Result<Vec<BotEvent>, JsErrorBox> {
+    let bot = backend(&state.borrow());
+    cancellable(&state, bot.next_events()).await
 }
 
 #[op2]
@@ -198,6 +213,8 @@ deno_core::extension!(
         op_odyssey_position,
         op_odyssey_state,
         op_odyssey_entities,
+        op_odyssey_time,
+        op_odyssey_next_events,
         op_odyssey_inventory,
         op_odyssey_block_at,
         op_odyssey_find_blocks,

@@ -151,6 +151,7 @@ impl SkillHost {
             return finish(Err(self.unknown_skill(skill)), Vec::new());
         }
 
+        self.backend.discard_events();
         let cancel = CancellationToken::new();
         self.runtime.op_state().borrow_mut().put(RunScope { cancel: cancel.clone(), chat: Vec::new() });
         self.runtime.v8_isolate().cancel_terminate_execution();

@@ -8,6 +8,7 @@ use azalea::{Client, Event};
 use tokio::sync::{oneshot, watch};
 
 use crate::ProtocolError;
+use crate::events::BotEvent;
 
 /// How many chunks around the bot's own must be loaded before `connect` returns.
 const NEARBY_CHUNKS: i32 = 2;
@@ -53,6 +54,7 @@ pub struct Bot {
     username: String,
     link: watch::Receiver<LinkState>,
     pub(crate) received_chat: Arc<Mutex<Vec<String>>>,
+    pub(crate) events: Arc<crate::events::EventHub>,
     closed: std::sync::atomic::AtomicBool,
 }
 
@@ -69,10 +71,12 @@ impl Bot {
         let (link_tx, mut link) = watch::channel(LinkState::default());
         let received_chat = Arc::new(Mutex::new(Vec::new()));
         let chat_sink = received_chat.clone();
+        let events = Arc::new(crate::events::EventHub::default());
+        let event_sink = events.clone();
         let (address, username) = (opts.address.clone(), opts.username.clone());
         std::thread::Builder::new()
             .name(format!("azalea {username}@{address}"))
-            .spawn(move || run_client(address, username, client_tx, link_tx, chat_sink))
+            .spawn(move || run_client(address, username, client_tx, link_tx, chat_sink, event_sink))
             .map_err(|err| connect_error(&opts.address, err))?;
 
         let client = client_rx
@@ -102,6 +106,7 @@ impl Bot {
             username: opts.username,
             link,
             received_chat,
+            events,
             closed: Default::default(),
         };
         bot.wait_for_nearby_chunks(opts.spawn_timeout.min(CHUNK_WAIT)).await;
@@ -202,6 +207,7 @@ fn run_client(
     client_tx: oneshot::Sender<Result<Client, String>>,
     link_tx: watch::Sender<LinkState>,
     received_chat: Arc<Mutex<Vec<String>>>,
+    events: Arc<crate::events::EventHub>,
 ) {
     let runtime = match tokio::runtime::Builder::new_current_thread().enable_all().build() {
         Ok(runtime) => runtime,
@@ -212,7 +218,7 @@ fn run_client(
     };
     let local = tokio::task::LocalSet::new();
     local.block_on(&runtime, async move {
-        let (client, mut events) = match Client::join(Account::offline(&username), address.as_str()).await {
+        let (client, mut client_events) = match Client::join(Account::offline(&username), address.as_str()).await {
             Ok(joined) => joined,
             Err(err) => {
                 let _ = client_tx.send(Err(err.to_string()));
@@ -222,12 +228,19 @@ fn run_client(
         // A bot framework reports a lost connection; reconnecting is the caller's decision.
         client.ecs.write().remove_resource::<azalea::auto_reconnect::AutoReconnectDelay>();
         let _ = client_tx.send(Ok(client));
-        while let Some(event) = events.recv().await {
+        while let Some(event) = client_events.recv().await {
             match event {
-                Event::Spawn => link_tx.send_modify(|state| state.spawned = true),
-                Event::Chat(message) => {
-                    received_chat.lock().expect("chat lock").push(message.message().to_string());
+                Event::Spawn => {
+                    link_tx.send_modify(|state| state.spawned = true);
+                    events.push(BotEvent::Spawn);
                 }
+                Event::Chat(message) => {
+                    let (username, text) = message.split_sender_and_content();
+                    received_chat.lock().expect("chat lock").push(message.message().to_string());
+                    events.push(BotEvent::Chat { username, message: text });
+                }
+                Event::Death(_) => events.push(BotEvent::Death),
+                Event::Packet(packet) => events.on_packet(&packet),
                 Event::ConnectionFailed(err) => {
                     link_tx.send_modify(|state| state.lost = Some(err.to_string()));
                 }
@@ -235,6 +248,7 @@ fn run_client(
                     let reason = reason
                         .map(|text| format!("disconnected: {text}"))
                         .unwrap_or_else(|| "the server closed the connection".to_string());
+                    events.push(BotEvent::End { reason: reason.clone() });
                     link_tx.send_modify(|state| {
                         state.lost.get_or_insert(reason);
                     });
@@ -245,5 +259,6 @@ fn run_client(
         link_tx.send_modify(|state| {
             state.lost.get_or_insert_with(|| "the client stopped".to_string());
         });
+        events.close();
     });
 }

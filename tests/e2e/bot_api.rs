@@ -105,3 +105,36 @@ fn state_equipment_placing_and_entities_work_on_the_test_server() {
     assert!(outcome.success, "{:?}", outcome.error);
     assert_eq!(outcome.result, json!({ "name": "iron_golem", "type": "mob", "listed": true }));
 }
+
+const LISTEN: &str = r#"
+async function listen(bot) {
+  const spawned = new Promise((resolve) => bot.on("entitySpawn", (entity) => {
+    if (entity.name === "iron_golem") resolve(entity.name);
+  }));
+  const said = new Promise((resolve) => bot.once("chat", (username, message) => resolve({ username, message })));
+  bot.chat("/summon iron_golem");
+  return { golem: await spawned, said: await said, timeKnown: bot.time.age > 0, dayTime: bot.time.isDay };
+}"#;
+
+#[test]
+fn skills_hear_chat_and_entity_events_from_the_server() {
+    let skills = tempfile::tempdir().unwrap();
+    std::fs::write(skills.path().join("listen.js"), LISTEN).unwrap();
+    let server = BundledServer::start().unwrap();
+    let runtime = runtime();
+    let bot = Arc::new(connect(&runtime, &server.address(), "listener"));
+    let operator = connect(&runtime, &server.address(), "speaker");
+    let engine = Arc::new(Engine::start(bot.clone(), SkillLibrary::load_dir(skills.path()).unwrap()).unwrap());
+    let running = {
+        let engine = engine.clone();
+        runtime.spawn(async move { engine.run("listen", vec![], Duration::from_secs(20)).await })
+    };
+    std::thread::sleep(Duration::from_secs(2));
+    operator.chat("hello there").unwrap();
+    let outcome = runtime.block_on(running).unwrap().unwrap();
+    assert!(outcome.success, "{:?}\nserver log:\n{}", outcome.error, server.log());
+    assert_eq!(
+        outcome.result,
+        json!({ "golem": "iron_golem", "said": { "username": "speaker", "message": "hello there" }, "timeKnown": true, "dayTime": true })
+    );
+}

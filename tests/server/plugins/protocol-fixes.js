@@ -45,9 +45,17 @@ function rewritePacket (serv, name, params) {
         yaw: 0,
         pitch: 0
       }
-    case 'update_time':
+    case 'update_time': {
       if ('clockUpdates' in params) return params
-      return { age: params.age, clockUpdates: [] }
+      // flying-squid sends the time of day as an i64 pair; 26.1 sends each world clock's
+      // ticks, and the overworld's clock is the first of the world_clock registry.
+      // flying-squid leaves the world's age at 0; its tick counter is that age.
+      const timeOfDay = Array.isArray(params.time) ? params.time[1] : Number(params.time ?? 0)
+      return {
+        age: [0, serv.tickCount ?? 0],
+        clockUpdates: [{ id: 0, totalTicks: timeOfDay, partialTick: 0, rate: 1 }]
+      }
+    }
     default:
       return params
   }

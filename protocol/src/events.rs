@@ -1,0 +1,128 @@
+//! What happens to the bot, as events for skills (Mineflayer's `bot.on(...)`): a bounded
+//! queue filled by the client thread and drained by whoever listens.
+
+use std::collections::{HashMap, VecDeque};
+use std::sync::Mutex;
+
+use azalea::protocol::packets::game::ClientboundGamePacket;
+use serde::Serialize;
+use tokio::sync::Notify;
+
+use crate::inventory::bare_name;
+use crate::{Bot, ProtocolError, Vec3};
+
+/// Events kept for a listener that has not read them yet; older ones are dropped first.
+const QUEUE_LIMIT: usize = 1024;
+
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[serde(tag = "event", rename_all = "camelCase")]
+pub enum BotEvent {
+    /// A chat line; `username` is set when a player said it.
+    #[serde(rename_all = "camelCase")]
+    Chat { username: Option<String>, message: String },
+    Spawn,
+    Death,
+    Health { health: f32, food: u32 },
+    EntitySpawn { id: i32, name: String, position: Vec3 },
+    EntityGone { id: i32, name: String },
+    PlayerCollect { collector: i32, collected: i32, count: u32 },
+    /// The connection ended.
+    End { reason: String },
+}
+
+/// The world's clock, from the server's time updates.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct WorldTime {
+    /// Ticks since the world was made.
+    pub age: u64,
+    /// Ticks into the current day, 0-23999 (0 is sunrise, 6000 noon).
+    pub time_of_day: u64,
+}
+
+#[derive(Default)]
+pub(crate) struct EventHub {
+    queue: Mutex<VecDeque<BotEvent>>,
+    ready: Notify,
+    /// Entity names by id, for `EntityGone` (the removal packet carries only ids).
+    names: Mutex<HashMap<i32, String>>,
+    pub(crate) time: Mutex<Option<WorldTime>>,
+}
+
+impl EventHub {
+    pub(crate) fn push(&self, event: BotEvent) {
+        let mut queue = self.queue.lock().expect("event queue lock");
+        if queue.len() == QUEUE_LIMIT {
+            queue.pop_front();
+        }
+        queue.push_back(event);
+        drop(queue);
+        self.ready.notify_one();
+    }
+
+    /// Wakes every listener: the connection is gone and they should stop waiting.
+    pub(crate) fn close(&self) {
+        self.ready.notify_waiters();
+    }
+
+    /// Turns the packets skills care about into events.
+    pub(crate) fn on_packet(&self, packet: &ClientboundGamePacket) {
+        match packet {
+            ClientboundGamePacket::AddEntity(add) => {
+                let name = bare_name(add.entity_type.to_str()).to_string();
+                self.names.lock().expect("names lock").insert(add.id.0, name.clone());
+                let position = Vec3 { x: add.position.x, y: add.position.y, z: add.position.z };
+                self.push(BotEvent::EntitySpawn { id: add.id.0, name, position });
+            }
+            ClientboundGamePacket::RemoveEntities(remove) => {
+                for id in &remove.entity_ids {
+                    let name = self.names.lock().expect("names lock").remove(&id.0).unwrap_or_default();
+                    self.push(BotEvent::EntityGone { id: id.0, name });
+                }
+            }
+            ClientboundGamePacket::TakeItemEntity(take) => self.push(BotEvent::PlayerCollect {
+                collector: take.player_id.0,
+                collected: take.item_id as i32,
+                count: take.amount,
+            }),
+            ClientboundGamePacket::SetHealth(health) => {
+                self.push(BotEvent::Health { health: health.health, food: health.food })
+            }
+            ClientboundGamePacket::SetTime(time) => {
+                // The overworld's clock is the first the server registers.
+                let day = time.clock_updates.values().next().map(|clock| clock.total_ticks % 24_000);
+                let mut current = self.time.lock().expect("time lock");
+                let time_of_day = day.or(current.map(|t| t.time_of_day)).unwrap_or_default();
+                *current = Some(WorldTime { age: time.game_time, time_of_day });
+            }
+            _ => {}
+        }
+    }
+}
+
+impl Bot {
+    /// Waits until at least one event is queued and takes all queued events.
+    pub async fn next_events(&self) -> Result<Vec<BotEvent>, ProtocolError> {
+        loop {
+            let notified = self.events.ready.notified();
+            {
+                let mut queue = self.events.queue.lock().expect("event queue lock");
+                if !queue.is_empty() {
+                    return Ok(queue.drain(..).collect());
+                }
+            }
+            self.ensure_connected()?;
+            notified.await;
+        }
+    }
+
+    /// Forgets the events nobody has taken: a skill run sees what happens while it runs.
+    pub fn discard_events(&self) {
+        self.events.queue.lock().expect("event queue lock").clear();
+    }
+
+    /// The world's time, once the server has sent it.
+    pub fn time(&self) -> Option<WorldTime> {
+        *self.events.time.lock().expect("time lock")
+    }
+}
