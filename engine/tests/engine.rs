@@ -415,3 +415,25 @@ fn a_throwing_listener_fails_the_skill() {
     assert_eq!(error.line, Some(2));
     assert!(block_on(engine.run("say", vec![json!("next")], LIMIT)).unwrap().success);
 }
+
+#[test]
+fn recipes_come_from_the_registry_and_respect_the_inventory() {
+    let skill = r#"
+async function recipes(bot) {
+  const table = bot.recipesAll("crafting_table", null, null);
+  const pickaxeInGrid = bot.recipesAll(mcData.itemsByName.wooden_pickaxe.id, null, null).length;
+  const pickaxeAtTable = bot.recipesAll("wooden_pickaxe", null, true).length > 0;
+  const planks = bot.recipesFor("oak_planks", null, 1, null);
+  const tooMany = bot.recipesFor("oak_planks", null, 9, null).length;
+  return [table.length > 0, table[0].requiresTable, pickaxeInGrid, pickaxeAtTable, planks.length,
+    planks[0]?.delta, tooMany];
+}"#;
+    let (bot, engine, _dir) = start(&[("recipes", skill)]);
+    bot.give(36, "oak_log", 2);
+    let outcome = block_on(engine.run("recipes", vec![], LIMIT)).unwrap();
+    assert!(outcome.success, "{:?}", outcome.error);
+    assert_eq!(
+        outcome.result,
+        json!([true, false, 0, true, 1, [{ "id": 134, "count": -1 }, { "id": 36, "count": 4 }], 0])
+    );
+}
