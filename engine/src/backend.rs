@@ -5,7 +5,7 @@ use std::time::Duration;
 
 use async_trait::async_trait;
 use protocol::{
-    BlockInfo, BlockPos, BlockRef, Bot, BotEvent, Destination, EntityInfo, Face, Goal, ItemSlot, ProtocolError,
+    BlockInfo, BlockPos, BlockRef, Bot, BotEvent, CraftRecipe, Destination, EntityInfo, Face, Goal, ItemSlot, ProtocolError,
     SelfState, Vec3, WorldTime,
 };
 
@@ -37,6 +37,8 @@ pub trait BotBackend: Send + Sync {
     async fn equip(&self, from: u16, destination: Destination) -> Result<(), ProtocolError>;
     async fn unequip(&self, destination: Destination) -> Result<(), ProtocolError>;
     async fn attack(&self, entity_id: i32) -> Result<(), ProtocolError>;
+    /// Crafts a recipe `times` times, at the crafting table at `table` or in the inventory grid.
+    async fn craft(&self, recipe: CraftRecipe, times: u32, table: Option<BlockPos>) -> Result<(), ProtocolError>;
     async fn interact(&self, entity_id: i32) -> Result<(), ProtocolError>;
     async fn wait_ticks(&self, ticks: u32) -> Result<(), ProtocolError>;
     /// The world's clock, once the server has sent it.
@@ -103,6 +105,9 @@ impl BotBackend for Bot {
     }
     async fn attack(&self, entity_id: i32) -> Result<(), ProtocolError> {
         Bot::attack(self, entity_id).await
+    }
+    async fn craft(&self, recipe: CraftRecipe, times: u32, table: Option<BlockPos>) -> Result<(), ProtocolError> {
+        Bot::craft(self, &recipe, times, table).await
     }
     async fn interact(&self, entity_id: i32) -> Result<(), ProtocolError> {
         Bot::interact(self, entity_id).await

@@ -23,7 +23,7 @@ pub(crate) fn sources() -> Vec<ExtensionFileSource> {
             ascii_str_include!("../js/plugins/entities.js"),
         ),
         ExtensionFileSource::new("ext:odyssey/plugins/events.js", ascii_str_include!("../js/plugins/events.js")),
-        ExtensionFileSource::new("ext:odyssey/plugins/recipes.js", ascii_str_include!("../js/plugins/recipes.js")),
+        ExtensionFileSource::new("ext:odyssey/plugins/craft.js", ascii_str_include!("../js/plugins/craft.js")),
         ExtensionFileSource::new("ext:odyssey/plugins/tool.js", ascii_str_include!("../js/plugins/tool.js")),
         ExtensionFileSource::new(
             "ext:odyssey/plugins/collectBlock.js",

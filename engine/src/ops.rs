@@ -7,7 +7,7 @@ use std::sync::Arc;
 use deno_core::{OpState, op2};
 use deno_error::JsErrorBox;
 use protocol::{
-    BlockInfo, BlockPos, BlockRef, BotEvent, Destination, EntityInfo, Face, Goal, ItemSlot, ProtocolError, SelfState,
+    BlockInfo, BlockPos, BlockRef, BotEvent, CraftRecipe, Destination, EntityInfo, Face, Goal, ItemSlot, ProtocolError, SelfState,
     Vec3, WorldTime,
 };
 use tokio_util::sync::CancellationToken;
@@ -196,6 +196,17 @@ async fn op_odyssey_interact(state: Rc<RefCell<OpState>>, entity_id: i32) -> Res
 }
 
 #[op2]
+async fn op_odyssey_craft(
+    state: Rc<RefCell<OpState>>,
+    #[serde] recipe: CraftRecipe,
+    times: u32,
+    #[serde] table: Option<BlockPos>,
+) -> Result<(), JsErrorBox> {
+    let bot = backend(&state.borrow());
+    cancellable(&state, bot.craft(recipe, times, table)).await
+}
+
+#[op2]
 async fn op_odyssey_goto(state: Rc<RefCell<OpState>>, #[serde] goal: Goal) -> Result<(), JsErrorBox> {
     let bot = backend(&state.borrow());
     cancellable(&state, bot.goto(goal)).await
@@ -232,6 +243,7 @@ deno_core::extension!(
         op_odyssey_unequip,
         op_odyssey_attack,
         op_odyssey_interact,
+        op_odyssey_craft,
         op_odyssey_goto,
         op_odyssey_wait_ticks,
     ],

@@ -21,6 +21,8 @@ pub enum ProtocolError {
     Dig { pos: BlockPos, block: String, reason: String },
     #[error("cannot equip to {destination}: {reason}")]
     Equip { destination: &'static str, reason: String },
+    #[error("cannot craft {item}: {reason}")]
+    Craft { item: String, reason: String },
     #[error("another window is open; close it first")]
     WindowOpen,
     #[error("cannot place a block at {pos}: {reason}")]

@@ -4,6 +4,7 @@
 
 mod chat;
 mod connection;
+mod crafting;
 mod digging;
 mod entities;
 mod equipment;
@@ -18,6 +19,7 @@ mod types;
 mod world;
 
 pub use connection::{Bot, ConnectOptions};
+pub use crafting::{CraftRecipe, CraftResult};
 pub use entities::EntityInfo;
 pub use equipment::Destination;
 pub use error::ProtocolError;

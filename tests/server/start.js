@@ -57,7 +57,8 @@ function main () {
     worldFolder,
     logging: false,
     plugins: {
-      [path.join(__dirname, 'plugins', 'protocol-fixes.js')]: {}
+      [path.join(__dirname, 'plugins', 'protocol-fixes.js')]: {},
+      [path.join(__dirname, 'plugins', 'crafting.js')]: {}
     }
   })
 

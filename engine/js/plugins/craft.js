@@ -1,6 +1,6 @@
-// `bot.recipesAll` / `bot.recipesFor`: 26.1's crafting recipes in Mineflayer's Recipe shape,
-// from the registry. (Carrying a recipe out, `bot.craft`, is not here yet.)
-export function inject(bot, ops) {
+// Crafting: `bot.recipesAll` / `bot.recipesFor` give 26.1's recipes in Mineflayer's Recipe
+// shape, from the registry; `bot.craft` carries one out in the inventory or at a table.
+export function inject(bot, ops, { Vec3 }) {
   const itemId = (nameOrId) => typeof nameOrId === "number" ? nameOrId : ops.op_odyssey_item_id(String(nameOrId));
 
   /** All recipes that make the item; without a table, only those that fit the 2x2 grid. */
@@ -15,6 +15,28 @@ export function inject(bot, ops) {
       const times = Math.ceil((minResultCount ?? 1) / recipe.result.count);
       return recipe.delta.every(({ id, count }) => count >= 0 || bot.inventory.count(id) >= -count * times);
     });
+
+  /** Crafts `recipe` `count` times; `craftingTable` is a placed table's block, needed for 3x3 recipes. */
+  bot.craft = async (recipe, count = 1, craftingTable = null) => {
+    if (!recipe || !recipe.result || !recipe.delta) {
+      throw new TypeError("bot.craft expects a recipe from bot.recipesFor or bot.recipesAll");
+    }
+    const name = bot.registry.items[recipe.result.id]?.name ?? String(recipe.result.id);
+    if (recipe.requiresTable && !craftingTable) {
+      throw new Error(`I cannot make ${name} because I need: a crafting table nearby`);
+    }
+    const missing = recipe.delta
+      .filter((entry) => entry.count < 0)
+      .map(({ id, count: each }) => ({ id, short: -each * count - bot.inventory.count(id) }))
+      .filter(({ short }) => short > 0);
+    if (missing.length > 0) {
+      const list = missing.map(({ id, short }) => `${short} more ${bot.registry.items[id]?.name ?? id}`);
+      throw new Error(`I cannot make ${name} because I need: ${list.join(", ")}`);
+    }
+    const table = craftingTable ? new Vec3(craftingTable.position).floored() : null;
+    const { inShape, ingredients, result } = recipe;
+    await ops.op_odyssey_craft({ inShape, ingredients, result }, count, table);
+  };
 }
 
 function toRecipe(raw) {

@@ -1,0 +1,240 @@
+// Crafting as vanilla does it, which flying-squid lacks: the 2x2 grid of the player's
+// inventory and the 3x3 grid of a crafting table. Clicking a grid recomputes the result slot
+// from minecraft-data's recipes (shaped ones may be mirrored); taking the result uses up one
+// of each ingredient; shift-clicking it crafts as many as fit. This plugin also makes the
+// server apply inventory clicks at all: 26.1 clicks carry no item, which flying-squid's
+// window code needs, so the item is filled in from the server's own slots.
+'use strict'
+
+const CRAFTING_TABLE_MENU = 12 // minecraft:crafting in 26.1's menu registry
+const TABLE_GRID = [1, 9]
+const INVENTORY_GRID = [1, 4]
+
+module.exports.server = function (serv) {
+  const recipes = Object.values(serv.registry.recipes).flat()
+  serv.matchRecipe = (cells, width) => matchRecipe(recipes, cells, width)
+  // Block interactions exist once flying-squid's own plugins have loaded.
+  serv.once('asap', () => {
+    serv.onBlockInteraction('crafting_table', ({ player }) => {
+      if (player.crouching) return false
+      player.openCraftingTable()
+      return true
+    })
+  })
+}
+
+module.exports.player = function (player, serv) {
+  // External plugins are injected before flying-squid's inventory plugin has made the
+  // player's inventory; 'asap' comes once every plugin is in.
+  player.once('asap', () => injectCrafting(player, serv))
+}
+
+function injectCrafting (player, serv) {
+  const { registry } = serv
+  const Item = require('prismarine-item')(registry)
+  const windows = require('prismarine-windows')(registry)
+  const inventory = player.inventory
+  const acceptInInventory = inventory.acceptClick.bind(inventory)
+
+  const grids = new Map()
+  grids.set(0, craftingGrid({ window: inventory, grid: INVENTORY_GRID, width: 2, storage: [9, 44], accept: acceptInInventory }))
+
+  // flying-squid hands every click, whatever its window, to the player's inventory...
+  inventory.acceptClick = (click) => {
+    const grid = grids.get(click.windowId)
+    if (grid) grid.click(click)
+  }
+  // ...except shift-clicks and number keys, which it drops: apply those too.
+  player._client.on('window_click', (click) => {
+    if (click.mode === 1 || click.mode === 2) inventory.acceptClick(click)
+  })
+
+  player.openCraftingTable = () => {
+    closeTable()
+    player.windowId = (player.windowId ?? 0) % 100 + 1
+    const windowId = player.windowId
+    const table = windows.createWindow(windowId, 'minecraft:crafting', 'Crafting')
+    mirrorInventory(table, 'in')
+    table.selectedItem = inventory.selectedItem
+    const grid = craftingGrid({ window: table, grid: TABLE_GRID, width: 3, storage: [10, 45], accept: table.acceptClick.bind(table) })
+    grid.windowId = windowId
+    grid.table = table
+    grids.set(windowId, grid)
+    player._client.write('open_window', {
+      windowId,
+      inventoryType: CRAFTING_TABLE_MENU,
+      windowTitle: serv._createChatComponent({ translate: 'container.crafting' }).toNetworkFormat()
+    })
+    sendWindow(table, windowId)
+  }
+
+  player._client.on('close_window', ({ windowId }) => {
+    if (windowId === 0) returnGridItems(inventory, INVENTORY_GRID)
+    else closeTable(windowId)
+  })
+
+  function closeTable (windowId) {
+    for (const [id, grid] of grids) {
+      if (id === 0 || (windowId !== undefined && id !== windowId)) continue
+      returnGridItems(grid.table, TABLE_GRID)
+      mirrorInventory(grid.table, 'out')
+      inventory.selectedItem = grid.table.selectedItem
+      grids.delete(id)
+    }
+  }
+
+  /** The table window shows the player's slots 9-44 as its 10-45. */
+  function mirrorInventory (table, direction) {
+    for (let slot = 9; slot <= 44; slot++) {
+      if (direction === 'in') table.slots[slot + 1] = copy(inventory.slots[slot], slot + 1)
+      else if (!sameStack(inventory.slots[slot], table.slots[slot + 1])) inventory.updateSlot(slot, copy(table.slots[slot + 1], slot))
+    }
+  }
+
+  /** Closing a window gives back what is left in its grid, as vanilla does. */
+  function returnGridItems (window, [first, last]) {
+    for (let slot = first; slot <= last; slot++) {
+      const item = window.slots[slot]
+      if (!item) continue
+      window.updateSlot(slot, null)
+      store(inventory, copy(item), 9, 44)
+    }
+    window.updateSlot(0, null)
+  }
+
+  function craftingGrid ({ window, grid, width, storage, accept }) {
+    const self = {
+      click (click) {
+        click.item = window.slots[click.slot] ?? null
+        if (click.slot === 0) takeResult(click.mode)
+        else accept(click)
+        refreshResult()
+        if (self.table) {
+          mirrorInventory(self.table, 'out')
+          sendWindow(self.table, self.windowId)
+        }
+      }
+    }
+    const cells = () => {
+      const list = []
+      for (let slot = grid[0]; slot <= grid[1]; slot++) list.push(window.slots[slot]?.type ?? null)
+      return list
+    }
+    const refreshResult = () => {
+      const result = serv.matchRecipe(cells(), width)
+      const current = window.slots[0]
+      if (!result) {
+        if (current) window.updateSlot(0, null)
+      } else if (!current || current.type !== result.id || current.count !== result.count) {
+        window.updateSlot(0, new Item(result.id, result.count))
+      }
+    }
+    const consume = () => {
+      for (let slot = grid[0]; slot <= grid[1]; slot++) {
+        const item = window.slots[slot]
+        if (!item) continue
+        if (item.count > 1) window.updateSlot(slot, copy({ ...item, count: item.count - 1 }, slot))
+        else window.updateSlot(slot, null)
+      }
+    }
+    const takeResult = (mode) => {
+      if (mode === 1) { // shift-click: craft as many as fit into the inventory
+        for (let result = window.slots[0]; result; result = window.slots[0]) {
+          if (!store(window, copy(result), storage[0], storage[1])) break
+          consume()
+          refreshResult()
+        }
+        return
+      }
+      const result = window.slots[0]
+      if (!result) return
+      const cursor = window.selectedItem
+      if (!cursor) window.selectedItem = copy(result)
+      else if (cursor.type === result.type && cursor.count + result.count <= cursor.stackSize) cursor.count += result.count
+      else return
+      consume()
+    }
+    return self
+  }
+
+  /** Puts a stack into the first slots of `first`..`last` with room; false when it does not fit. */
+  function store (window, item, first, last) {
+    for (let slot = first; slot <= last && item.count > 0; slot++) {
+      const there = window.slots[slot]
+      if (there && there.type === item.type && there.count < there.stackSize) {
+        const moved = Math.min(item.count, there.stackSize - there.count)
+        window.updateSlot(slot, copy({ ...there, count: there.count + moved }, slot))
+        item.count -= moved
+      }
+    }
+    for (let slot = first; slot <= last && item.count > 0; slot++) {
+      if (!window.slots[slot]) {
+        window.updateSlot(slot, copy(item, slot))
+        item.count = 0
+      }
+    }
+    return item.count === 0
+  }
+
+  function copy (item, slot) {
+    if (!item) return null
+    const result = new Item(item.type, item.count, item.metadata, item.nbt)
+    if (slot !== undefined) result.slot = slot
+    return result
+  }
+
+  function sameStack (a, b) {
+    return (!a && !b) || (a && b && a.type === b.type && a.count === b.count)
+  }
+
+  function sendWindow (window, windowId) {
+    player._client.write('window_items', {
+      windowId,
+      stateId: 0,
+      items: window.slots.map((item) => Item.toNotch(item)),
+      carriedItem: Item.toNotch(window.selectedItem)
+    })
+  }
+}
+
+/** The recipe result `{id, count}` for a grid of item ids (row-major, `width` wide), or null. */
+function matchRecipe (recipes, cells, width) {
+  const grid = trim(toRows(cells, width))
+  const present = cells.filter((id) => id !== null).sort((a, b) => a - b)
+  if (present.length === 0) return null
+  for (const recipe of recipes) {
+    if (recipe.inShape) {
+      const shape = trim(recipe.inShape.map((row) => row.map((id) => id ?? null)))
+      if (sameGrid(shape, grid) || sameGrid(shape.map((row) => [...row].reverse()), grid)) return recipe.result
+    } else if (recipe.ingredients) {
+      const needed = [...recipe.ingredients].sort((a, b) => a - b)
+      if (needed.length === present.length && needed.every((id, i) => id === present[i])) return recipe.result
+    }
+  }
+  return null
+}
+
+function toRows (cells, width) {
+  const rows = []
+  for (let i = 0; i < cells.length; i += width) rows.push(cells.slice(i, i + width))
+  return rows
+}
+
+/** Drops empty outer rows and columns, and pads rows to one width. */
+function trim (rows) {
+  const width = Math.max(...rows.map((row) => row.length))
+  const padded = rows.map((row) => [...row, ...new Array(width - row.length).fill(null)])
+  const filledRows = padded.filter((row) => row.some((id) => id !== null))
+  if (filledRows.length === 0) return []
+  const first = padded.indexOf(filledRows[0])
+  const last = padded.lastIndexOf(filledRows[filledRows.length - 1])
+  const used = padded.slice(first, last + 1)
+  const columns = [...Array(width).keys()].filter((c) => used.some((row) => row[c] !== null))
+  return used.map((row) => row.slice(columns[0], columns[columns.length - 1] + 1))
+}
+
+function sameGrid (a, b) {
+  return a.length === b.length && a.every((row, r) => row.length === b[r].length && row.every((id, c) => id === b[r][c]))
+}
+
+module.exports.matchRecipe = matchRecipe
