@@ -58,7 +58,7 @@ function main () {
     logging: false,
     plugins: {
       [path.join(__dirname, 'plugins', 'protocol-fixes.js')]: {},
-      [path.join(__dirname, 'plugins', 'crafting.js')]: {}
+      [path.join(__dirname, 'plugins', 'windows.js')]: {}
     }
   })
 

@@ -1,23 +1,35 @@
-// Crafting as vanilla does it, which flying-squid lacks: the 2x2 grid of the player's
-// inventory and the 3x3 grid of a crafting table. Clicking a grid recomputes the result slot
-// from minecraft-data's recipes (shaped ones may be mirrored); taking the result uses up one
-// of each ingredient; shift-clicking it crafts as many as fit. This plugin also makes the
-// server apply inventory clicks at all: 26.1 clicks carry no item, which flying-squid's
-// window code needs, so the item is filled in from the server's own slots.
+// Windows as vanilla has them, which flying-squid lacks: crafting in the 2x2 grid of the
+// player's inventory and the 3x3 grid of a crafting table, and chests that keep what is put
+// in them. Clicking a grid recomputes the result slot from minecraft-data's recipes (shaped
+// ones may be mirrored); taking the result uses up one of each ingredient; shift-clicking it
+// crafts as many as fit. This plugin also makes the server apply inventory clicks at all:
+// 26.1 clicks carry no item, which flying-squid's window code needs, so the item is filled in
+// from the server's own slots.
 'use strict'
 
-const CRAFTING_TABLE_MENU = 12 // minecraft:crafting in 26.1's menu registry
+// Menu ids of 26.1's menu registry.
+const CRAFTING_TABLE_MENU = 12
+const CHEST_MENU = 2 // minecraft:generic_9x3
 const TABLE_GRID = [1, 9]
 const INVENTORY_GRID = [1, 4]
+const CHEST_SLOTS = 27
 
 module.exports.server = function (serv) {
   const recipes = Object.values(serv.registry.recipes).flat()
   serv.matchRecipe = (cells, width) => matchRecipe(recipes, cells, width)
   // Block interactions exist once flying-squid's own plugins have loaded.
+  // What each chest holds, by position, for as long as the server runs.
+  serv.chestContents = new Map()
   serv.once('asap', () => {
     serv.onBlockInteraction('crafting_table', ({ player }) => {
       if (player.crouching) return false
       player.openCraftingTable()
+      return true
+    })
+    // Replaces flying-squid's handler, which opens an empty window and keeps nothing.
+    serv.onBlockInteraction('chest', ({ player, block }) => {
+      if (player.crouching) return false
+      player.openChest(block.position)
       return true
     })
   })
@@ -36,12 +48,13 @@ function injectCrafting (player, serv) {
   const inventory = player.inventory
   const acceptInInventory = inventory.acceptClick.bind(inventory)
 
-  const grids = new Map()
-  grids.set(0, craftingGrid({ window: inventory, grid: INVENTORY_GRID, width: 2, storage: [9, 44], accept: acceptInInventory }))
+  // Open windows by id: the inventory (0) and at most one container.
+  const openWindows = new Map()
+  openWindows.set(0, craftingGrid({ window: inventory, grid: INVENTORY_GRID, width: 2, storage: [9, 44], accept: acceptInInventory }))
 
   // flying-squid hands every click, whatever its window, to the player's inventory...
   inventory.acceptClick = (click) => {
-    const grid = grids.get(click.windowId)
+    const grid = openWindows.get(click.windowId)
     if (grid) grid.click(click)
   }
   // ...except shift-clicks and number keys, which it drops: apply those too.
@@ -49,45 +62,79 @@ function injectCrafting (player, serv) {
     if (click.mode === 1 || click.mode === 2) inventory.acceptClick(click)
   })
 
-  player.openCraftingTable = () => {
-    closeTable()
+  /** Opens a window of `type`; its last 36 slots show the player's slots 9-44. */
+  function openWindow (type, menu, title) {
+    closeWindows()
     player.windowId = (player.windowId ?? 0) % 100 + 1
-    const windowId = player.windowId
-    const table = windows.createWindow(windowId, 'minecraft:crafting', 'Crafting')
-    mirrorInventory(table, 'in')
-    table.selectedItem = inventory.selectedItem
-    const grid = craftingGrid({ window: table, grid: TABLE_GRID, width: 3, storage: [10, 45], accept: table.acceptClick.bind(table) })
-    grid.windowId = windowId
-    grid.table = table
-    grids.set(windowId, grid)
+    const window = windows.createWindow(player.windowId, type, title)
+    mirrorInventory(window, 'in')
+    window.selectedItem = inventory.selectedItem
     player._client.write('open_window', {
-      windowId,
-      inventoryType: CRAFTING_TABLE_MENU,
-      windowTitle: serv._createChatComponent({ translate: 'container.crafting' }).toNetworkFormat()
+      windowId: player.windowId,
+      inventoryType: menu,
+      windowTitle: serv._createChatComponent({ translate: title }).toNetworkFormat()
     })
-    sendWindow(table, windowId)
+    return window
+  }
+
+  player.openCraftingTable = () => {
+    const table = openWindow('minecraft:crafting', CRAFTING_TABLE_MENU, 'container.crafting')
+    const grid = craftingGrid({ window: table, grid: TABLE_GRID, width: 3, storage: [10, 45], accept: table.acceptClick.bind(table) })
+    opened(table, grid, () => returnGridItems(table, TABLE_GRID))
+  }
+
+  player.openChest = (position) => {
+    const key = position.toString()
+    if (!serv.chestContents.has(key)) serv.chestContents.set(key, new Array(CHEST_SLOTS).fill(null))
+    const contents = serv.chestContents.get(key)
+    const chest = openWindow('minecraft:generic_9x3', CHEST_MENU, 'container.chest')
+    contents.forEach((item, slot) => { chest.slots[slot] = copy(item, slot) })
+    const handler = {
+      click (click) {
+        click.item = chest.slots[click.slot] ?? null
+        chest.acceptClick(click)
+        for (let slot = 0; slot < CHEST_SLOTS; slot++) contents[slot] = copy(chest.slots[slot])
+      }
+    }
+    opened(chest, handler, () => {})
+  }
+
+  /** Registers an open window: clicks go to `handler`, then the player's slots are synced. */
+  function opened (window, handler, onClose) {
+    const windowId = player.windowId
+    openWindows.set(windowId, {
+      window,
+      onClose,
+      click (click) {
+        handler.click(click)
+        mirrorInventory(window, 'out')
+        sendWindow(window, windowId)
+      }
+    })
+    sendWindow(window, windowId)
   }
 
   player._client.on('close_window', ({ windowId }) => {
     if (windowId === 0) returnGridItems(inventory, INVENTORY_GRID)
-    else closeTable(windowId)
+    else closeWindows(windowId)
   })
 
-  function closeTable (windowId) {
-    for (const [id, grid] of grids) {
+  function closeWindows (windowId) {
+    for (const [id, open] of openWindows) {
       if (id === 0 || (windowId !== undefined && id !== windowId)) continue
-      returnGridItems(grid.table, TABLE_GRID)
-      mirrorInventory(grid.table, 'out')
-      inventory.selectedItem = grid.table.selectedItem
-      grids.delete(id)
+      open.onClose()
+      mirrorInventory(open.window, 'out')
+      inventory.selectedItem = open.window.selectedItem
+      openWindows.delete(id)
     }
   }
 
-  /** The table window shows the player's slots 9-44 as its 10-45. */
-  function mirrorInventory (table, direction) {
+  /** A window's slots from `inventoryStart` on show the player's slots 9-44. */
+  function mirrorInventory (window, direction) {
+    const offset = window.inventoryStart - 9
     for (let slot = 9; slot <= 44; slot++) {
-      if (direction === 'in') table.slots[slot + 1] = copy(inventory.slots[slot], slot + 1)
-      else if (!sameStack(inventory.slots[slot], table.slots[slot + 1])) inventory.updateSlot(slot, copy(table.slots[slot + 1], slot))
+      if (direction === 'in') window.slots[slot + offset] = copy(inventory.slots[slot], slot + offset)
+      else if (!sameStack(inventory.slots[slot], window.slots[slot + offset])) inventory.updateSlot(slot, copy(window.slots[slot + offset], slot))
     }
   }
 
@@ -109,10 +156,6 @@ function injectCrafting (player, serv) {
         if (click.slot === 0) takeResult(click.mode)
         else accept(click)
         refreshResult()
-        if (self.table) {
-          mirrorInventory(self.table, 'out')
-          sendWindow(self.table, self.windowId)
-        }
       }
     }
     const cells = () => {
