@@ -15,12 +15,13 @@ import * as equipment from "ext:odyssey/plugins/equipment.js";
 import * as entities from "ext:odyssey/plugins/entities.js";
 import * as events from "ext:odyssey/plugins/events.js";
 import * as craft from "ext:odyssey/plugins/craft.js";
+import * as containers from "ext:odyssey/plugins/containers.js";
 import * as tool from "ext:odyssey/plugins/tool.js";
 import * as collectBlock from "ext:odyssey/plugins/collectBlock.js";
 
 const { goals } = pathfinder;
 const plugins = [registry, events, entity, inventory, equipment, entities, world, chat, pathfinder,
-  craft, tool, collectBlock];
+  craft, containers, tool, collectBlock];
 const bot = createBot(ops, plugins, { Vec3, goals });
 
 Object.assign(globalThis, { bot, Vec3, goals, ...goals });

@@ -6,7 +6,7 @@ use std::time::Duration;
 use async_trait::async_trait;
 use protocol::{
     BlockInfo, BlockPos, BlockRef, Bot, BotEvent, CraftRecipe, Destination, EntityInfo, Face, Goal, ItemSlot, ProtocolError,
-    SelfState, Vec3, WorldTime,
+    SelfState, Transfer, Vec3, WorldTime,
 };
 
 /// How long one dig or one walk may take when the skill's own limit is longer.
@@ -41,6 +41,13 @@ pub trait BotBackend: Send + Sync {
     async fn craft(&self, recipe: CraftRecipe, times: u32, table: Option<BlockPos>) -> Result<(), ProtocolError>;
     async fn interact(&self, entity_id: i32) -> Result<(), ProtocolError>;
     async fn wait_ticks(&self, ticks: u32) -> Result<(), ProtocolError>;
+    /// Opens the container at `pos`; returns its slot count.
+    async fn open_container(&self, pos: BlockPos) -> Result<usize, ProtocolError>;
+    /// What the open container holds.
+    fn container_items(&self) -> Result<Vec<ItemSlot>, ProtocolError>;
+    /// Moves `count` of item `id` (all when `None`) into or out of the open container.
+    async fn transfer(&self, direction: Transfer, id: u32, count: Option<u32>) -> Result<u32, ProtocolError>;
+    fn close_window(&self);
     /// The world's clock, once the server has sent it.
     fn time(&self) -> Option<WorldTime>;
     /// Waits for at least one event and returns all that are queued.
@@ -114,6 +121,18 @@ impl BotBackend for Bot {
     }
     async fn wait_ticks(&self, ticks: u32) -> Result<(), ProtocolError> {
         Bot::wait_ticks(self, ticks).await
+    }
+    async fn open_container(&self, pos: BlockPos) -> Result<usize, ProtocolError> {
+        Bot::open_container(self, pos).await
+    }
+    fn container_items(&self) -> Result<Vec<ItemSlot>, ProtocolError> {
+        Bot::container_items(self)
+    }
+    async fn transfer(&self, direction: Transfer, id: u32, count: Option<u32>) -> Result<u32, ProtocolError> {
+        Bot::transfer(self, direction, id, count).await
+    }
+    fn close_window(&self) {
+        Bot::close_window(self)
     }
     fn time(&self) -> Option<WorldTime> {
         Bot::time(self)

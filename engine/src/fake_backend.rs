@@ -8,7 +8,7 @@ use async_trait::async_trait;
 use protocol::registry::registry;
 use protocol::{
     BlockInfo, BlockPos, BlockRef, BotEvent, CraftRecipe, Destination, EntityInfo, Face, Goal, ItemSlot, ProtocolError, SelfState,
-    Vec3, WorldTime,
+    Transfer, Vec3, WorldTime,
 };
 
 use crate::BotBackend;
@@ -25,6 +25,9 @@ struct FakeWorld {
     said: Vec<String>,
     attacked: Vec<i32>,
     events: Vec<BotEvent>,
+    /// Container contents by position, and which one is open.
+    containers: HashMap<BlockPos, Vec<ItemSlot>>,
+    open: Option<BlockPos>,
     stops: usize,
 }
 
@@ -295,6 +298,55 @@ impl BotBackend for FakeBot {
         }
         tokio::time::sleep(std::time::Duration::from_millis(50) * ticks).await;
         Ok(())
+    }
+
+    async fn open_container(&self, pos: BlockPos) -> Result<usize, ProtocolError> {
+        let mut world = self.world.lock().unwrap();
+        world.containers.entry(pos).or_default();
+        world.open = Some(pos);
+        Ok(27)
+    }
+
+    fn container_items(&self) -> Result<Vec<ItemSlot>, ProtocolError> {
+        let world = self.world.lock().unwrap();
+        let open = world.open.ok_or_else(|| ProtocolError::Container("no container is open".into()))?;
+        Ok(world.containers[&open].clone())
+    }
+
+    /// Moves whole items between two lists, as many as asked.
+    async fn transfer(&self, direction: Transfer, id: u32, count: Option<u32>) -> Result<u32, ProtocolError> {
+        let mut guard = self.world.lock().unwrap();
+        let world = &mut *guard;
+        let open = world.open.ok_or_else(|| ProtocolError::Container("no container is open".into()))?;
+        let chest = world.containers.get_mut(&open).expect("opened");
+        let (from, to) = match direction {
+            Transfer::Withdraw => (chest, &mut world.items),
+            Transfer::Deposit => (&mut world.items, chest),
+        };
+        let available: u32 = from.iter().filter(|item| item.id == id).map(|item| item.count).sum();
+        let wanted = count.unwrap_or(available);
+        if wanted > available {
+            return Err(ProtocolError::Container(format!("only {available} there, not {wanted}")));
+        }
+        let mut left = wanted;
+        for item in from.iter_mut().filter(|item| item.id == id) {
+            let taken = left.min(item.count);
+            item.count -= taken;
+            left -= taken;
+        }
+        from.retain(|item| item.count > 0);
+        match to.iter_mut().find(|item| item.id == id) {
+            Some(item) => item.count += wanted,
+            None => {
+                let slot = (0..=44).find(|slot| to.iter().all(|item| item.slot != *slot)).unwrap_or(0);
+                to.push(ItemSlot::new(slot.max(if direction == Transfer::Withdraw { 9 } else { 0 }), id, wanted));
+            }
+        }
+        Ok(wanted)
+    }
+
+    fn close_window(&self) {
+        self.world.lock().unwrap().open = None;
     }
 
     fn time(&self) -> Option<WorldTime> {

@@ -24,6 +24,10 @@ pub(crate) fn sources() -> Vec<ExtensionFileSource> {
         ),
         ExtensionFileSource::new("ext:odyssey/plugins/events.js", ascii_str_include!("../js/plugins/events.js")),
         ExtensionFileSource::new("ext:odyssey/plugins/craft.js", ascii_str_include!("../js/plugins/craft.js")),
+        ExtensionFileSource::new(
+            "ext:odyssey/plugins/containers.js",
+            ascii_str_include!("../js/plugins/containers.js"),
+        ),
         ExtensionFileSource::new("ext:odyssey/plugins/tool.js", ascii_str_include!("../js/plugins/tool.js")),
         ExtensionFileSource::new(
             "ext:odyssey/plugins/collectBlock.js",

@@ -8,7 +8,7 @@ use deno_core::{OpState, op2};
 use deno_error::JsErrorBox;
 use protocol::{
     BlockInfo, BlockPos, BlockRef, BotEvent, CraftRecipe, Destination, EntityInfo, Face, Goal, ItemSlot, ProtocolError, SelfState,
-    Vec3, WorldTime,
+    Transfer, Vec3, WorldTime,
 };
 use tokio_util::sync::CancellationToken;
 
@@ -207,6 +207,40 @@ async fn op_odyssey_craft(
 }
 
 #[op2]
+async fn op_odyssey_open_container(state: Rc<RefCell<OpState>>, #[serde] pos: BlockPos) -> Result<u32, JsErrorBox> {
+    let bot = backend(&state.borrow());
+    cancellable(&state, bot.open_container(pos)).await.map(|size| size as u32)
+}
+
+#[op2]
+#[serde]
+fn op_odyssey_container_items(state: &mut OpState) -> Result<Vec<ItemSlot>, JsErrorBox> {
+    backend(state).container_items().map_err(js_error)
+}
+
+/// A `withdraw` or `deposit` of a container window; no `count` means all of the item.
+#[derive(serde::Deserialize)]
+struct TransferRequest {
+    direction: Transfer,
+    id: u32,
+    count: Option<u32>,
+}
+
+#[op2]
+async fn op_odyssey_container_transfer(
+    state: Rc<RefCell<OpState>>,
+    #[serde] request: TransferRequest,
+) -> Result<u32, JsErrorBox> {
+    let bot = backend(&state.borrow());
+    cancellable(&state, bot.transfer(request.direction, request.id, request.count)).await
+}
+
+#[op2(fast)]
+fn op_odyssey_close_window(state: &mut OpState) {
+    backend(state).close_window();
+}
+
+#[op2]
 async fn op_odyssey_goto(state: Rc<RefCell<OpState>>, #[serde] goal: Goal) -> Result<(), JsErrorBox> {
     let bot = backend(&state.borrow());
     cancellable(&state, bot.goto(goal)).await
@@ -244,6 +278,10 @@ deno_core::extension!(
         op_odyssey_attack,
         op_odyssey_interact,
         op_odyssey_craft,
+        op_odyssey_open_container,
+        op_odyssey_container_items,
+        op_odyssey_container_transfer,
+        op_odyssey_close_window,
         op_odyssey_goto,
         op_odyssey_wait_ticks,
     ],

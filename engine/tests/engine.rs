@@ -462,3 +462,25 @@ async function craftSome(bot) {
     let short = errors[1].as_str().unwrap();
     assert!(short.starts_with("I cannot make wooden_pickaxe because I need:") && short.contains("2 more stick"), "{short}");
 }
+
+#[test]
+fn chests_take_and_give_back_items() {
+    let skill = r#"
+async function store(bot) {
+  const chest = await bot.openContainer(bot.blockAt(new Vec3(1, 5, 0)));
+  await chest.deposit("cobblestone", null, 5);
+  const stored = chest.containerItems().map((item) => [item.name, item.count]);
+  await chest.withdraw(mcData.itemsByName.cobblestone.id, null, 2);
+  const found = chest.findContainerItem("cobblestone").count;
+  chest.close();
+  let closed;
+  try { chest.containerItems(); } catch (err) { closed = err.message; }
+  return [stored, found, bot.inventory.count("cobblestone"), closed];
+}"#;
+    let (bot, engine, _dir) = start(&[("store", skill)]);
+    bot.set_block(BlockPos::new(1, 5, 0), "chest");
+    bot.give(36, "cobblestone", 8);
+    let outcome = block_on(engine.run("store", vec![], LIMIT)).unwrap();
+    assert!(outcome.success, "{:?}", outcome.error);
+    assert_eq!(outcome.result, json!([[["cobblestone", 5]], 3, 5, "container: no container is open"]));
+}

@@ -55,6 +55,8 @@ pub struct Bot {
     link: watch::Receiver<LinkState>,
     pub(crate) received_chat: Arc<Mutex<Vec<String>>>,
     pub(crate) events: Arc<crate::events::EventHub>,
+    /// The container window the bot has open, if any (closed when dropped).
+    pub(crate) open_window: Mutex<Option<azalea::container::ContainerHandle>>,
     closed: std::sync::atomic::AtomicBool,
 }
 
@@ -107,6 +109,7 @@ impl Bot {
             link,
             received_chat,
             events,
+            open_window: Mutex::new(None),
             closed: Default::default(),
         };
         bot.wait_for_nearby_chunks(opts.spawn_timeout.min(CHUNK_WAIT)).await;

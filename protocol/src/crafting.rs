@@ -4,6 +4,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::inventory::item_name;
 use crate::world::to_azalea;
 use crate::{BlockPos, Bot, ProtocolError};
 
@@ -62,10 +63,7 @@ impl Bot {
     /// Crafts `recipe` `times` times, at the crafting table at `table` or in the inventory's
     /// own grid, and waits until the results are in the inventory.
     pub async fn craft(&self, recipe: &CraftRecipe, times: u32, table: Option<BlockPos>) -> Result<(), ProtocolError> {
-        let name = crate::registry::registry()
-            .item_by_id(recipe.result.id)
-            .map(|item| item.name.clone())
-            .unwrap_or_else(|| recipe.result.id.to_string());
+        let name = item_name(recipe.result.id);
         let fail = |reason: String| ProtocolError::Craft { item: name.clone(), reason };
         let grid = if table.is_some() { TABLE_GRID } else { INVENTORY_GRID };
         let layout = recipe.layout(grid.width).ok_or_else(|| fail("the recipe needs a crafting table".into()))?;
@@ -145,8 +143,4 @@ impl Bot {
 fn registry_id(stack: &azalea::inventory::ItemStack) -> u32 {
     use azalea::registry::Registry;
     stack.kind().to_u32()
-}
-
-fn item_name(id: u32) -> String {
-    crate::registry::registry().item_by_id(id).map(|item| item.name.clone()).unwrap_or_else(|| id.to_string())
 }

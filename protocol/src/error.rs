@@ -23,6 +23,8 @@ pub enum ProtocolError {
     Equip { destination: &'static str, reason: String },
     #[error("cannot craft {item}: {reason}")]
     Craft { item: String, reason: String },
+    #[error("container: {0}")]
+    Container(String),
     #[error("another window is open; close it first")]
     WindowOpen,
     #[error("cannot place a block at {pos}: {reason}")]

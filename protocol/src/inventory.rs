@@ -39,3 +39,8 @@ impl Bot {
 pub(crate) fn bare_name(name: &str) -> &str {
     name.strip_prefix("minecraft:").unwrap_or(name)
 }
+
+/// An item's registry name by id, or the id itself when unknown.
+pub(crate) fn item_name(id: u32) -> String {
+    crate::registry::registry().item_by_id(id).map(|item| item.name.clone()).unwrap_or_else(|| id.to_string())
+}

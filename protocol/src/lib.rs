@@ -4,6 +4,7 @@
 
 mod chat;
 mod connection;
+mod containers;
 mod crafting;
 mod digging;
 mod entities;
@@ -19,6 +20,7 @@ mod types;
 mod world;
 
 pub use connection::{Bot, ConnectOptions};
+pub use containers::Transfer;
 pub use crafting::{CraftRecipe, CraftResult};
 pub use entities::EntityInfo;
 pub use equipment::Destination;

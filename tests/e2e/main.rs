@@ -3,6 +3,7 @@
 
 mod bot_api;
 mod connection;
+mod containers;
 mod crafting;
 mod exec_cli;
 mod server_fixture;

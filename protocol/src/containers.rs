@@ -1,0 +1,126 @@
+//! Chests and other storage windows: open one, list it, move items in and out by clicks.
+
+use azalea::container::ContainerHandle;
+use azalea::registry::Registry;
+use serde::{Deserialize, Serialize};
+
+use crate::world::to_azalea;
+use crate::{BlockPos, Bot, ItemSlot, ProtocolError};
+
+/// Player slots every container window ends with (main inventory and hotbar).
+const PLAYER_SLOTS: usize = 36;
+/// How long the server may take to confirm a transfer.
+const CONFIRM_TICKS: u32 = 20;
+
+/// Which way items go.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase")]
+pub enum Transfer {
+    /// From the container into the inventory.
+    Withdraw,
+    /// From the inventory into the container.
+    Deposit,
+}
+
+impl Bot {
+    /// Opens the container at `pos` (walk within reach first) and returns how many slots it has.
+    pub async fn open_container(&self, pos: BlockPos) -> Result<usize, ProtocolError> {
+        self.ensure_connected()?;
+        self.close_window();
+        let handle = self
+            .client
+            .open_container_at(to_azalea(pos))
+            .await
+            .ok_or_else(|| ProtocolError::Container(format!("the container at {pos} did not open (is it within reach?)")))?;
+        let size = handle.slots().map(|slots| slots.len().saturating_sub(PLAYER_SLOTS)).unwrap_or_default();
+        *self.open_window.lock().expect("window lock") = Some(handle);
+        Ok(size)
+    }
+
+    /// What the open container holds, by container slot.
+    pub fn container_items(&self) -> Result<Vec<ItemSlot>, ProtocolError> {
+        let slots = self.open_window_slots()?;
+        let size = slots.len() - PLAYER_SLOTS;
+        Ok(slots[..size]
+            .iter()
+            .enumerate()
+            .filter(|(_, stack)| stack.is_present())
+            .map(|(slot, stack)| ItemSlot::new(slot as u16, stack.kind().to_u32(), stack.count().max(0) as u32))
+            .collect())
+    }
+
+    /// Moves `count` of item `id` (all of it when `None`) between the open container and the
+    /// inventory; returns how many moved.
+    pub async fn transfer(&self, direction: Transfer, id: u32, count: Option<u32>) -> Result<u32, ProtocolError> {
+        let slots = self.open_window_slots()?;
+        let size = slots.len() - PLAYER_SLOTS;
+        let (from, to) = match direction {
+            Transfer::Withdraw => (0..size, size..slots.len()),
+            Transfer::Deposit => (size..slots.len(), 0..size),
+        };
+        let count_in = |range: &std::ops::Range<usize>, slots: &[azalea::inventory::ItemStack]| -> u32 {
+            slots[range.clone()].iter().filter(|s| s.is_present() && s.kind().to_u32() == id).map(|s| s.count() as u32).sum()
+        };
+        let available = count_in(&from, &slots);
+        let wanted = count.unwrap_or(available);
+        if wanted > available {
+            let name = crate::inventory::item_name(id);
+            let place = if direction == Transfer::Withdraw { "the container" } else { "the inventory" };
+            return Err(ProtocolError::Container(format!("{place} holds {available} {name}, not {wanted}")));
+        }
+        let target_before = count_in(&to, &slots);
+        let window = self.window_handle()?;
+        let mut left = wanted;
+        while left > 0 {
+            let slots = self.open_window_slots()?;
+            let Some(source) = from.clone().find(|&s| slots[s].is_present() && slots[s].kind().to_u32() == id) else {
+                break;
+            };
+            let stack = slots[source].count() as u32;
+            if stack <= left {
+                window.shift_click(source);
+                left -= stack;
+            } else {
+                let target = to
+                    .clone()
+                    .find(|&s| slots[s].is_present() && slots[s].kind().to_u32() == id && (slots[s].count() as u32) + left <= 64)
+                    .or_else(|| to.clone().find(|&s| !slots[s].is_present()))
+                    .ok_or_else(|| ProtocolError::Container("there is no room for it".into()))?;
+                window.left_click(source);
+                for _ in 0..left {
+                    window.right_click(target);
+                }
+                window.left_click(source);
+                left = 0;
+            }
+            self.wait_ticks(1).await?;
+        }
+        for _ in 0..CONFIRM_TICKS {
+            let moved = count_in(&to, &self.open_window_slots()?).saturating_sub(target_before);
+            if moved >= wanted {
+                return Ok(moved);
+            }
+            self.wait_ticks(1).await?;
+        }
+        Err(ProtocolError::Container(format!("the server did not move {wanted} {}", crate::inventory::item_name(id))))
+    }
+
+    /// Closes the open container window, if any.
+    pub fn close_window(&self) {
+        if let Some(handle) = self.open_window.lock().expect("window lock").take() {
+            handle.close();
+        }
+    }
+
+    fn window_handle(&self) -> Result<azalea::container::ContainerHandleRef, ProtocolError> {
+        let guard = self.open_window.lock().expect("window lock");
+        let handle: &ContainerHandle = guard.as_ref().ok_or_else(|| ProtocolError::Container("no container is open".into()))?;
+        Ok(azalea::container::ContainerHandleRef::new(handle.id(), self.client.clone()))
+    }
+
+    fn open_window_slots(&self) -> Result<Vec<azalea::inventory::ItemStack>, ProtocolError> {
+        self.ensure_connected()?;
+        let handle = self.window_handle()?;
+        handle.slots().ok_or_else(|| ProtocolError::Container("the container window was closed".into()))
+    }
+}
