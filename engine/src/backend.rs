@@ -45,8 +45,12 @@ pub trait BotBackend: Send + Sync {
     async fn open_container(&self, pos: BlockPos) -> Result<usize, ProtocolError>;
     /// What the open container holds.
     fn container_items(&self) -> Result<Vec<ItemSlot>, ProtocolError>;
-    /// Moves `count` of item `id` (all when `None`) into or out of the open container.
-    async fn transfer(&self, direction: Transfer, id: u32, count: Option<u32>) -> Result<u32, ProtocolError>;
+    /// Moves `count` of item `id` (all when `None`) into or out of the open container, through
+    /// container slot `slot` when given.
+    async fn transfer(&self, direction: Transfer, id: u32, count: Option<u32>, slot: Option<usize>)
+    -> Result<u32, ProtocolError>;
+    /// The open window's data properties by id (a furnace's fuel and progress).
+    fn window_data(&self) -> std::collections::HashMap<u16, u16>;
     fn close_window(&self);
     /// The world's clock, once the server has sent it.
     fn time(&self) -> Option<WorldTime>;
@@ -128,8 +132,17 @@ impl BotBackend for Bot {
     fn container_items(&self) -> Result<Vec<ItemSlot>, ProtocolError> {
         Bot::container_items(self)
     }
-    async fn transfer(&self, direction: Transfer, id: u32, count: Option<u32>) -> Result<u32, ProtocolError> {
-        Bot::transfer(self, direction, id, count).await
+    async fn transfer(
+        &self,
+        direction: Transfer,
+        id: u32,
+        count: Option<u32>,
+        slot: Option<usize>,
+    ) -> Result<u32, ProtocolError> {
+        Bot::transfer(self, direction, id, count, slot).await
+    }
+    fn window_data(&self) -> std::collections::HashMap<u16, u16> {
+        Bot::window_data(self)
     }
     fn close_window(&self) {
         Bot::close_window(self)

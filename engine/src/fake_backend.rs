@@ -314,7 +314,13 @@ impl BotBackend for FakeBot {
     }
 
     /// Moves whole items between two lists, as many as asked.
-    async fn transfer(&self, direction: Transfer, id: u32, count: Option<u32>) -> Result<u32, ProtocolError> {
+    async fn transfer(
+        &self,
+        direction: Transfer,
+        id: u32,
+        count: Option<u32>,
+        slot: Option<usize>,
+    ) -> Result<u32, ProtocolError> {
         let mut guard = self.world.lock().unwrap();
         let world = &mut *guard;
         let open = world.open.ok_or_else(|| ProtocolError::Container("no container is open".into()))?;
@@ -335,14 +341,24 @@ impl BotBackend for FakeBot {
             left -= taken;
         }
         from.retain(|item| item.count > 0);
-        match to.iter_mut().find(|item| item.id == id) {
+        let into_slot = |item: &ItemSlot| direction == Transfer::Withdraw || slot.is_none_or(|s| item.slot as usize == s);
+        match to.iter_mut().find(|item| item.id == id && into_slot(item)) {
             Some(item) => item.count += wanted,
             None => {
-                let slot = (0..=44).find(|slot| to.iter().all(|item| item.slot != *slot)).unwrap_or(0);
-                to.push(ItemSlot::new(slot.max(if direction == Transfer::Withdraw { 9 } else { 0 }), id, wanted));
+                let first_free = if direction == Transfer::Withdraw { 9 } else { 0 };
+                let free = (first_free..=44).find(|s| to.iter().all(|item| item.slot != *s)).unwrap_or(first_free);
+                let target = match (direction, slot) {
+                    (Transfer::Deposit, Some(slot)) => slot as u16,
+                    _ => free,
+                };
+                to.push(ItemSlot::new(target, id, wanted));
             }
         }
         Ok(wanted)
+    }
+
+    fn window_data(&self) -> HashMap<u16, u16> {
+        HashMap::new()
     }
 
     fn close_window(&self) {

@@ -218,12 +218,14 @@ fn op_odyssey_container_items(state: &mut OpState) -> Result<Vec<ItemSlot>, JsEr
     backend(state).container_items().map_err(js_error)
 }
 
-/// A `withdraw` or `deposit` of a container window; no `count` means all of the item.
+/// A `withdraw` or `deposit` of a container window; no `count` means all of the item, no
+/// `slot` any slot of the container.
 #[derive(serde::Deserialize)]
 struct TransferRequest {
     direction: Transfer,
     id: u32,
     count: Option<u32>,
+    slot: Option<usize>,
 }
 
 #[op2]
@@ -232,7 +234,16 @@ async fn op_odyssey_container_transfer(
     #[serde] request: TransferRequest,
 ) -> Result<u32, JsErrorBox> {
     let bot = backend(&state.borrow());
-    cancellable(&state, bot.transfer(request.direction, request.id, request.count)).await
+    cancellable(&state, bot.transfer(request.direction, request.id, request.count, request.slot)).await
+}
+
+/// The open window's data properties as a list indexed by property id.
+#[op2]
+#[serde]
+fn op_odyssey_window_data(state: &mut OpState) -> Vec<u16> {
+    let data = backend(state).window_data();
+    let len = data.keys().max().map_or(0, |last| *last as usize + 1);
+    (0..len).map(|id| data.get(&(id as u16)).copied().unwrap_or_default()).collect()
 }
 
 #[op2(fast)]
@@ -282,6 +293,7 @@ deno_core::extension!(
         op_odyssey_container_items,
         op_odyssey_container_transfer,
         op_odyssey_close_window,
+        op_odyssey_window_data,
         op_odyssey_goto,
         op_odyssey_wait_ticks,
     ],

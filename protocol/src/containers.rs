@@ -33,6 +33,7 @@ impl Bot {
             .await
             .ok_or_else(|| ProtocolError::Container(format!("the container at {pos} did not open (is it within reach?)")))?;
         let size = handle.slots().map(|slots| slots.len().saturating_sub(PLAYER_SLOTS)).unwrap_or_default();
+        self.events.window_data.lock().expect("window data lock").clear();
         *self.open_window.lock().expect("window lock") = Some(handle);
         Ok(size)
     }
@@ -49,15 +50,35 @@ impl Bot {
             .collect())
     }
 
+    /// The open window's data properties by id (a furnace: 0 fuel left, 1 fuel total,
+    /// 2 cook progress, 3 cook total, in ticks).
+    pub fn window_data(&self) -> std::collections::HashMap<u16, u16> {
+        self.events.window_data.lock().expect("window data lock").clone()
+    }
+
     /// Moves `count` of item `id` (all of it when `None`) between the open container and the
-    /// inventory; returns how many moved.
-    pub async fn transfer(&self, direction: Transfer, id: u32, count: Option<u32>) -> Result<u32, ProtocolError> {
+    /// inventory, through one container slot when `slot` is given (a furnace's input or fuel);
+    /// returns how many moved.
+    pub async fn transfer(
+        &self,
+        direction: Transfer,
+        id: u32,
+        count: Option<u32>,
+        slot: Option<usize>,
+    ) -> Result<u32, ProtocolError> {
         let slots = self.open_window_slots()?;
         let size = slots.len() - PLAYER_SLOTS;
-        let (from, to) = match direction {
-            Transfer::Withdraw => (0..size, size..slots.len()),
-            Transfer::Deposit => (size..slots.len(), 0..size),
+        let container = match slot {
+            Some(slot) if slot < size => slot..slot + 1,
+            Some(slot) => return Err(ProtocolError::Container(format!("the container has no slot {slot}"))),
+            None => 0..size,
         };
+        let (from, to) = match direction {
+            Transfer::Withdraw => (container, size..slots.len()),
+            Transfer::Deposit => (size..slots.len(), container),
+        };
+        // Shift-clicking lets the server choose the slot: only right for "anywhere".
+        let exact = slot.is_some() && direction == Transfer::Deposit;
         let count_in = |range: &std::ops::Range<usize>, slots: &[azalea::inventory::ItemStack]| -> u32 {
             slots[range.clone()].iter().filter(|s| s.is_present() && s.kind().to_u32() == id).map(|s| s.count() as u32).sum()
         };
@@ -77,7 +98,7 @@ impl Bot {
                 break;
             };
             let stack = slots[source].count() as u32;
-            if stack <= left {
+            if stack <= left && !exact {
                 window.shift_click(source);
                 left -= stack;
             } else {
@@ -86,12 +107,13 @@ impl Bot {
                     .find(|&s| slots[s].is_present() && slots[s].kind().to_u32() == id && (slots[s].count() as u32) + left <= 64)
                     .or_else(|| to.clone().find(|&s| !slots[s].is_present()))
                     .ok_or_else(|| ProtocolError::Container("there is no room for it".into()))?;
+                let moved = left.min(stack);
                 window.left_click(source);
-                for _ in 0..left {
+                for _ in 0..moved {
                     window.right_click(target);
                 }
                 window.left_click(source);
-                left = 0;
+                left -= moved;
             }
             self.wait_ticks(1).await?;
         }

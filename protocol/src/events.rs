@@ -47,6 +47,8 @@ pub(crate) struct EventHub {
     /// Entity names by id, for `EntityGone` (the removal packet carries only ids).
     names: Mutex<HashMap<i32, String>>,
     pub(crate) time: Mutex<Option<WorldTime>>,
+    /// The open window's data properties (a furnace's fuel and progress), by property id.
+    pub(crate) window_data: Mutex<HashMap<u16, u16>>,
 }
 
 impl EventHub {
@@ -87,6 +89,9 @@ impl EventHub {
             }),
             ClientboundGamePacket::SetHealth(health) => {
                 self.push(BotEvent::Health { health: health.health, food: health.food })
+            }
+            ClientboundGamePacket::ContainerSetData(data) => {
+                self.window_data.lock().expect("window data lock").insert(data.id, data.value);
             }
             ClientboundGamePacket::SetTime(time) => {
                 // The overworld's clock is the first the server registers.

@@ -8,4 +8,5 @@ mod crafting;
 mod exec_cli;
 mod server_fixture;
 mod skill_limits;
+mod smelting;
 mod support;

@@ -7,9 +7,12 @@
 // from the server's own slots.
 'use strict'
 
+const { properties } = require('./smelting')
+
 // Menu ids of 26.1's menu registry.
 const CRAFTING_TABLE_MENU = 12
 const CHEST_MENU = 2 // minecraft:generic_9x3
+const FURNACE_MENU = 14
 const TABLE_GRID = [1, 9]
 const INVENTORY_GRID = [1, 4]
 const CHEST_SLOTS = 27
@@ -24,6 +27,11 @@ module.exports.server = function (serv) {
     serv.onBlockInteraction('crafting_table', ({ player }) => {
       if (player.crouching) return false
       player.openCraftingTable()
+      return true
+    })
+    serv.onBlockInteraction('furnace', ({ player, block }) => {
+      if (player.crouching) return false
+      player.openFurnace(block.position)
       return true
     })
     // Replaces flying-squid's handler, which opens an empty window and keeps nothing.
@@ -97,6 +105,30 @@ function injectCrafting (player, serv) {
       }
     }
     opened(chest, handler, () => {})
+  }
+
+  player.openFurnace = (position) => {
+    const furnace = serv.furnaceAt(position)
+    const window = openWindow('minecraft:furnace', FURNACE_MENU, 'container.furnace')
+    const windowId = player.windowId
+    const show = () => {
+      furnace.slots.forEach((item, slot) => { window.slots[slot] = copy(item, slot) })
+      sendWindow(window, windowId)
+      properties(furnace).forEach((value, property) => {
+        player._client.write('craft_progress_bar', { windowId, property, value })
+      })
+    }
+    furnace.slots.forEach((item, slot) => { window.slots[slot] = copy(item, slot) })
+    const handler = {
+      click (click) {
+        click.item = window.slots[click.slot] ?? null
+        window.acceptClick(click)
+        for (let slot = 0; slot < furnace.slots.length; slot++) furnace.slots[slot] = copy(window.slots[slot])
+      }
+    }
+    furnace.viewers.add(show)
+    opened(window, handler, () => furnace.viewers.delete(show))
+    show()
   }
 
   /** Registers an open window: clicks go to `handler`, then the player's slots are synced. */
