@@ -1,6 +1,10 @@
 //! Other entities the bot sees, and acting on them.
 
+use azalea::buf::AzBufVar;
 use azalea::core::entity_id::MinecraftEntityId;
+use azalea::protocol::packets::game::s_interact::InteractionHand;
+use azalea::protocol::packets::game::{ServerboundAttack, ServerboundGamePacket, ServerboundSwing};
+use azalea::protocol::write::serialize_packet;
 use azalea::ecs::entity::Entity;
 use azalea::ecs::query::Without;
 use azalea::entity::metadata::{Health, ItemItem};
@@ -80,8 +84,21 @@ impl Bot {
 
     /// Hits the entity with what the bot holds.
     pub async fn attack(&self, id: i32) -> Result<(), ProtocolError> {
-        let entity = self.entity_in_reach(id)?;
-        self.client.attack(entity);
+        self.entity_in_reach(id)?;
+        // azalea 0.16's ServerboundAttack writes the entity id as a fixed-width int where the
+        // protocol has a VarInt (servers then read id 0), so the packet is written by hand:
+        // azalea's own packet id, then the id as a VarInt.
+        let template = ServerboundGamePacket::Attack(ServerboundAttack { entity_id: MinecraftEntityId(0) });
+        let encoded = serialize_packet(&template).map_err(|err| self.lost(format!("cannot encode an attack: {err}")))?;
+        let mut packet = encoded[..encoded.len() - 4].to_vec();
+        id.azalea_write_var(&mut packet).expect("writing to a Vec cannot fail");
+        let sent = self.client.with_raw_connection_mut(|mut connection| {
+            connection.net_conn().map(|network| network.write_raw(&packet).is_ok())
+        });
+        if sent != Some(true) {
+            return Err(self.lost("the attack could not be sent"));
+        }
+        self.client.write_packet(ServerboundSwing { hand: InteractionHand::MainHand });
         self.wait_ticks(1).await
     }
 

@@ -25,6 +25,8 @@ pub enum BotEvent {
     Health { health: f32, food: u32 },
     EntitySpawn { id: i32, name: String, position: Vec3 },
     EntityGone { id: i32, name: String },
+    /// An entity's death (its body stays a moment before it is gone).
+    EntityDead { id: i32 },
     PlayerCollect { collector: i32, collected: i32, count: u32 },
     /// The connection ended.
     End { reason: String },
@@ -81,6 +83,10 @@ impl EventHub {
                     let name = self.names.lock().expect("names lock").remove(&id.0).unwrap_or_default();
                     self.push(BotEvent::EntityGone { id: id.0, name });
                 }
+            }
+            // Entity event 3 is a living entity's death.
+            ClientboundGamePacket::EntityEvent(event) if event.event_id == 3 => {
+                self.push(BotEvent::EntityDead { id: event.entity_id.0 })
             }
             ClientboundGamePacket::TakeItemEntity(take) => self.push(BotEvent::PlayerCollect {
                 collector: take.player_id.0,

@@ -2,6 +2,7 @@
 //! (flying-squid speaking Minecraft 26.1) on 127.0.0.1.
 
 mod bot_api;
+mod combat;
 mod connection;
 mod containers;
 mod crafting;

@@ -2,7 +2,7 @@
 // Server events are pumped from Rust only while someone listens for one; physicsTick fires
 // each game tick while it has listeners. Listeners belong to the skill run that added them.
 const SERVER_EVENTS = ["chat", "message", "messagestr", "spawn", "death", "health", "entitySpawn",
-  "entityGone", "itemDrop", "playerCollect", "end"];
+  "entityGone", "entityDead", "itemDrop", "playerCollect", "end"];
 const TICK_EVENTS = ["physicsTick", "physicTick"];
 
 let listeners = new Map();
@@ -74,6 +74,9 @@ export function inject(bot, ops) {
       }
       case "entityGone":
         bot.emit("entityGone", { id: event.id, name: event.name });
+        break;
+      case "entityDead":
+        bot.emit("entityDead", entityOf(event.id, { id: event.id }));
         break;
       case "playerCollect":
         bot.emit("playerCollect", entityOf(event.collector, { id: event.collector }), { id: event.collected, count: event.count });

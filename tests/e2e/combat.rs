@@ -1,0 +1,61 @@
+//! Combat on the test server: a summoned mob is killed and its drop picked up.
+
+use std::sync::Arc;
+use std::time::Duration;
+
+use agent::bundled_server::BundledServer;
+use engine::{Engine, SkillLibrary};
+use serde_json::json;
+
+use crate::support::{connect, runtime};
+
+const KILL_ZOMBIE: &str = r#"
+async function killZombie(bot) {
+  bot.chat(`/give ${bot.username} iron_sword 1`);
+  for (let tick = 0; tick < 60 && bot.inventory.count("iron_sword") < 1; tick++) await bot.waitForTicks(1);
+  await bot.equip("iron_sword", "hand");
+  const feet = bot.entity.position.floored();
+  bot.chat(`/summon zombie ${feet.x + 2} ${feet.y} ${feet.z}`);
+  let zombie = null;
+  for (let tick = 0; tick < 100 && !zombie; tick++) {
+    await bot.waitForTicks(1);
+    zombie = bot.nearestEntity((entity) => entity.name === "zombie");
+  }
+  if (!zombie) throw new Error("the zombie never appeared");
+  let dead = false;
+  let gone = false;
+  bot.on("entityDead", (entity) => { if (entity.id === zombie.id) dead = true; });
+  bot.on("entityGone", (entity) => { if (entity.id === zombie.id) gone = true; });
+  let hits = 0;
+  while (!dead && hits < 10) {
+    await bot.attack(zombie);
+    hits += 1;
+    await bot.waitForTicks(12);
+  }
+  for (let tick = 0; tick < 60 && !gone; tick++) await bot.waitForTicks(1);
+  let drop = null;
+  for (let tick = 0; tick < 60 && !drop; tick++) {
+    drop = bot.nearestEntity((entity) => entity.name === "item");
+    if (!drop) await bot.waitForTicks(1);
+  }
+  if (drop) {
+    const at = drop.position.floored();
+    await bot.pathfinder.goto(new GoalBlock(at.x, feet.y, at.z)).catch(() => {});
+  }
+  for (let tick = 0; tick < 60 && bot.inventory.count("rotten_flesh") < 1; tick++) await bot.waitForTicks(1);
+  return { dead, gone, hits, flesh: bot.inventory.count("rotten_flesh") };
+}"#;
+
+#[test]
+fn a_summoned_zombie_is_killed_and_its_drop_picked_up() {
+    let skills = tempfile::tempdir().unwrap();
+    std::fs::write(skills.path().join("killZombie.js"), KILL_ZOMBIE).unwrap();
+    let server = BundledServer::start().unwrap();
+    let runtime = runtime();
+    let bot = Arc::new(connect(&runtime, &server.address(), "fighter"));
+    let engine = Engine::start(bot.clone(), SkillLibrary::load_dir(skills.path()).unwrap()).unwrap();
+    let outcome = runtime.block_on(engine.run("killZombie", vec![], Duration::from_secs(60))).unwrap();
+    assert!(outcome.success, "{:?}\nserver log:\n{}", outcome.error, server.log());
+    // 20 health, 6 damage a hit with an iron sword: the fourth hit kills.
+    assert_eq!(outcome.result, json!({ "dead": true, "gone": true, "hits": 4, "flesh": 1 }));
+}
