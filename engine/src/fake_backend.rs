@@ -83,7 +83,7 @@ impl FakeBot {
 
 fn block_info(name: &str) -> BlockInfo {
     let id = registry().block(name).map(|block| block.id).unwrap_or_default();
-    BlockInfo { name: name.to_string(), id, state_id: 0 }
+    BlockInfo { name: name.to_string(), id, state_id: 0, properties: Default::default() }
 }
 
 #[async_trait]

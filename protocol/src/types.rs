@@ -91,4 +91,7 @@ pub struct BlockInfo {
     pub id: u32,
     #[serde(rename = "stateId")]
     pub state_id: u32,
+    /// The state's properties as the protocol names them (`age` = `"7"`, `facing` = `"north"`).
+    #[serde(default)]
+    pub properties: std::collections::BTreeMap<String, String>,
 }

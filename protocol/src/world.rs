@@ -26,10 +26,12 @@ impl Bot {
         let state = self.shared_world()?.read().get_block_state(to_azalea(pos));
         Ok(state.map(|state| {
             let kind = BlockKind::from(state);
+            let block = Box::<dyn BlockTrait>::from(state);
             BlockInfo {
-                name: Box::<dyn BlockTrait>::from(state).id().to_string(),
+                name: block.id().to_string(),
                 id: kind.to_u32(),
                 state_id: state.id() as u32,
+                properties: block.property_map().into_iter().map(|(k, v)| (k.to_string(), v.to_string())).collect(),
             }
         }))
     }

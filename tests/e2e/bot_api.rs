@@ -24,6 +24,7 @@ async function gearUp(bot) {
   let wrong;
   try { await bot.equip("dirt", "feet"); } catch (err) { wrong = err.message; }
   return {
+    groundProperties: bot.blockAt(feet.offset(0, -1, 0)).getProperties(),
     head: bot.inventory.slots[5]?.name,
     held: bot.heldItem?.name,
     placed: bot.blockAt(feet.offset(2, 0, 0)).name,
@@ -100,6 +101,7 @@ fn state_equipment_placing_and_entities_work_on_the_test_server() {
     assert!(result["wrong"].as_str().unwrap().contains("dirt cannot be worn there"), "{result}");
     assert_eq!(result["health"], 20);
     assert_eq!(result["mode"], "survival");
+    assert_eq!(result["groundProperties"], json!({ "snowy": false }), "grass_block's state, typed");
 
     let outcome = runtime.block_on(engine.run("findGolem", vec![], Duration::from_secs(30))).unwrap();
     assert!(outcome.success, "{:?}", outcome.error);

@@ -4,7 +4,9 @@ export function inject(bot, ops, { Vec3 }) {
   bot.blockAt = (point) => {
     const position = new Vec3(point).floored();
     const block = ops.op_odyssey_block_at(position);
-    return block === null ? null : { ...block, position };
+    if (block === null) return null;
+    const { properties, ...fields } = block;
+    return { ...fields, position, getProperties: () => typedProperties(properties) };
   };
 
   /**
@@ -49,4 +51,13 @@ function faceName(vector) {
     throw new TypeError("placeBlock: the face must be a unit vector such as new Vec3(0, 1, 0)");
   }
   return face;
+}
+
+/** Mineflayer's getProperties(): numbers and booleans as such, other values as strings. */
+function typedProperties(raw) {
+  const typed = {};
+  for (const [name, value] of Object.entries(raw ?? {})) {
+    typed[name] = value === "true" ? true : value === "false" ? false : /^-?\d+$/.test(value) ? Number(value) : value;
+  }
+  return typed;
 }
