@@ -7,7 +7,7 @@ use agent::bundled_server::BundledServer;
 use engine::{Engine, SkillLibrary};
 use serde_json::json;
 
-use crate::support::{connect, runtime};
+use crate::support::{connect, run_skill, runtime};
 
 const GEAR_UP: &str = r#"
 async function gearUp(bot) {
@@ -70,30 +70,13 @@ async function walkGoals(bot) {
 
 #[test]
 fn pathfinder_goals_and_background_goals_work_on_the_test_server() {
-    let skills = tempfile::tempdir().unwrap();
-    std::fs::write(skills.path().join("walkGoals.js"), WALK).unwrap();
-    let server = BundledServer::start().unwrap();
-    let runtime = runtime();
-    let bot = Arc::new(connect(&runtime, &server.address(), "walker"));
-    let engine = Engine::start(bot.clone(), SkillLibrary::load_dir(skills.path()).unwrap()).unwrap();
-    let outcome = runtime.block_on(engine.run("walkGoals", vec![], Duration::from_secs(60))).unwrap();
-    assert!(outcome.success, "{:?}", outcome.error);
-    assert_eq!(outcome.result, json!({ "near": true, "outsideSpot": true, "moving": true, "stopped": true }));
+    let result = run_skill("walker", "walkGoals", WALK, Duration::from_secs(60));
+    assert_eq!(result, json!({ "near": true, "outsideSpot": true, "moving": true, "stopped": true }));
 }
 
 #[test]
 fn state_equipment_placing_and_entities_work_on_the_test_server() {
-    let skills = tempfile::tempdir().unwrap();
-    std::fs::write(skills.path().join("gearUp.js"), GEAR_UP).unwrap();
-    std::fs::write(skills.path().join("findGolem.js"), FIND_GOLEM).unwrap();
-    let server = BundledServer::start().unwrap();
-    let runtime = runtime();
-    let bot = Arc::new(connect(&runtime, &server.address(), "builder"));
-    let engine = Engine::start(bot.clone(), SkillLibrary::load_dir(skills.path()).unwrap()).unwrap();
-
-    let outcome = runtime.block_on(engine.run("gearUp", vec![], Duration::from_secs(30))).unwrap();
-    assert!(outcome.success, "{:?}\nserver log:\n{}", outcome.error, server.log());
-    let result = &outcome.result;
+    let result = run_skill("builder", "gearUp", GEAR_UP, Duration::from_secs(30));
     assert_eq!(result["head"], "iron_helmet");
     assert_eq!(result["held"], "dirt");
     assert_eq!(result["placed"], "dirt", "the server placed the block: {result}");
@@ -103,9 +86,8 @@ fn state_equipment_placing_and_entities_work_on_the_test_server() {
     assert_eq!(result["mode"], "survival");
     assert_eq!(result["groundProperties"], json!({ "snowy": false }), "grass_block's state, typed");
 
-    let outcome = runtime.block_on(engine.run("findGolem", vec![], Duration::from_secs(30))).unwrap();
-    assert!(outcome.success, "{:?}", outcome.error);
-    assert_eq!(outcome.result, json!({ "name": "iron_golem", "type": "mob", "listed": true }));
+    let result = run_skill("spotter", "findGolem", FIND_GOLEM, Duration::from_secs(30));
+    assert_eq!(result, json!({ "name": "iron_golem", "type": "mob", "listed": true }));
 }
 
 const LISTEN: &str = r#"

@@ -1,13 +1,10 @@
 //! Combat on the test server: a summoned mob is killed and its drop picked up.
 
-use std::sync::Arc;
 use std::time::Duration;
 
-use agent::bundled_server::BundledServer;
-use engine::{Engine, SkillLibrary};
 use serde_json::json;
 
-use crate::support::{connect, runtime};
+use crate::support::run_skill;
 
 const KILL_ZOMBIE: &str = r#"
 async function killZombie(bot) {
@@ -48,14 +45,7 @@ async function killZombie(bot) {
 
 #[test]
 fn a_summoned_zombie_is_killed_and_its_drop_picked_up() {
-    let skills = tempfile::tempdir().unwrap();
-    std::fs::write(skills.path().join("killZombie.js"), KILL_ZOMBIE).unwrap();
-    let server = BundledServer::start().unwrap();
-    let runtime = runtime();
-    let bot = Arc::new(connect(&runtime, &server.address(), "fighter"));
-    let engine = Engine::start(bot.clone(), SkillLibrary::load_dir(skills.path()).unwrap()).unwrap();
-    let outcome = runtime.block_on(engine.run("killZombie", vec![], Duration::from_secs(60))).unwrap();
-    assert!(outcome.success, "{:?}\nserver log:\n{}", outcome.error, server.log());
+    let result = run_skill("fighter", "killZombie", KILL_ZOMBIE, Duration::from_secs(60));
     // 20 health, 6 damage a hit with an iron sword: the fourth hit kills.
-    assert_eq!(outcome.result, json!({ "dead": true, "gone": true, "hits": 4, "flesh": 1 }));
+    assert_eq!(result, json!({ "dead": true, "gone": true, "hits": 4, "flesh": 1 }));
 }

@@ -1,13 +1,10 @@
 //! Chests on the test server: what goes in stays in, and comes back out.
 
-use std::sync::Arc;
 use std::time::Duration;
 
-use agent::bundled_server::BundledServer;
-use engine::{Engine, SkillLibrary};
 use serde_json::json;
 
-use crate::support::{connect, runtime};
+use crate::support::run_skill;
 
 const USE_CHEST: &str = r#"
 async function useChest(bot) {
@@ -32,13 +29,6 @@ async function useChest(bot) {
 
 #[test]
 fn a_chest_keeps_what_is_deposited_and_gives_it_back() {
-    let skills = tempfile::tempdir().unwrap();
-    std::fs::write(skills.path().join("useChest.js"), USE_CHEST).unwrap();
-    let server = BundledServer::start().unwrap();
-    let runtime = runtime();
-    let bot = Arc::new(connect(&runtime, &server.address(), "keeper"));
-    let engine = Engine::start(bot.clone(), SkillLibrary::load_dir(skills.path()).unwrap()).unwrap();
-    let outcome = runtime.block_on(engine.run("useChest", vec![], Duration::from_secs(60))).unwrap();
-    assert!(outcome.success, "{:?}\nserver log:\n{}", outcome.error, server.log());
-    assert_eq!(outcome.result, json!({ "inside": [["cobblestone", 8]], "carried": 12 }));
+    let result = run_skill("keeper", "useChest", USE_CHEST, Duration::from_secs(60));
+    assert_eq!(result, json!({ "inside": [["cobblestone", 8]], "carried": 12 }));
 }

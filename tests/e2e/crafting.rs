@@ -1,13 +1,10 @@
 //! Crafting on the test server: the inventory's 2x2 grid, then a placed crafting table.
 
-use std::sync::Arc;
 use std::time::Duration;
 
-use agent::bundled_server::BundledServer;
-use engine::{Engine, SkillLibrary};
 use serde_json::json;
 
-use crate::support::{connect, runtime};
+use crate::support::run_skill;
 
 const CRAFT_PICKAXE: &str = r#"
 async function craftPickaxe(bot) {
@@ -38,16 +35,9 @@ async function craftPickaxe(bot) {
 
 #[test]
 fn planks_sticks_a_table_and_a_pickaxe_are_crafted_on_the_test_server() {
-    let skills = tempfile::tempdir().unwrap();
-    std::fs::write(skills.path().join("craftPickaxe.js"), CRAFT_PICKAXE).unwrap();
-    let server = BundledServer::start().unwrap();
-    let runtime = runtime();
-    let bot = Arc::new(connect(&runtime, &server.address(), "crafter"));
-    let engine = Engine::start(bot.clone(), SkillLibrary::load_dir(skills.path()).unwrap()).unwrap();
-    let outcome = runtime.block_on(engine.run("craftPickaxe", vec![], Duration::from_secs(60))).unwrap();
-    assert!(outcome.success, "{:?}\nserver log:\n{}", outcome.error, server.log());
+    let result = run_skill("crafter", "craftPickaxe", CRAFT_PICKAXE, Duration::from_secs(60));
     assert_eq!(
-        outcome.result,
+        result,
         json!({
             "logs": 0, "planks": 3, "sticks": 2, "tables": 0, "pickaxes": 1,
             "refused": "I cannot make wooden_pickaxe because I need: a crafting table nearby"

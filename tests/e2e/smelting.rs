@@ -1,13 +1,10 @@
 //! A furnace on the test server: fuel and raw iron in, iron ingots out.
 
-use std::sync::Arc;
 use std::time::Duration;
 
-use agent::bundled_server::BundledServer;
-use engine::{Engine, SkillLibrary};
 use serde_json::json;
 
-use crate::support::{connect, runtime};
+use crate::support::run_skill;
 
 const SMELT_IRON: &str = r#"
 async function smeltIron(bot) {
@@ -34,16 +31,9 @@ async function smeltIron(bot) {
 
 #[test]
 fn raw_iron_smelts_into_ingots_in_a_placed_furnace() {
-    let skills = tempfile::tempdir().unwrap();
-    std::fs::write(skills.path().join("smeltIron.js"), SMELT_IRON).unwrap();
-    let server = BundledServer::start().unwrap();
-    let runtime = runtime();
-    let bot = Arc::new(connect(&runtime, &server.address(), "smelter"));
-    let engine = Engine::start(bot.clone(), SkillLibrary::load_dir(skills.path()).unwrap()).unwrap();
-    let outcome = runtime.block_on(engine.run("smeltIron", vec![], Duration::from_secs(60))).unwrap();
-    assert!(outcome.success, "{:?}\nserver log:\n{}", outcome.error, server.log());
+    let result = run_skill("smelter", "smeltIron", SMELT_IRON, Duration::from_secs(60));
     assert_eq!(
-        outcome.result,
+        result,
         json!({ "output": ["iron_ingot", 2], "ingots": 2, "rawLeft": 0, "sawProgress": true, "sawFuel": true })
     );
 }

@@ -40,3 +40,17 @@ pub fn wait_until(what: &str, limit: Duration, mut condition: impl FnMut() -> bo
         std::thread::sleep(Duration::from_millis(50));
     }
 }
+
+/// Runs one skill, given as source, with a bot of its own on a fresh test server, and returns
+/// what it returned; a failing skill fails the test with the server's log.
+pub fn run_skill(username: &str, skill: &str, source: &str, limit: Duration) -> serde_json::Value {
+    let skills = tempfile::tempdir().unwrap();
+    std::fs::write(skills.path().join(format!("{skill}.js")), source).unwrap();
+    let server = agent::bundled_server::BundledServer::start().unwrap();
+    let runtime = runtime();
+    let bot = std::sync::Arc::new(connect(&runtime, &server.address(), username));
+    let engine = engine::Engine::start(bot, engine::SkillLibrary::load_dir(skills.path()).unwrap()).unwrap();
+    let outcome = runtime.block_on(engine.run(skill, vec![], limit)).unwrap();
+    assert!(outcome.success, "{skill} failed: {:?}\nserver log:\n{}", outcome.error, server.log());
+    outcome.result
+}
