@@ -5,6 +5,7 @@ use std::time::{Duration, Instant};
 
 use engine::fake_backend::FakeBot;
 use engine::{Engine, SkillLibrary};
+use protocol::{Bot, ConnectOptions};
 
 use crate::bundled_server::BundledServer;
 
@@ -15,7 +16,22 @@ const BENCH_SKILLS: &[(&str, &str)] = &[
         "async function syncOps(bot, n) { let y = 0; for (let i = 0; i < n; i++) y += bot.entity.position.y; return y; }",
     ),
     ("asyncOps", "async function asyncOps(bot, n) { for (let i = 0; i < n; i++) await bot.waitForTicks(0); return n; }"),
+    (
+        "findAround",
+        "async function findAround(bot, radius) { return bot.findBlocks({ matching: 'dirt', maxDistance: radius, count: 1e6 }).length; }",
+    ),
+    (
+        "stockLogs",
+        "async function stockLogs(bot, n) { bot.chat(`/give ${bot.username} oak_log ${n}`); \
+         for (let t = 0; t < 100 && bot.inventory.count('oak_log') < n; t++) await bot.waitForTicks(1); return bot.inventory.count('oak_log'); }",
+    ),
+    (
+        "craftPlanks",
+        "async function craftPlanks(bot, n) { const [r] = bot.recipesFor('oak_planks', null, 1, null); \
+         for (let i = 0; i < n; i++) await bot.craft(r, 1, null); return bot.inventory.count('oak_planks'); }",
+    ),
 ];
+const CRAFTS: u32 = 10;
 const SYNC_CALLS: u32 = 200_000;
 const ASYNC_CALLS: u32 = 50_000;
 const STARTS: usize = 5;
@@ -38,7 +54,7 @@ pub async fn run(process_runs: usize) -> anyhow::Result<()> {
     }
     println!("engine start to first skill done (in-memory bot): {}", summary(&mut starts));
 
-    let engine = Engine::start(Arc::new(FakeBot::new()), library)?;
+    let engine = Engine::start(Arc::new(FakeBot::new()), library.clone())?;
     for (skill, calls, what) in [
         ("syncOps", SYNC_CALLS, "op round trip, sync (bot.entity.position)"),
         ("asyncOps", ASYNC_CALLS, "op round trip, async (await bot.waitForTicks(0))"),
@@ -51,6 +67,7 @@ pub async fn run(process_runs: usize) -> anyhow::Result<()> {
 
     if process_runs > 0 {
         let server = tokio::task::spawn_blocking(BundledServer::start).await??;
+        live_bot(&server, &library).await?;
         let mut startups = Vec::new();
         for run in 0..process_runs {
             let output = tokio::process::Command::new(std::env::current_exe()?)
@@ -68,6 +85,43 @@ pub async fn run(process_runs: usize) -> anyhow::Result<()> {
         );
     }
     Ok(())
+}
+
+/// Numbers that need a connected bot: world queries, crafting latency, memory.
+async fn live_bot(server: &BundledServer, library: &SkillLibrary) -> anyhow::Result<()> {
+    let rss_before = resident_kib();
+    let bot = Arc::new(Bot::connect(ConnectOptions::new(server.address(), "benchlive")).await?);
+    let engine = Engine::start(bot.clone(), library.clone())?;
+    let rss_connected = resident_kib();
+    for radius in [32, 64] {
+        let outcome = engine.run("findAround", vec![radius.into()], Duration::from_secs(60)).await?;
+        anyhow::ensure!(outcome.success, "findBlocks failed: {:?}", outcome.error);
+        println!(
+            "findBlocks over radius {radius} (loaded chunks, {} matches): {:.2} ms",
+            outcome.result,
+            outcome.elapsed.as_secs_f64() * 1e3
+        );
+    }
+    let stocked = engine.run("stockLogs", vec![CRAFTS.into()], Duration::from_secs(30)).await?;
+    anyhow::ensure!(stocked.success, "could not get logs: {:?}", stocked.error);
+    let crafted = engine.run("craftPlanks", vec![CRAFTS.into()], Duration::from_secs(120)).await?;
+    anyhow::ensure!(crafted.success, "crafting failed: {:?}", crafted.error);
+    println!(
+        "craft latency, planks in the 2x2 grid (test server): {:.1} ms per craft ({CRAFTS} crafts)",
+        crafted.elapsed.as_secs_f64() * 1e3 / CRAFTS as f64
+    );
+    if let (Some(before), Some(connected)) = (rss_before, rss_connected) {
+        println!("memory: {connected} KiB resident with one connected bot and its engine ({} KiB for them)", connected - before);
+    }
+    bot.disconnect();
+    Ok(())
+}
+
+/// This process's resident memory (Linux), in KiB.
+fn resident_kib() -> Option<u64> {
+    let status = std::fs::read_to_string("/proc/self/status").ok()?;
+    let line = status.lines().find(|line| line.starts_with("VmRSS:"))?;
+    line.split_whitespace().nth(1)?.parse().ok()
 }
 
 /// `median (min .. max, n runs)`.
