@@ -14,6 +14,7 @@ import * as registry from "ext:odyssey/plugins/registry.js";
 import * as equipment from "ext:odyssey/plugins/equipment.js";
 import * as entities from "ext:odyssey/plugins/entities.js";
 import * as events from "ext:odyssey/plugins/events.js";
+import * as using from "ext:odyssey/plugins/using.js";
 import * as craft from "ext:odyssey/plugins/craft.js";
 import * as containers from "ext:odyssey/plugins/containers.js";
 import * as tool from "ext:odyssey/plugins/tool.js";
@@ -21,7 +22,7 @@ import * as collectBlock from "ext:odyssey/plugins/collectBlock.js";
 
 const { goals } = pathfinder;
 const plugins = [registry, events, entity, inventory, equipment, entities, world, chat, pathfinder,
-  craft, containers, tool, collectBlock];
+  using, craft, containers, tool, collectBlock];
 const bot = createBot(ops, plugins, { Vec3, goals });
 
 Object.assign(globalThis, { bot, Vec3, goals, ...goals });

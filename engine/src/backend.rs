@@ -37,6 +37,11 @@ pub trait BotBackend: Send + Sync {
     async fn equip(&self, from: u16, destination: Destination) -> Result<(), ProtocolError>;
     async fn unequip(&self, destination: Destination) -> Result<(), ProtocolError>;
     async fn attack(&self, entity_id: i32) -> Result<(), ProtocolError>;
+    /// Starts using the held item (eat, drink, draw a bow); `off_hand` picks the hand.
+    async fn activate_item(&self, off_hand: bool) -> Result<(), ProtocolError>;
+    async fn deactivate_item(&self) -> Result<(), ProtocolError>;
+    /// Right-clicks a block.
+    async fn activate_block(&self, pos: BlockPos) -> Result<(), ProtocolError>;
     /// Crafts a recipe `times` times, at the crafting table at `table` or in the inventory grid.
     async fn craft(&self, recipe: CraftRecipe, times: u32, table: Option<BlockPos>) -> Result<(), ProtocolError>;
     async fn interact(&self, entity_id: i32) -> Result<(), ProtocolError>;
@@ -116,6 +121,15 @@ impl BotBackend for Bot {
     }
     async fn attack(&self, entity_id: i32) -> Result<(), ProtocolError> {
         Bot::attack(self, entity_id).await
+    }
+    async fn activate_item(&self, off_hand: bool) -> Result<(), ProtocolError> {
+        Bot::activate_item(self, off_hand).await
+    }
+    async fn deactivate_item(&self) -> Result<(), ProtocolError> {
+        Bot::deactivate_item(self).await
+    }
+    async fn activate_block(&self, pos: BlockPos) -> Result<(), ProtocolError> {
+        Bot::activate_block(self, pos).await
     }
     async fn craft(&self, recipe: CraftRecipe, times: u32, table: Option<BlockPos>) -> Result<(), ProtocolError> {
         Bot::craft(self, &recipe, times, table).await

@@ -24,6 +24,8 @@ struct FakeWorld {
     entities: Vec<EntityInfo>,
     said: Vec<String>,
     attacked: Vec<i32>,
+    activated: Vec<BlockPos>,
+    food: u32,
     events: Vec<BotEvent>,
     /// Container contents by position, and which one is open.
     containers: HashMap<BlockPos, Vec<ItemSlot>>,
@@ -39,8 +41,11 @@ pub struct FakeBot {
 }
 
 impl FakeBot {
+    /// A fed bot at the origin with nothing around it.
     pub fn new() -> Self {
-        Self::default()
+        let bot = Self::default();
+        bot.set_food(20);
+        bot
     }
 
     pub fn set_block(&self, pos: BlockPos, name: &str) {
@@ -68,6 +73,16 @@ impl FakeBot {
     /// Everything sent through `chat`, commands included.
     pub fn said(&self) -> Vec<String> {
         self.world.lock().unwrap().said.clone()
+    }
+
+    /// Sets the food level (0-20).
+    pub fn set_food(&self, food: u32) {
+        self.world.lock().unwrap().food = food;
+    }
+
+    /// The blocks right-clicked, in order.
+    pub fn activated(&self) -> Vec<BlockPos> {
+        self.world.lock().unwrap().activated.clone()
     }
 
     /// The ids of the entities attacked, in order.
@@ -103,7 +118,7 @@ impl BotBackend for FakeBot {
             pitch: world.pitch,
             on_ground: true,
             health: 20.0,
-            food: 20,
+            food: world.food,
             food_saturation: 5.0,
             oxygen: 300,
             game_mode: "survival",
@@ -249,6 +264,27 @@ impl BotBackend for FakeBot {
             return Err(ProtocolError::NoEntity(entity_id));
         }
         world.attacked.push(entity_id);
+        Ok(())
+    }
+
+    /// Eats a food item held in the main hand: one less of it, food back to full.
+    async fn activate_item(&self, off_hand: bool) -> Result<(), ProtocolError> {
+        let mut world = self.world.lock().unwrap();
+        let hand = if off_hand { 45 } else { 36 + world.selected as u16 };
+        if let Some(held) = world.items.iter_mut().find(|item| item.slot == hand) {
+            held.count -= 1;
+            world.items.retain(|item| item.count > 0);
+            world.food = 20;
+        }
+        Ok(())
+    }
+
+    async fn deactivate_item(&self) -> Result<(), ProtocolError> {
+        Ok(())
+    }
+
+    async fn activate_block(&self, pos: BlockPos) -> Result<(), ProtocolError> {
+        self.world.lock().unwrap().activated.push(pos);
         Ok(())
     }
 

@@ -25,6 +25,7 @@ pub(crate) fn sources() -> Vec<ExtensionFileSource> {
         js_module!("plugins/world.js"),
         js_module!("plugins/chat.js"),
         js_module!("plugins/pathfinder.js"),
+        js_module!("plugins/using.js"),
         js_module!("plugins/craft.js"),
         js_module!("plugins/containers.js"),
         js_module!("plugins/tool.js"),

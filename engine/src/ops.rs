@@ -196,6 +196,24 @@ async fn op_odyssey_interact(state: Rc<RefCell<OpState>>, entity_id: i32) -> Res
 }
 
 #[op2]
+async fn op_odyssey_activate_item(state: Rc<RefCell<OpState>>, off_hand: bool) -> Result<(), JsErrorBox> {
+    let bot = backend(&state.borrow());
+    cancellable(&state, bot.activate_item(off_hand)).await
+}
+
+#[op2]
+async fn op_odyssey_deactivate_item(state: Rc<RefCell<OpState>>) -> Result<(), JsErrorBox> {
+    let bot = backend(&state.borrow());
+    cancellable(&state, bot.deactivate_item()).await
+}
+
+#[op2]
+async fn op_odyssey_activate_block(state: Rc<RefCell<OpState>>, #[serde] pos: BlockPos) -> Result<(), JsErrorBox> {
+    let bot = backend(&state.borrow());
+    cancellable(&state, bot.activate_block(pos)).await
+}
+
+#[op2]
 async fn op_odyssey_craft(
     state: Rc<RefCell<OpState>>,
     #[serde] recipe: CraftRecipe,
@@ -288,6 +306,9 @@ deno_core::extension!(
         op_odyssey_unequip,
         op_odyssey_attack,
         op_odyssey_interact,
+        op_odyssey_activate_item,
+        op_odyssey_deactivate_item,
+        op_odyssey_activate_block,
         op_odyssey_craft,
         op_odyssey_open_container,
         op_odyssey_container_items,

@@ -85,13 +85,24 @@ impl Bot {
             return Err(fail(format!("{} is already there", occupant.name)));
         }
 
+        self.use_item_on(against, face).await?;
+        for _ in 0..CONFIRM_TICKS {
+            self.wait_ticks(1).await?;
+            if self.block_at(target)?.is_some_and(|block| !REPLACEABLE.contains(&block.name.as_str())) {
+                return Ok(target);
+            }
+        }
+        Err(fail(format!("the server did not place {} there", crate::inventory::bare_name(held.kind().to_str()))))
+    }
+
+    /// Right-clicks `face` of the block at `against` with the held item, looking at it first:
+    /// what placing a block and using a block (a crafting table, a door) both send.
+    pub(crate) async fn use_item_on(&self, against: BlockPos, face: Face) -> Result<(), ProtocolError> {
+        let (dx, dy, dz) = face.offset();
         let centre = against.center();
         let hit = Vec3 { x: centre.x + dx as f64 * 0.5, y: centre.y + dy as f64 * 0.5, z: centre.z + dz as f64 * 0.5 };
         self.look_at(hit).await?;
-        let seq = self
-            .client
-            .try_query_self::<&mut BlockStatePredictionHandler, _>(|mut handler| handler.start_predicting())
-            .map_err(|_| self.lost("the bot cannot interact"))?;
+        let seq = self.next_sequence()?;
         self.client.write_packet(ServerboundUseItemOn {
             hand: InteractionHand::MainHand,
             block_hit: BlockHit {
@@ -104,12 +115,13 @@ impl Bot {
             seq,
         });
         self.client.write_packet(ServerboundSwing { hand: InteractionHand::MainHand });
-        for _ in 0..CONFIRM_TICKS {
-            self.wait_ticks(1).await?;
-            if self.block_at(target)?.is_some_and(|block| !REPLACEABLE.contains(&block.name.as_str())) {
-                return Ok(target);
-            }
-        }
-        Err(fail(format!("the server did not place {} there", crate::inventory::bare_name(held.kind().to_str()))))
+        Ok(())
+    }
+
+    /// The next block-interaction sequence number, as the server expects them in order.
+    pub(crate) fn next_sequence(&self) -> Result<u32, ProtocolError> {
+        self.client
+            .try_query_self::<&mut BlockStatePredictionHandler, _>(|mut handler| handler.start_predicting())
+            .map_err(|_| self.lost("the bot cannot interact"))
     }
 }

@@ -122,3 +122,21 @@ fn skills_hear_chat_and_entity_events_from_the_server() {
         json!({ "golem": "iron_golem", "said": { "username": "speaker", "message": "hello there" }, "timeKnown": true, "dayTime": true })
     );
 }
+
+const EAT: &str = r#"
+async function eat(bot) {
+  bot.chat(`/give ${bot.username} bread 2`);
+  bot.chat("/food 10");
+  for (let tick = 0; tick < 60 && (bot.inventory.count("bread") < 2 || bot.food > 10); tick++) await bot.waitForTicks(1);
+  const saturated = bot.foodSaturation > 0;
+  await bot.equip("bread", "hand");
+  await bot.consume();
+  return { food: bot.food, bread: bot.inventory.count("bread"), saturated };
+}"#;
+
+#[test]
+fn a_hungry_bot_eats_what_it_holds() {
+    let result = run_skill("eater", "eat", EAT, Duration::from_secs(30));
+    // Bread restores 5 food points.
+    assert_eq!(result, json!({ "food": 15, "bread": 1, "saturated": true }));
+}

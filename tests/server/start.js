@@ -58,6 +58,7 @@ function main () {
     logging: false,
     plugins: {
       [path.join(__dirname, 'plugins', 'protocol-fixes.js')]: {},
+      [path.join(__dirname, 'plugins', 'food.js')]: {},
       [path.join(__dirname, 'plugins', 'mobs.js')]: {},
       [path.join(__dirname, 'plugins', 'smelting.js')]: {},
       [path.join(__dirname, 'plugins', 'windows.js')]: {}
