@@ -57,7 +57,7 @@ impl Bot {
             on_ground,
             health,
             food,
-            // flying-squid sends NaN; JSON has no NaN.
+            // Some servers send NaN (flying-squid did); JSON has no NaN.
             food_saturation: if food_saturation.is_finite() { food_saturation } else { 0.0 },
             oxygen,
             game_mode,
