@@ -30,6 +30,8 @@ pub trait BotBackend: Send + Sync {
     async fn goto(&self, goal: Goal) -> Result<(), ProtocolError>;
     /// Whether the pathfinder is computing or following a path.
     fn is_moving(&self) -> bool;
+    /// Stops walking (and forgets the goal).
+    fn stop_moving(&self);
     async fn look_at(&self, point: Vec3) -> Result<(), ProtocolError>;
     /// Yaw and pitch in Minecraft's degrees.
     async fn look(&self, yaw: f32, pitch: f32) -> Result<(), ProtocolError>;
@@ -106,6 +108,9 @@ impl BotBackend for Bot {
     }
     fn is_moving(&self) -> bool {
         Bot::is_moving(self)
+    }
+    fn stop_moving(&self) {
+        Bot::stop_moving(self)
     }
     async fn look_at(&self, point: Vec3) -> Result<(), ProtocolError> {
         Bot::look_at(self, point).await

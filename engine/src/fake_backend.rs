@@ -220,6 +220,8 @@ impl BotBackend for FakeBot {
         false // the fake bot arrives the moment it sets off
     }
 
+    fn stop_moving(&self) {}
+
     async fn look_at(&self, point: Vec3) -> Result<(), ProtocolError> {
         let mut world = self.world.lock().unwrap();
         let (dx, dz) = (point.x - world.position.x, point.z - world.position.z);

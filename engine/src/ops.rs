@@ -135,7 +135,7 @@ fn op_odyssey_is_moving(state: &mut OpState) -> bool {
 
 #[op2(fast)]
 fn op_odyssey_stop_moving(state: &mut OpState) {
-    backend(state).stop_actions();
+    backend(state).stop_moving();
 }
 
 #[op2]

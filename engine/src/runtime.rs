@@ -30,7 +30,7 @@ enum Job {
     Run { skill: String, args: Vec<serde_json::Value>, limit: Duration, reply: oneshot::Sender<RunOutcome> },
 }
 
-/// A handle to the engine thread. Cheap to share; dropping the last handle stops the thread.
+/// A handle to the engine thread; dropping it stops the thread once the current run ends.
 pub struct Engine {
     jobs: mpsc::UnboundedSender<Job>,
     skill_names: Vec<String>,

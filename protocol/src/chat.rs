@@ -12,9 +12,4 @@ impl Bot {
         }
         Ok(())
     }
-
-    /// Everything the server has said to the bot since it connected, oldest first.
-    pub fn received_chat(&self) -> Vec<String> {
-        self.received_chat.lock().expect("chat lock").clone()
-    }
 }

@@ -53,7 +53,6 @@ pub struct Bot {
     address: String,
     username: String,
     link: watch::Receiver<LinkState>,
-    pub(crate) received_chat: Arc<Mutex<Vec<String>>>,
     pub(crate) events: Arc<crate::events::EventHub>,
     /// The container window the bot has open, if any (closed when dropped).
     pub(crate) open_window: Mutex<Option<azalea::container::ContainerHandle>>,
@@ -71,14 +70,12 @@ impl Bot {
             .map_err(|err| connect_error(&opts.address, err))?;
         let (client_tx, client_rx) = oneshot::channel();
         let (link_tx, mut link) = watch::channel(LinkState::default());
-        let received_chat = Arc::new(Mutex::new(Vec::new()));
-        let chat_sink = received_chat.clone();
         let events = Arc::new(crate::events::EventHub::default());
         let event_sink = events.clone();
         let (address, username) = (opts.address.clone(), opts.username.clone());
         std::thread::Builder::new()
             .name(format!("azalea {username}@{address}"))
-            .spawn(move || run_client(address, username, client_tx, link_tx, chat_sink, event_sink))
+            .spawn(move || run_client(address, username, client_tx, link_tx, event_sink))
             .map_err(|err| connect_error(&opts.address, err))?;
 
         let client = client_rx
@@ -107,7 +104,6 @@ impl Bot {
             address: opts.address,
             username: opts.username,
             link,
-            received_chat,
             events,
             open_window: Mutex::new(None),
             closed: Default::default(),
@@ -209,7 +205,6 @@ fn run_client(
     username: String,
     client_tx: oneshot::Sender<Result<Client, String>>,
     link_tx: watch::Sender<LinkState>,
-    received_chat: Arc<Mutex<Vec<String>>>,
     events: Arc<crate::events::EventHub>,
 ) {
     let runtime = match tokio::runtime::Builder::new_current_thread().enable_all().build() {
@@ -239,7 +234,6 @@ fn run_client(
                 }
                 Event::Chat(message) => {
                     let (username, text) = message.split_sender_and_content();
-                    received_chat.lock().expect("chat lock").push(message.message().to_string());
                     events.push(BotEvent::Chat { username, message: text });
                 }
                 Event::Death(_) => events.push(BotEvent::Death),

@@ -23,16 +23,6 @@ impl Bot {
             .map(|(slot, stack)| ItemSlot::new(slot as u16, stack.kind().to_u32(), stack.count().max(0) as u32))
             .collect())
     }
-
-    /// How many of the named item the bot holds in its main inventory, hotbar and off-hand.
-    pub fn count_item(&self, name: &str) -> Result<u32, ProtocolError> {
-        Ok(self
-            .inventory()?
-            .iter()
-            .filter(|item| item.slot >= 9 && item.name == name)
-            .map(|item| item.count)
-            .sum())
-    }
 }
 
 /// `minecraft:oak_log` -> `oak_log`.

@@ -140,3 +140,23 @@ fn a_hungry_bot_eats_what_it_holds() {
     // Bread restores 5 food points.
     assert_eq!(result, json!({ "food": 15, "bread": 1, "saturated": true }));
 }
+
+const UNREACHABLE: &str = r#"
+async function unreachable(bot) {
+  const feet = bot.entity.position.floored();
+  const started = Date.now();
+  try {
+    await bot.pathfinder.goto(new GoalBlock(feet.x, feet.y + 30, feet.z));
+    return { error: null };
+  } catch (err) {
+    return { error: err.message, seconds: Math.round((Date.now() - started) / 1000) };
+  }
+}"#;
+
+#[test]
+fn an_unreachable_goal_is_an_error_not_a_hang() {
+    let result = run_skill("climber", "unreachable", UNREACHABLE, Duration::from_secs(60));
+    let error = result["error"].as_str().unwrap_or_else(|| panic!("the bot claims to have arrived: {result}"));
+    assert!(error.starts_with("no path to block"), "{error}");
+    assert!(result["seconds"].as_u64().unwrap() < 30, "it gave up in time: {result}");
+}
