@@ -20,6 +20,8 @@ pub trait BotBackend: Send + Sync {
     fn inventory(&self) -> Result<Vec<ItemSlot>, ProtocolError>;
     fn entities(&self) -> Result<Vec<EntityInfo>, ProtocolError>;
     fn block_at(&self, pos: BlockPos) -> Result<Option<BlockInfo>, ProtocolError>;
+    /// The distinct block states loaded within `max_distance` (for `matching` predicates).
+    fn block_states_near(&self, max_distance: f64) -> Result<Vec<BlockInfo>, ProtocolError>;
     /// Loaded blocks matching any of `matching` within `max_distance`, nearest first.
     fn find_blocks(&self, matching: &[BlockRef], max_distance: f64, count: usize)
     -> Result<Vec<BlockPos>, ProtocolError>;
@@ -85,6 +87,9 @@ impl BotBackend for Bot {
     }
     fn block_at(&self, pos: BlockPos) -> Result<Option<BlockInfo>, ProtocolError> {
         Bot::block_at(self, pos)
+    }
+    fn block_states_near(&self, max_distance: f64) -> Result<Vec<BlockInfo>, ProtocolError> {
+        Bot::block_states_near(self, max_distance)
     }
     fn find_blocks(
         &self,

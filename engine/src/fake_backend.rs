@@ -96,9 +96,10 @@ impl FakeBot {
     }
 }
 
+/// One state per block: the fake world's state id is the block id.
 fn block_info(name: &str) -> BlockInfo {
     let id = registry().block(name).map(|block| block.id).unwrap_or_default();
-    BlockInfo { name: name.to_string(), id, state_id: 0, properties: Default::default() }
+    BlockInfo { name: name.to_string(), id, state_id: id, properties: Default::default() }
 }
 
 #[async_trait]
@@ -139,6 +140,19 @@ impl BotBackend for FakeBot {
         Ok(Some(block_info(world.blocks.get(&pos).map(String::as_str).unwrap_or("air"))))
     }
 
+    fn block_states_near(&self, max_distance: f64) -> Result<Vec<BlockInfo>, ProtocolError> {
+        let world = self.world.lock().unwrap();
+        let mut names: Vec<&str> = world
+            .blocks
+            .iter()
+            .filter(|(pos, _)| pos.center().distance_to(world.position) <= max_distance + 16.0)
+            .map(|(_, name)| name.as_str())
+            .collect();
+        names.sort();
+        names.dedup();
+        Ok(names.into_iter().map(block_info).collect())
+    }
+
     fn find_blocks(
         &self,
         matching: &[BlockRef],
@@ -150,7 +164,7 @@ impl BotBackend for FakeBot {
             let id = block_info(name).id;
             matching.iter().any(|m| match m {
                 BlockRef::Name(n) => n == name,
-                BlockRef::Id(i) => *i == id,
+                BlockRef::Id(i) | BlockRef::State { state: i } => *i == id,
             })
         };
         let mut found: Vec<(f64, BlockPos)> = world

@@ -103,6 +103,12 @@ fn op_odyssey_find_blocks(state: &mut OpState, #[serde] query: FindBlocksQuery) 
     backend(state).find_blocks(&query.matching, query.max_distance, query.count).map_err(js_error)
 }
 
+#[op2]
+#[serde]
+fn op_odyssey_block_states(state: &mut OpState, max_distance: f64) -> Result<Vec<BlockInfo>, JsErrorBox> {
+    backend(state).block_states_near(max_distance).map_err(js_error)
+}
+
 #[op2(fast)]
 fn op_odyssey_chat(state: &mut OpState, #[string] message: &str) -> Result<(), JsErrorBox> {
     backend(state).chat(message).map_err(js_error)?;
@@ -292,6 +298,7 @@ deno_core::extension!(
         op_odyssey_inventory,
         op_odyssey_block_at,
         op_odyssey_find_blocks,
+        op_odyssey_block_states,
         op_odyssey_chat,
         op_odyssey_stop_moving,
         op_odyssey_is_moving,

@@ -1,6 +1,7 @@
 //! What the bot knows of the world: its position and the blocks in loaded chunks.
 
-use azalea::block::BlockTrait;
+use azalea::block::{BlockState, BlockTrait};
+use azalea::world::palette::Palette;
 use azalea::core::position::ChunkPos;
 use azalea::entity::Position;
 use azalea::world::find_blocks::find_blocks_in_chunk;
@@ -24,16 +25,7 @@ impl Bot {
     /// The block at `pos`, or `None` where the chunk is not loaded.
     pub fn block_at(&self, pos: BlockPos) -> Result<Option<BlockInfo>, ProtocolError> {
         let state = self.shared_world()?.read().get_block_state(to_azalea(pos));
-        Ok(state.map(|state| {
-            let kind = BlockKind::from(state);
-            let block = Box::<dyn BlockTrait>::from(state);
-            BlockInfo {
-                name: block.id().to_string(),
-                id: kind.to_u32(),
-                state_id: state.id() as u32,
-                properties: block.property_map().into_iter().map(|(k, v)| (k.to_string(), v.to_string())).collect(),
-            }
-        }))
+        Ok(state.map(block_info))
     }
 }
 
@@ -42,12 +34,14 @@ pub(crate) fn to_azalea(pos: BlockPos) -> azalea::BlockPos {
 }
 
 
-/// A block named or numbered as in Mineflayer's `matching` option.
+/// A block named or numbered as in Mineflayer's `matching` option, or one exact state
+/// (what a `matching` predicate picked).
 #[derive(Clone, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 #[serde(untagged)]
 pub enum BlockRef {
     Name(String),
     Id(u32),
+    State { state: u32 },
 }
 
 impl Bot {
@@ -59,8 +53,15 @@ impl Bot {
         max_distance: f64,
         count: usize,
     ) -> Result<Vec<BlockPos>, ProtocolError> {
-        let kinds = matching.iter().map(block_kind).collect::<Result<Vec<_>, _>>()?;
-        let states = azalea::block::BlockStates::from(kinds.as_slice());
+        let mut states = azalea::block::BlockStates { set: Default::default() };
+        for block in matching {
+            match block {
+                BlockRef::State { state } => {
+                    states.set.insert(BlockState::try_from(*state).map_err(|_| ProtocolError::UnknownBlockId(*state))?);
+                }
+                other => states.set.extend(azalea::block::BlockStates::from(block_kind(other)?).set),
+            }
+        }
         let origin = self.position()?;
         let world = self.shared_world()?;
         let chunks = &world.read().chunks;
@@ -100,7 +101,50 @@ impl Bot {
 fn block_kind(block: &BlockRef) -> Result<BlockKind, ProtocolError> {
     let id = match block {
         BlockRef::Name(name) => crate::registry::registry().block(name)?.id,
-        BlockRef::Id(id) => *id,
+        BlockRef::Id(id) | BlockRef::State { state: id } => *id,
     };
     BlockKind::from_u32(id).ok_or(ProtocolError::UnknownBlockId(id))
+}
+
+impl Bot {
+    /// The distinct block states in loaded chunks within `max_distance` of the bot (whole
+    /// chunk sections, read from their palettes): what a `matching` predicate is asked about.
+    pub fn block_states_near(&self, max_distance: f64) -> Result<Vec<BlockInfo>, ProtocolError> {
+        let centre = BlockPos::from(self.position()?);
+        let world = self.shared_world()?;
+        let chunks = &world.read().chunks;
+        let reach = max_distance.max(0.0).ceil() as i32;
+        let mut seen = std::collections::BTreeSet::new();
+        for chunk_x in (centre.x - reach).div_euclid(16)..=(centre.x + reach).div_euclid(16) {
+            for chunk_z in (centre.z - reach).div_euclid(16)..=(centre.z + reach).div_euclid(16) {
+                let Some(chunk) = chunks.get(&ChunkPos::new(chunk_x, chunk_z)) else { continue };
+                let chunk = chunk.read();
+                for (index, section) in chunk.sections.iter().enumerate() {
+                    let bottom = chunks.min_y() + 16 * index as i32;
+                    if bottom + 15 < centre.y - reach || bottom > centre.y + reach {
+                        continue;
+                    }
+                    match &section.states.palette {
+                        Palette::SingleValue(state) => {
+                            seen.insert(state.id());
+                        }
+                        Palette::Linear(states) | Palette::Hashmap(states) => seen.extend(states.iter().map(|s| s.id())),
+                        Palette::Global => seen.extend((0..4096).map(|i| section.states.get_at_index(i).id())),
+                    }
+                }
+            }
+        }
+        Ok(seen.into_iter().filter_map(|id| BlockState::try_from(id).ok()).map(block_info).collect())
+    }
+}
+
+/// A block state as skills see it.
+fn block_info(state: BlockState) -> BlockInfo {
+    let block = Box::<dyn BlockTrait>::from(state);
+    BlockInfo {
+        name: block.id().to_string(),
+        id: BlockKind::from(state).to_u32(),
+        state_id: state.id() as u32,
+        properties: block.property_map().into_iter().map(|(k, v)| (k.to_string(), v.to_string())).collect(),
+    }
 }

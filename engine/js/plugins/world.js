@@ -10,13 +10,22 @@ export function inject(bot, ops, { Vec3 }) {
   };
 
   /**
-   * Positions of blocks matching `matching` (a name or block id, or a list of them),
-   * nearest first: Mineflayer's findBlocks over the loaded chunks.
+   * Positions of blocks matching `matching` (a name or block id, a list of them, or a
+   * predicate over blocks), nearest first: Mineflayer's findBlocks over the loaded chunks.
+   * A predicate is asked once per block state (as Mineflayer does), not per position.
    */
   bot.findBlocks = ({ matching, maxDistance = 16, count = 1 } = {}) => {
-    const list = (Array.isArray(matching) ? matching : [matching]).filter((m) => m !== undefined);
-    if (list.length === 0 || list.some((m) => typeof m !== "string" && typeof m !== "number")) {
-      throw new TypeError("findBlocks: matching must be a block name or id, or a list of them");
+    let list;
+    if (typeof matching === "function") {
+      list = ops.op_odyssey_block_states(maxDistance)
+        .filter(({ properties, ...block }) => matching({ ...block, getProperties: () => typedProperties(properties) }))
+        .map((block) => ({ state: block.stateId }));
+      if (list.length === 0) return [];
+    } else {
+      list = (Array.isArray(matching) ? matching : [matching]).filter((m) => m !== undefined);
+      if (list.length === 0 || list.some((m) => typeof m !== "string" && typeof m !== "number")) {
+        throw new TypeError("findBlocks: matching must be a block name or id, a list of them, or a function");
+      }
     }
     return ops.op_odyssey_find_blocks({ matching: list, maxDistance, count })
       .map((position) => new Vec3(position));
