@@ -19,10 +19,11 @@ import * as craft from "ext:odyssey/plugins/craft.js";
 import * as containers from "ext:odyssey/plugins/containers.js";
 import * as tool from "ext:odyssey/plugins/tool.js";
 import * as collectBlock from "ext:odyssey/plugins/collectBlock.js";
+import * as pvp from "ext:odyssey/plugins/pvp.js";
 
 const { goals } = pathfinder;
 const plugins = [registry, events, entity, inventory, equipment, entities, world, chat, pathfinder,
-  using, craft, containers, tool, collectBlock];
+  using, craft, containers, tool, collectBlock, pvp];
 const bot = createBot(ops, plugins, { Vec3, goals });
 
 Object.assign(globalThis, { bot, Vec3, goals, ...goals });

@@ -558,3 +558,39 @@ async function logs(bot) {
     assert!(outcome.success, "{:?}", outcome.error);
     assert_eq!(outcome.result, json!([2, 0, "stone"]));
 }
+
+#[test]
+fn pvp_hits_until_the_target_dies_and_then_says_so() {
+    use protocol::{BotEvent, EntityInfo, Vec3};
+    let skill = r#"
+async function fight(bot) {
+  const zombie = bot.nearestEntity((e) => e.name === "zombie");
+  let stopped = 0;
+  bot.on("stoppedAttacking", () => { stopped += 1; });
+  await bot.pvp.attack(zombie);
+  return [stopped, bot.pvp.target];
+}"#;
+    let (bot, engine, _dir) = start(&[("fight", skill)]);
+    bot.add_entity(EntityInfo {
+        id: 42,
+        name: "zombie".into(),
+        username: None,
+        position: Vec3 { x: 1.0, y: 0.0, z: 0.0 },
+        velocity: Vec3::default(),
+        health: Some(20.0),
+        item: None,
+    });
+    let pusher = bot.clone();
+    let killer = std::thread::spawn(move || {
+        while pusher.attacked().len() < 3 {
+            std::thread::sleep(Duration::from_millis(20));
+        }
+        pusher.push_event(BotEvent::EntityDead { id: 42 });
+    });
+    let outcome = block_on(engine.run("fight", vec![], LIMIT)).unwrap();
+    killer.join().unwrap();
+    assert!(outcome.success, "{:?}", outcome.error);
+    assert_eq!(outcome.result, json!([1, null]));
+    let hits = bot.attacked().len();
+    assert!((3..=4).contains(&hits), "it stops hitting once the target is dead: {hits} hits");
+}

@@ -49,3 +49,30 @@ fn a_summoned_zombie_is_killed_and_its_drop_picked_up() {
     // 20 health, 6 damage a hit with an iron sword: the fourth hit kills.
     assert_eq!(result, json!({ "dead": true, "gone": true, "hits": 4, "flesh": 1 }));
 }
+
+const PVP_ZOMBIE: &str = r#"
+async function pvpZombie(bot) {
+  bot.chat(`/give ${bot.username} stone_sword 1`);
+  for (let tick = 0; tick < 60 && bot.inventory.count("stone_sword") < 1; tick++) await bot.waitForTicks(1);
+  await bot.equip("stone_sword", "hand");
+  const feet = bot.entity.position.floored();
+  bot.chat(`/summon zombie ${feet.x + 4} ${feet.y} ${feet.z + 1}`);
+  let zombie = null;
+  for (let tick = 0; tick < 100 && !zombie; tick++) {
+    await bot.waitForTicks(1);
+    zombie = bot.nearestEntity((entity) => entity.name === "zombie");
+  }
+  if (!zombie) throw new Error("the zombie never appeared");
+  let stopped = false;
+  bot.once("stoppedAttacking", () => { stopped = true; });
+  const gone = new Promise((resolve) => bot.on("entityGone", (entity) => { if (entity.id === zombie.id) resolve(true); }));
+  bot.pvp.attack(zombie);
+  return { gone: await gone, stopped };
+}"#;
+
+#[test]
+fn pvp_walks_up_to_a_zombie_and_fights_it_to_death() {
+    // A stone sword does 5 damage: four hits, each when the cooldown allows, after a walk.
+    let result = run_skill("brawler", "pvpZombie", PVP_ZOMBIE, Duration::from_secs(60));
+    assert_eq!(result, json!({ "gone": true, "stopped": true }));
+}
