@@ -21,12 +21,12 @@ import * as tool from "ext:odyssey/plugins/tool.js";
 import * as collectBlock from "ext:odyssey/plugins/collectBlock.js";
 import * as pvp from "ext:odyssey/plugins/pvp.js";
 
-const { goals } = pathfinder;
+const { goals, Movements } = pathfinder;
 const plugins = [registry, events, entity, inventory, equipment, entities, world, chat, pathfinder,
   using, craft, containers, tool, collectBlock, pvp];
 const bot = createBot(ops, plugins, { Vec3, goals });
 
-Object.assign(globalThis, { bot, Vec3, goals, ...goals });
+Object.assign(globalThis, { bot, Vec3, Movements, goals, ...goals });
 // Voyager's skills read `mcData` as a global; it is built on first use.
 Object.defineProperty(globalThis, "mcData", { get: () => bot.registry, configurable: true });
 

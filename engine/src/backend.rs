@@ -5,7 +5,7 @@ use std::time::Duration;
 
 use async_trait::async_trait;
 use protocol::{
-    BlockInfo, BlockPos, BlockRef, Bot, BotEvent, CraftRecipe, Destination, EntityInfo, Face, Goal, ItemSlot, ProtocolError,
+    BlockInfo, BlockPos, BlockRef, Bot, BotEvent, CraftRecipe, Destination, EntityInfo, Face, Goal, ItemSlot, Movements, ProtocolError,
     SelfState, Transfer, Vec3, WorldTime,
 };
 
@@ -29,7 +29,7 @@ pub trait BotBackend: Send + Sync {
     fn chat(&self, message: &str) -> Result<(), ProtocolError>;
     async fn dig(&self, pos: BlockPos) -> Result<(), ProtocolError>;
     async fn place_block(&self, against: BlockPos, face: Face) -> Result<BlockPos, ProtocolError>;
-    async fn goto(&self, goal: Goal) -> Result<(), ProtocolError>;
+    async fn goto(&self, goal: Goal, movements: Movements) -> Result<(), ProtocolError>;
     /// Whether the pathfinder is computing or following a path.
     fn is_moving(&self) -> bool;
     /// Stops walking (and forgets the goal).
@@ -108,8 +108,8 @@ impl BotBackend for Bot {
     async fn place_block(&self, against: BlockPos, face: Face) -> Result<BlockPos, ProtocolError> {
         Bot::place_block(self, against, face).await
     }
-    async fn goto(&self, goal: Goal) -> Result<(), ProtocolError> {
-        Bot::goto(self, &goal, WALK_LIMIT).await
+    async fn goto(&self, goal: Goal, movements: Movements) -> Result<(), ProtocolError> {
+        Bot::goto(self, &goal, &movements, WALK_LIMIT).await
     }
     fn is_moving(&self) -> bool {
         Bot::is_moving(self)

@@ -7,7 +7,7 @@ use std::sync::Mutex;
 use async_trait::async_trait;
 use protocol::registry::registry;
 use protocol::{
-    BlockInfo, BlockPos, BlockRef, BotEvent, CraftRecipe, Destination, EntityInfo, Face, Goal, ItemSlot, ProtocolError, SelfState,
+    BlockInfo, BlockPos, BlockRef, BotEvent, CraftRecipe, Destination, EntityInfo, Face, Goal, ItemSlot, Movements, ProtocolError, SelfState,
     Transfer, Vec3, WorldTime,
 };
 
@@ -214,7 +214,7 @@ impl BotBackend for FakeBot {
         Ok(target)
     }
 
-    async fn goto(&self, goal: Goal) -> Result<(), ProtocolError> {
+    async fn goto(&self, goal: Goal, _movements: Movements) -> Result<(), ProtocolError> {
         let mut world = self.world.lock().unwrap();
         world.position = match goal {
             Goal::Block { x, y, z } | Goal::Near { x, y, z, .. } | Goal::GetToBlock { x, y, z } => {

@@ -7,7 +7,7 @@ use std::sync::Arc;
 use deno_core::{OpState, op2};
 use deno_error::JsErrorBox;
 use protocol::{
-    BlockInfo, BlockPos, BlockRef, BotEvent, CraftRecipe, Destination, EntityInfo, Face, Goal, ItemSlot, ProtocolError, SelfState,
+    BlockInfo, BlockPos, BlockRef, BotEvent, CraftRecipe, Destination, EntityInfo, Face, Goal, ItemSlot, Movements, ProtocolError, SelfState,
     Transfer, Vec3, WorldTime,
 };
 use tokio_util::sync::CancellationToken;
@@ -276,9 +276,13 @@ fn op_odyssey_close_window(state: &mut OpState) {
 }
 
 #[op2]
-async fn op_odyssey_goto(state: Rc<RefCell<OpState>>, #[serde] goal: Goal) -> Result<(), JsErrorBox> {
+async fn op_odyssey_goto(
+    state: Rc<RefCell<OpState>>,
+    #[serde] goal: Goal,
+    #[serde] movements: Movements,
+) -> Result<(), JsErrorBox> {
     let bot = backend(&state.borrow());
-    cancellable(&state, bot.goto(goal)).await
+    cancellable(&state, bot.goto(goal, movements)).await
 }
 
 #[op2]

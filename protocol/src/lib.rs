@@ -29,6 +29,6 @@ pub use error::ProtocolError;
 pub use events::{BotEvent, WorldTime};
 pub use placing::Face;
 pub use state::SelfState;
-pub use movement::Goal;
+pub use movement::{Goal, Movements};
 pub use world::BlockRef;
 pub use types::{BlockInfo, BlockPos, ItemSlot, Vec3};

@@ -11,6 +11,21 @@ use serde::{Deserialize, Serialize};
 use crate::world::to_azalea;
 use crate::{BlockPos, Bot, ProtocolError};
 
+/// How the pathfinder may move: mineflayer-pathfinder's Movements, as far as azalea's
+/// pathfinder has the same choices.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase")]
+pub struct Movements {
+    /// Whether paths may go through blocks the bot digs on the way.
+    pub can_dig: bool,
+}
+
+impl Default for Movements {
+    fn default() -> Self {
+        Movements { can_dig: true }
+    }
+}
+
 /// Where to go; the tags are mineflayer-pathfinder's goal names in camel case.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "kind", rename_all = "camelCase")]
@@ -135,10 +150,10 @@ const POLL: Duration = Duration::from_millis(50);
 impl Bot {
     /// Walks to `goal`. Fails when the pathfinder finds no path or the bot has not arrived
     /// within `limit`; in both cases the bot stops where it is.
-    pub async fn goto(&self, goal: &Goal, limit: Duration) -> Result<(), ProtocolError> {
+    pub async fn goto(&self, goal: &Goal, movements: &Movements, limit: Duration) -> Result<(), ProtocolError> {
         self.ensure_connected()?;
         let target = self.azalea_goal(goal)?;
-        let opts = PathfinderOpts::new().retry_on_no_path(false);
+        let opts = PathfinderOpts::new().retry_on_no_path(false).allow_mining(movements.can_dig);
         let started = Instant::now();
         let goto_id = self.goto_id();
         self.client.start_goto_with_opts(ArcGoal(target.clone()), opts);

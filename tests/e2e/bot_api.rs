@@ -162,3 +162,23 @@ fn an_unreachable_goal_is_an_error_not_a_hang() {
     assert!(error.starts_with("no path to block"), "{error}");
     assert!(result["seconds"].as_u64().unwrap() < 30, "it gave up in time: {result}");
 }
+
+const DIG_DOWN: &str = r#"
+async function digDown(bot) {
+  const feet = bot.entity.position.floored();
+  const below = new GoalBlock(feet.x + 2, feet.y - 2, feet.z);
+  const careful = new Movements(bot, mcData);
+  careful.canDig = false;
+  bot.pathfinder.setMovements(careful);
+  let refused = null;
+  try { await bot.pathfinder.goto(below); } catch (err) { refused = err.message; }
+  bot.pathfinder.setMovements(new Movements(bot, mcData));
+  await bot.pathfinder.goto(below);
+  return { refused: refused !== null, arrivedAt: bot.entity.position.floored().y - feet.y };
+}"#;
+
+#[test]
+fn movements_decide_whether_the_pathfinder_may_dig() {
+    let result = run_skill("digger", "digDown", DIG_DOWN, Duration::from_secs(60));
+    assert_eq!(result, json!({ "refused": true, "arrivedAt": -2 }));
+}

@@ -107,6 +107,18 @@ export class GoalFollow {
   }
 }
 
+/** How the pathfinder may move (mineflayer-pathfinder's Movements); `canDig` is honoured. */
+export class Movements {
+  constructor(_bot, _mcData) {
+    this.canDig = true;
+    this.allowParkour = true;
+    this.allowSprinting = true;
+    this.allow1by1towers = true;
+    this.blocksCantBreak = new Set();
+    this.scafoldingBlocks = [];
+  }
+}
+
 export const goals = {
   GoalBlock, GoalNear, GoalXZ, GoalNearXZ, GoalY, GoalGetToBlock, GoalLookAtBlock, GoalPlaceBlock,
   GoalInvert, GoalCompositeAny, GoalCompositeAll, GoalFollow,
@@ -145,8 +157,15 @@ export function beginRun() {
 }
 
 export function inject(bot, ops) {
-  const goto = (goal) => ops.op_odyssey_goto(resolve(goal, bot));
+  let movements = new Movements(bot);
+  const goto = (goal) => ops.op_odyssey_goto(resolve(goal, bot), { canDig: Boolean(movements.canDig) });
   bot.pathfinder = {
+    get movements() {
+      return movements;
+    },
+    setMovements(newMovements) {
+      movements = newMovements;
+    },
     get goal() {
       return current;
     },
