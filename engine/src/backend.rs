@@ -5,7 +5,7 @@ use std::time::Duration;
 
 use async_trait::async_trait;
 use protocol::{
-    BlockInfo, BlockPos, BlockRef, Bot, BotEvent, CraftRecipe, Destination, EntityInfo, Face, Goal, ItemSlot, Movements, ProtocolError,
+    BiomeInfo, BlockInfo, BlockPos, BlockRef, Bot, BotEvent, CraftRecipe, Destination, EntityInfo, Face, Goal, ItemSlot, Movements, ProtocolError,
     SelfState, Transfer, Vec3, WorldTime,
 };
 
@@ -20,6 +20,7 @@ pub trait BotBackend: Send + Sync {
     fn inventory(&self) -> Result<Vec<ItemSlot>, ProtocolError>;
     fn entities(&self) -> Result<Vec<EntityInfo>, ProtocolError>;
     fn block_at(&self, pos: BlockPos) -> Result<Option<BlockInfo>, ProtocolError>;
+    fn biome_at(&self, pos: BlockPos) -> Result<Option<BiomeInfo>, ProtocolError>;
     /// The distinct block states loaded within `max_distance` (for `matching` predicates).
     fn block_states_near(&self, max_distance: f64) -> Result<Vec<BlockInfo>, ProtocolError>;
     /// Loaded blocks matching any of `matching` within `max_distance`, nearest first.
@@ -87,6 +88,9 @@ impl BotBackend for Bot {
     }
     fn block_at(&self, pos: BlockPos) -> Result<Option<BlockInfo>, ProtocolError> {
         Bot::block_at(self, pos)
+    }
+    fn biome_at(&self, pos: BlockPos) -> Result<Option<BiomeInfo>, ProtocolError> {
+        Bot::biome_at(self, pos)
     }
     fn block_states_near(&self, max_distance: f64) -> Result<Vec<BlockInfo>, ProtocolError> {
         Bot::block_states_near(self, max_distance)

@@ -7,7 +7,7 @@ use std::sync::Mutex;
 use async_trait::async_trait;
 use protocol::registry::registry;
 use protocol::{
-    BlockInfo, BlockPos, BlockRef, BotEvent, CraftRecipe, Destination, EntityInfo, Face, Goal, ItemSlot, Movements, ProtocolError, SelfState,
+    BiomeInfo, BlockInfo, BlockPos, BlockRef, BotEvent, CraftRecipe, Destination, EntityInfo, Face, Goal, ItemSlot, Movements, ProtocolError, SelfState,
     Transfer, Vec3, WorldTime,
 };
 
@@ -138,6 +138,11 @@ impl BotBackend for FakeBot {
     fn block_at(&self, pos: BlockPos) -> Result<Option<BlockInfo>, ProtocolError> {
         let world = self.world.lock().unwrap();
         Ok(Some(block_info(world.blocks.get(&pos).map(String::as_str).unwrap_or("air"))))
+    }
+
+    /// The fake world is all plains.
+    fn biome_at(&self, _pos: BlockPos) -> Result<Option<BiomeInfo>, ProtocolError> {
+        Ok(Some(BiomeInfo { id: 0, name: "plains".into() }))
     }
 
     fn block_states_near(&self, max_distance: f64) -> Result<Vec<BlockInfo>, ProtocolError> {

@@ -7,7 +7,7 @@ use std::sync::Arc;
 use deno_core::{OpState, op2};
 use deno_error::JsErrorBox;
 use protocol::{
-    BlockInfo, BlockPos, BlockRef, BotEvent, CraftRecipe, Destination, EntityInfo, Face, Goal, ItemSlot, Movements, ProtocolError, SelfState,
+    BiomeInfo, BlockInfo, BlockPos, BlockRef, BotEvent, CraftRecipe, Destination, EntityInfo, Face, Goal, ItemSlot, Movements, ProtocolError, SelfState,
     Transfer, Vec3, WorldTime,
 };
 use tokio_util::sync::CancellationToken;
@@ -101,6 +101,12 @@ struct FindBlocksQuery {
 #[serde]
 fn op_odyssey_find_blocks(state: &mut OpState, #[serde] query: FindBlocksQuery) -> Result<Vec<BlockPos>, JsErrorBox> {
     backend(state).find_blocks(&query.matching, query.max_distance, query.count).map_err(js_error)
+}
+
+#[op2]
+#[serde]
+fn op_odyssey_biome_at(state: &mut OpState, #[serde] pos: BlockPos) -> Result<Option<BiomeInfo>, JsErrorBox> {
+    backend(state).biome_at(pos).map_err(js_error)
 }
 
 #[op2]
@@ -303,6 +309,7 @@ deno_core::extension!(
         op_odyssey_block_at,
         op_odyssey_find_blocks,
         op_odyssey_block_states,
+        op_odyssey_biome_at,
         op_odyssey_chat,
         op_odyssey_stop_moving,
         op_odyssey_is_moving,

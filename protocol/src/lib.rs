@@ -30,5 +30,5 @@ pub use events::{BotEvent, WorldTime};
 pub use placing::Face;
 pub use state::SelfState;
 pub use movement::{Goal, Movements};
-pub use world::BlockRef;
+pub use world::{BiomeInfo, BlockRef};
 pub use types::{BlockInfo, BlockPos, ItemSlot, Vec3};

@@ -1,13 +1,14 @@
 //! What the bot knows of the world: its position and the blocks in loaded chunks.
 
 use azalea::block::{BlockState, BlockTrait};
-use azalea::world::palette::Palette;
 use azalea::core::position::ChunkPos;
 use azalea::entity::Position;
-use azalea::world::find_blocks::find_blocks_in_chunk;
 use azalea::registry::Registry;
 use azalea::registry::builtin::BlockKind;
+use azalea::world::find_blocks::find_blocks_in_chunk;
+use azalea::world::palette::Palette;
 
+use crate::inventory::bare_name;
 use crate::{BlockInfo, BlockPos, Bot, ProtocolError, Vec3};
 
 impl Bot {
@@ -106,7 +107,28 @@ fn block_kind(block: &BlockRef) -> Result<BlockKind, ProtocolError> {
     BlockKind::from_u32(id).ok_or(ProtocolError::UnknownBlockId(id))
 }
 
+/// A biome, named as the server's registry names it.
+#[derive(Clone, Debug, PartialEq, Eq, serde::Serialize)]
+pub struct BiomeInfo {
+    pub id: u32,
+    /// Without `minecraft:`, e.g. `plains`.
+    pub name: String,
+}
+
 impl Bot {
+    /// The biome at `pos`, or `None` where the chunk is not loaded.
+    pub fn biome_at(&self, pos: BlockPos) -> Result<Option<BiomeInfo>, ProtocolError> {
+        use azalea::registry::DataRegistry;
+        let Some(biome) = self.shared_world()?.read().chunks.get_biome(to_azalea(pos)) else { return Ok(None) };
+        let id = biome.protocol_id();
+        let name = self.client.with_registry_holder(|registries| {
+            registries
+                .protocol_id_to_identifier(azalea::Identifier::from("minecraft:worldgen/biome"), id)
+                .map(|identifier| bare_name(&identifier.to_string()).to_string())
+        });
+        Ok(Some(BiomeInfo { id, name: name.unwrap_or_else(|| format!("biome_{id}")) }))
+    }
+
     /// The distinct block states in loaded chunks within `max_distance` of the bot (whole
     /// chunk sections, read from their palettes): what a `matching` predicate is asked about.
     pub fn block_states_near(&self, max_distance: f64) -> Result<Vec<BlockInfo>, ProtocolError> {

@@ -25,6 +25,7 @@ async function gearUp(bot) {
   try { await bot.equip("dirt", "feet"); } catch (err) { wrong = err.message; }
   return {
     groundProperties: bot.blockAt(feet.offset(0, -1, 0)).getProperties(),
+    biome: bot.blockAt(feet).biome?.name,
     bareGrass: bot.findBlocks({ matching: (b) => b.name === "grass_block" && !b.getProperties().snowy, maxDistance: 8, count: 5 }).length,
     head: bot.inventory.slots[5]?.name,
     held: bot.heldItem?.name,
@@ -87,6 +88,7 @@ fn state_equipment_placing_and_entities_work_on_the_test_server() {
     assert_eq!(result["mode"], "survival");
     assert_eq!(result["groundProperties"], json!({ "snowy": false }), "grass_block's state, typed");
     assert_eq!(result["bareGrass"], 5, "a predicate over block states finds the ground");
+    assert_eq!(result["biome"], "plains", "superflat is plains");
 
     let result = run_skill("spotter", "findGolem", FIND_GOLEM, Duration::from_secs(30));
     assert_eq!(result, json!({ "name": "iron_golem", "type": "mob", "listed": true }));

@@ -6,7 +6,15 @@ export function inject(bot, ops, { Vec3 }) {
     const block = ops.op_odyssey_block_at(position);
     if (block === null) return null;
     const { properties, ...fields } = block;
-    return { ...fields, position, getProperties: () => typedProperties(properties) };
+    return {
+      ...fields,
+      position,
+      getProperties: () => typedProperties(properties),
+      /** `{id, name}`, looked up when read. */
+      get biome() {
+        return ops.op_odyssey_biome_at(position);
+      },
+    };
   };
 
   /**
