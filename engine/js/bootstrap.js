@@ -4,6 +4,7 @@ import * as ops from "ext:core/ops";
 // Every module is imported here and only here: on the QuickJS backend, deno_core's module
 // map mishandles import edges between extension modules other than the entry point's.
 import { Vec3 } from "ext:odyssey/vec3.js";
+import * as items from "ext:odyssey/items.js";
 import { createBot } from "ext:odyssey/bot.js";
 import * as entity from "ext:odyssey/plugins/entity.js";
 import * as inventory from "ext:odyssey/plugins/inventory.js";
@@ -24,7 +25,7 @@ import * as pvp from "ext:odyssey/plugins/pvp.js";
 const { goals, Movements } = pathfinder;
 const plugins = [registry, events, entity, inventory, equipment, entities, world, chat, pathfinder,
   using, craft, containers, tool, collectBlock, pvp];
-const bot = createBot(ops, plugins, { Vec3, goals });
+const bot = createBot(ops, plugins, { Vec3, goals, items });
 
 Object.assign(globalThis, { bot, Vec3, Movements, goals, ...goals });
 // Voyager's skills read `mcData` as a global; it is built on first use.

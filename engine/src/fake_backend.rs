@@ -96,6 +96,11 @@ impl FakeBot {
     }
 }
 
+/// The first empty slot from `first` to 44 (or `first` when all are taken).
+fn free_slot(items: &[ItemSlot], first: u16) -> u16 {
+    (first..=44).find(|slot| items.iter().all(|item| item.slot != *slot)).unwrap_or(first)
+}
+
 /// One state per block: the fake world's state id is the block id.
 fn block_info(name: &str) -> BlockInfo {
     let id = registry().block(name).map(|block| block.id).unwrap_or_default();
@@ -274,7 +279,7 @@ impl BotBackend for FakeBot {
     async fn unequip(&self, destination: Destination) -> Result<(), ProtocolError> {
         let mut world = self.world.lock().unwrap();
         let from = destination.slot(world.selected);
-        let free = (9..=44).find(|slot| world.items.iter().all(|item| item.slot != *slot)).unwrap_or(9);
+        let free = free_slot(&world.items, 9);
         world.items.iter_mut().filter(|item| item.slot == from).for_each(|item| item.slot = free);
         Ok(())
     }
@@ -333,7 +338,7 @@ impl BotBackend for FakeBot {
             match world.items.iter_mut().find(|stack| stack.id == recipe.result.id) {
                 Some(stack) => stack.count += recipe.result.count,
                 None => {
-                    let slot = (9..=44).find(|slot| world.items.iter().all(|stack| stack.slot != *slot)).unwrap_or(9);
+                    let slot = free_slot(&world.items, 9);
                     world.items.push(ItemSlot::new(slot, recipe.result.id, recipe.result.count));
                 }
             }
@@ -403,7 +408,7 @@ impl BotBackend for FakeBot {
             Some(item) => item.count += wanted,
             None => {
                 let first_free = if direction == Transfer::Withdraw { 9 } else { 0 };
-                let free = (first_free..=44).find(|s| to.iter().all(|item| item.slot != *s)).unwrap_or(first_free);
+                let free = free_slot(to, first_free);
                 let target = match (direction, slot) {
                     (Transfer::Deposit, Some(slot)) => slot as u16,
                     _ => free,

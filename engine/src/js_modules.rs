@@ -15,6 +15,7 @@ macro_rules! js_module {
 pub(crate) fn sources() -> Vec<ExtensionFileSource> {
     vec![
         js_module!("vec3.js"),
+        js_module!("items.js"),
         js_module!("bot.js"),
         js_module!("plugins/registry.js"),
         js_module!("plugins/events.js"),

@@ -12,6 +12,8 @@ use crate::events::BotEvent;
 
 /// How many chunks around the bot's own must be loaded before `connect` returns.
 const NEARBY_CHUNKS: i32 = 2;
+/// How many ticks the server may take to show the effect of an action (one second).
+pub(crate) const CONFIRM_TICKS: u32 = 20;
 /// How long the server may take to accept the TCP connection.
 const TCP_TIMEOUT: Duration = Duration::from_secs(10);
 /// The most `connect` waits for them after spawning.
@@ -122,12 +124,8 @@ impl Bot {
             let Ok(world) = self.shared_world() else { return };
             let loaded = {
                 let world = world.read();
-                (-NEARBY_CHUNKS..=NEARBY_CHUNKS).all(|dx| {
-                    (-NEARBY_CHUNKS..=NEARBY_CHUNKS).all(|dz| {
-                        let pos = azalea::core::position::ChunkPos::new(centre.x.div_euclid(16) + dx, centre.z.div_euclid(16) + dz);
-                        world.chunks.get(&pos).is_some()
-                    })
-                })
+                let blocks = f64::from(NEARBY_CHUNKS * 16);
+                crate::world::chunks_around(centre, blocks).all(|pos| world.chunks.get(&pos).is_some())
             };
             if loaded {
                 return;
@@ -175,6 +173,22 @@ impl Bot {
         self.ensure_connected()?;
         self.client.wait_ticks(ticks as usize).await;
         self.ensure_connected()
+    }
+
+    /// Waits a tick at a time, up to [`CONFIRM_TICKS`], until `check` sees what the server was
+    /// asked to do (an item moved, a block placed) and returns what it saw; `None` when the
+    /// server never showed it.
+    pub(crate) async fn until_server_shows<T>(
+        &self,
+        mut check: impl FnMut() -> Result<Option<T>, ProtocolError>,
+    ) -> Result<Option<T>, ProtocolError> {
+        for _ in 0..CONFIRM_TICKS {
+            self.wait_ticks(1).await?;
+            if let Some(seen) = check()? {
+                return Ok(Some(seen));
+            }
+        }
+        Ok(None)
     }
 
     /// Leaves the server and stops the client.

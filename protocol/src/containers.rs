@@ -9,8 +9,6 @@ use crate::{BlockPos, Bot, ItemSlot, ProtocolError};
 
 /// Player slots every container window ends with (main inventory and hotbar).
 const PLAYER_SLOTS: usize = 36;
-/// How long the server may take to confirm a transfer.
-const CONFIRM_TICKS: u32 = 20;
 
 /// Which way items go.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -117,14 +115,13 @@ impl Bot {
             }
             self.wait_ticks(1).await?;
         }
-        for _ in 0..CONFIRM_TICKS {
-            let moved = count_in(&to, &self.open_window_slots()?).saturating_sub(target_before);
-            if moved >= wanted {
-                return Ok(moved);
-            }
-            self.wait_ticks(1).await?;
-        }
-        Err(ProtocolError::Container(format!("the server did not move {wanted} {}", crate::inventory::item_name(id))))
+        let moved = self
+            .until_server_shows(|| {
+                let moved = count_in(&to, &self.open_window_slots()?).saturating_sub(target_before);
+                Ok((moved >= wanted).then_some(moved))
+            })
+            .await?;
+        moved.ok_or_else(|| ProtocolError::Container(format!("the server did not move {wanted} {}", crate::inventory::item_name(id))))
     }
 
     /// Closes the open container window, if any.

@@ -8,9 +8,6 @@ use crate::inventory::item_name;
 use crate::world::to_azalea;
 use crate::{BlockPos, Bot, ProtocolError};
 
-/// How long the server may take to show a crafting result or an opened table.
-const CONFIRM_TICKS: u32 = 20;
-
 /// A recipe as the JS side hands it over: a shape (rows of item ids, `None` for empty cells)
 /// or a shapeless ingredient list, and what it makes.
 #[derive(Clone, Debug, Serialize, Deserialize)]
@@ -81,13 +78,9 @@ impl Bot {
         }
         outcome?;
         let wanted = before + recipe.result.count * times;
-        for _ in 0..CONFIRM_TICKS {
-            if self.count_item_id(recipe.result.id)? >= wanted {
-                return Ok(());
-            }
-            self.wait_ticks(1).await?;
-        }
-        Err(fail("the server did not hand over the result".into()))
+        let handed_over =
+            self.until_server_shows(|| Ok((self.count_item_id(recipe.result.id)? >= wanted).then_some(()))).await?;
+        handed_over.ok_or_else(|| fail("the server did not hand over the result".into()))
     }
 
     async fn craft_in_open_window(
@@ -112,21 +105,15 @@ impl Bot {
                 window.right_click(grid.first + cell);
                 window.left_click(source);
             }
-            self.wait_for_result(recipe.result.id).await.map_err(|_| fail("the server showed no result".into()))?;
+            let result_slot = || {
+                let shown = self.window_slots()?.first().is_some_and(|s| s.is_present() && registry_id(s) == recipe.result.id);
+                Ok(shown.then_some(()))
+            };
+            self.until_server_shows(result_slot).await?.ok_or_else(|| fail("the server showed no result".into()))?;
             self.client.get_inventory().shift_click(0usize);
             self.wait_ticks(2).await?;
         }
         Ok(())
-    }
-
-    async fn wait_for_result(&self, id: u32) -> Result<(), ProtocolError> {
-        for _ in 0..CONFIRM_TICKS {
-            self.wait_ticks(1).await?;
-            if self.window_slots()?.first().is_some_and(|stack| stack.is_present() && registry_id(stack) == id) {
-                return Ok(());
-            }
-        }
-        Err(ProtocolError::Timeout { action: "crafting".into(), timeout: std::time::Duration::from_millis(50) * CONFIRM_TICKS })
     }
 
     /// The slots of the window that is open (the inventory when none is).

@@ -6,6 +6,7 @@ use std::time::Duration;
 use azalea::entity::inventory::Inventory;
 use serde::{Deserialize, Serialize};
 
+use crate::connection::CONFIRM_TICKS;
 use crate::{Bot, ItemSlot, ProtocolError};
 
 /// Where an item can be equipped: Mineflayer's destination names.
@@ -22,8 +23,6 @@ pub enum Destination {
 
 const HOTBAR: std::ops::RangeInclusive<u16> = 36..=44;
 const STORAGE: std::ops::RangeInclusive<u16> = 9..=44;
-/// How long the server may take to confirm a move.
-const CONFIRM_TICKS: u32 = 20;
 
 impl Destination {
     /// The player-window slot of this destination; the hand's is the selected hotbar slot.
@@ -127,13 +126,10 @@ impl Bot {
         destination: Destination,
         done: impl Fn(Option<ItemSlot>) -> bool,
     ) -> Result<(), ProtocolError> {
-        for _ in 0..CONFIRM_TICKS {
-            self.wait_ticks(1).await?;
-            if done(self.slot_item(destination.slot(self.client.selected_hotbar_slot()))?) {
-                return Ok(());
-            }
-        }
-        Err(equip_error(
+        let shown = self
+            .until_server_shows(|| Ok(done(self.slot_item(destination.slot(self.client.selected_hotbar_slot()))?).then_some(())))
+            .await?;
+        shown.ok_or_else(|| equip_error(
             destination,
             format!("the server did not confirm within {:?}", Duration::from_millis(50) * CONFIRM_TICKS),
         ))

@@ -10,8 +10,6 @@ use serde::{Deserialize, Serialize};
 use crate::world::to_azalea;
 use crate::{BlockPos, Bot, ProtocolError, Vec3};
 
-/// How long the server may take to show the placed block.
-const CONFIRM_TICKS: u32 = 20;
 /// Blocks a placed block may replace.
 const REPLACEABLE: &[&str] = &["air", "cave_air", "void_air", "water", "lava", "short_grass", "tall_grass", "snow"];
 
@@ -28,19 +26,6 @@ pub enum Face {
 }
 
 impl Face {
-    /// The face a unit vector points out of, if it is one of the six.
-    pub fn from_vector(x: i32, y: i32, z: i32) -> Option<Face> {
-        Some(match (x, y, z) {
-            (0, -1, 0) => Face::Down,
-            (0, 1, 0) => Face::Up,
-            (0, 0, -1) => Face::North,
-            (0, 0, 1) => Face::South,
-            (-1, 0, 0) => Face::West,
-            (1, 0, 0) => Face::East,
-            _ => return None,
-        })
-    }
-
     /// The step from a block to its neighbour on this face.
     pub fn offset(self) -> (i32, i32, i32) {
         match self {
@@ -86,13 +71,12 @@ impl Bot {
         }
 
         self.use_item_on(against, face).await?;
-        for _ in 0..CONFIRM_TICKS {
-            self.wait_ticks(1).await?;
-            if self.block_at(target)?.is_some_and(|block| !REPLACEABLE.contains(&block.name.as_str())) {
-                return Ok(target);
-            }
-        }
-        Err(fail(format!("the server did not place {} there", crate::inventory::bare_name(held.kind().to_str()))))
+        let placed = self
+            .until_server_shows(|| {
+                Ok(self.block_at(target)?.filter(|block| !REPLACEABLE.contains(&block.name.as_str())))
+            })
+            .await?;
+        placed.map(|_| target).ok_or_else(|| fail(format!("the server did not place {} there", crate::inventory::bare_name(held.kind().to_str()))))
     }
 
     /// Right-clicks `face` of the block at `against` with the held item, looking at it first:

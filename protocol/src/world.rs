@@ -30,6 +30,13 @@ impl Bot {
     }
 }
 
+/// The chunk columns holding any block within `distance` (horizontally) of `centre`.
+pub(crate) fn chunks_around(centre: BlockPos, distance: f64) -> impl Iterator<Item = ChunkPos> {
+    let reach = distance.max(0.0).ceil() as i32;
+    let (xs, zs) = ((centre.x - reach).div_euclid(16)..=(centre.x + reach).div_euclid(16), (centre.z - reach).div_euclid(16)..=(centre.z + reach).div_euclid(16));
+    xs.flat_map(move |x| zs.clone().map(move |z| ChunkPos::new(x, z)))
+}
+
 pub(crate) fn to_azalea(pos: BlockPos) -> azalea::BlockPos {
     azalea::BlockPos::new(pos.x, pos.y, pos.z)
 }
@@ -66,25 +73,16 @@ impl Bot {
         let origin = self.position()?;
         let world = self.shared_world()?;
         let chunks = &world.read().chunks;
-        let reach = max_distance.max(0.0).ceil() as i32;
-        let centre = BlockPos::from(origin);
-        let (min_chunk, max_chunk) = (
-            ChunkPos::new((centre.x - reach).div_euclid(16), (centre.z - reach).div_euclid(16)),
-            ChunkPos::new((centre.x + reach).div_euclid(16), (centre.z + reach).div_euclid(16)),
-        );
         let mut found = Vec::new();
-        for chunk_x in min_chunk.x..=max_chunk.x {
-            for chunk_z in min_chunk.z..=max_chunk.z {
-                let chunk_pos = ChunkPos::new(chunk_x, chunk_z);
-                let Some(chunk) = chunks.get(&chunk_pos) else { continue };
-                find_blocks_in_chunk(&states, chunk_pos, &chunk.read(), chunks.min_y(), |pos| {
-                    let pos = BlockPos::new(pos.x, pos.y, pos.z);
-                    let distance = pos.center().distance_to(origin);
-                    if distance <= max_distance {
-                        found.push((distance, pos));
-                    }
-                });
-            }
+        for chunk_pos in chunks_around(BlockPos::from(origin), max_distance) {
+            let Some(chunk) = chunks.get(&chunk_pos) else { continue };
+            find_blocks_in_chunk(&states, chunk_pos, &chunk.read(), chunks.min_y(), |pos| {
+                let pos = BlockPos::new(pos.x, pos.y, pos.z);
+                let distance = pos.center().distance_to(origin);
+                if distance <= max_distance {
+                    found.push((distance, pos));
+                }
+            });
         }
         found.sort_by(|a, b| a.0.total_cmp(&b.0));
         Ok(found.into_iter().take(count).map(|(_, pos)| pos).collect())
@@ -137,22 +135,20 @@ impl Bot {
         let chunks = &world.read().chunks;
         let reach = max_distance.max(0.0).ceil() as i32;
         let mut seen = std::collections::BTreeSet::new();
-        for chunk_x in (centre.x - reach).div_euclid(16)..=(centre.x + reach).div_euclid(16) {
-            for chunk_z in (centre.z - reach).div_euclid(16)..=(centre.z + reach).div_euclid(16) {
-                let Some(chunk) = chunks.get(&ChunkPos::new(chunk_x, chunk_z)) else { continue };
-                let chunk = chunk.read();
-                for (index, section) in chunk.sections.iter().enumerate() {
-                    let bottom = chunks.min_y() + 16 * index as i32;
-                    if bottom + 15 < centre.y - reach || bottom > centre.y + reach {
-                        continue;
+        for chunk_pos in chunks_around(centre, max_distance) {
+            let Some(chunk) = chunks.get(&chunk_pos) else { continue };
+            let chunk = chunk.read();
+            for (index, section) in chunk.sections.iter().enumerate() {
+                let bottom = chunks.min_y() + 16 * index as i32;
+                if bottom + 15 < centre.y - reach || bottom > centre.y + reach {
+                    continue;
+                }
+                match &section.states.palette {
+                    Palette::SingleValue(state) => {
+                        seen.insert(state.id());
                     }
-                    match &section.states.palette {
-                        Palette::SingleValue(state) => {
-                            seen.insert(state.id());
-                        }
-                        Palette::Linear(states) | Palette::Hashmap(states) => seen.extend(states.iter().map(|s| s.id())),
-                        Palette::Global => seen.extend((0..4096).map(|i| section.states.get_at_index(i).id())),
-                    }
+                    Palette::Linear(states) | Palette::Hashmap(states) => seen.extend(states.iter().map(|s| s.id())),
+                    Palette::Global => seen.extend((0..4096).map(|i| section.states.get_at_index(i).id())),
                 }
             }
         }

@@ -3,10 +3,8 @@
 const FURNACE = { input: 0, fuel: 1, output: 2 };
 const TICKS_PER_SECOND = 20;
 
-export function inject(bot, ops, { Vec3 }) {
-  const itemId = (nameOrId) => typeof nameOrId === "number" ? nameOrId : ops.op_odyssey_item_id(String(nameOrId));
-  const toItem = ({ slot, name, type, count, displayName, stackSize }) =>
-    ({ slot, name, type, count, displayName, stackSize, metadata: 0, nbt: null });
+export function inject(bot, ops, { Vec3, items: { itemIdOf, toItem } }) {
+  const itemId = (nameOrId) => itemIdOf(ops, nameOrId);
   const transfer = (direction, itemType, count, slot = null) =>
     ops.op_odyssey_container_transfer({ direction, id: itemId(itemType), count: count ?? null, slot });
   const open = async (block, method) => {

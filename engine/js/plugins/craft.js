@@ -1,7 +1,7 @@
 // Crafting: `bot.recipesAll` / `bot.recipesFor` give 26.1's recipes in Mineflayer's Recipe
 // shape, from the registry; `bot.craft` carries one out in the inventory or at a table.
-export function inject(bot, ops, { Vec3 }) {
-  const itemId = (nameOrId) => typeof nameOrId === "number" ? nameOrId : ops.op_odyssey_item_id(String(nameOrId));
+export function inject(bot, ops, { Vec3, items: { itemIdOf } }) {
+  const itemId = (nameOrId) => itemIdOf(ops, nameOrId);
 
   /** All recipes that make the item; without a table, only those that fit the 2x2 grid. */
   bot.recipesAll = (itemType, _metadata = null, craftingTable = null) =>

@@ -3,10 +3,10 @@
 const WINDOW_SLOTS = 46;
 const STORAGE = [9, 44];
 
-export function inject(bot, ops) {
+export function inject(bot, ops, { items: { itemIdOf, toItem } }) {
   const items = () => ops.op_odyssey_inventory().map(toItem);
   // An unknown name throws, naming the closest item: a typo is not "none in the inventory".
-  const itemId = (nameOrId) => typeof nameOrId === "number" ? nameOrId : ops.op_odyssey_item_id(String(nameOrId));
+  const itemId = (nameOrId) => itemIdOf(ops, nameOrId);
   const inStorage = (item) => item.slot >= STORAGE[0] && item.slot <= STORAGE[1];
 
   bot.inventory = {
@@ -40,9 +40,4 @@ export function inject(bot, ops) {
     get: () => bot.inventory.slots[36 + bot.quickBarSlot],
     enumerable: true,
   });
-}
-
-/** Mineflayer's Item shape. */
-function toItem({ slot, name, type, count, displayName, stackSize }) {
-  return { slot, name, type, count, displayName, stackSize, metadata: 0, nbt: null };
 }
