@@ -1,2 +1,20 @@
-//! The skill dependency DAG (issue: "The skill dependency DAG"). Not built yet: this crate
-//! holds the workspace's place for it.
+//! The skill dependency DAG: skills read statically from their files, edges from their
+//! declared requirements and from the skills their bodies call, checks (cycles, missing skills,
+//! unknown functions), prerequisite plans against an inventory, and exports.
+
+mod dag;
+mod export;
+mod item_pattern;
+mod library;
+mod meta;
+mod plan;
+mod problem;
+pub mod scan;
+
+pub use dag::{Dependency, GLOBAL_FUNCTIONS, SkillGraph};
+pub use export::{ExportFormat, Selection};
+pub use item_pattern::ItemPattern;
+pub use library::{Format, Library, LoadError, Skill, SourceFile, category_of};
+pub use meta::{Requirement, SkillMeta, Yield};
+pub use plan::{DEFAULT_MAX_DEPTH, Inventory, Plan, PlanError, Provision, Step};
+pub use problem::{Problem, Severity, closest_names, did_you_mean};
