@@ -31,6 +31,11 @@ Object.assign(globalThis, { bot, Vec3, Movements, goals, ...goals });
 // Voyager's skills read `mcData` as a global; it is built on first use.
 Object.defineProperty(globalThis, "mcData", { get: () => bot.registry, configurable: true });
 
+// `skill({ ... })` above a skill's function declares its metadata. The engine reads that
+// object from the file statically and attaches it as `NAME.meta`; evaluating the call itself
+// has nothing left to do.
+globalThis.skill = (meta) => meta;
+
 // The engine takes this function once, then removes it from the global scope.
 globalThis.__odysseyInvoke = async (name, args) => {
   const skill = globalThis[name];

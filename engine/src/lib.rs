@@ -11,10 +11,12 @@ pub mod fake_backend;
 mod js_modules;
 mod ops;
 mod outcome;
+mod resolve;
 mod runtime;
 mod skills;
 
 pub use backend::BotBackend;
 pub use outcome::{RunOutcome, SkillError, SkillErrorKind};
 pub use runtime::{Engine, EngineError};
-pub use skills::{LoadError, SkillFile, SkillLibrary};
+pub use resolve::ResolvedRun;
+pub use skills::{LoadError, SkillLibrary};

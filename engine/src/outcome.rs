@@ -29,6 +29,8 @@ pub enum SkillErrorKind {
     Timeout,
     /// The skill awaits a promise that nothing pending can settle: it would wait for ever.
     NeverSettles,
+    /// Its prerequisites could not be planned, or one of them failed.
+    Prerequisite,
 }
 
 /// Why a skill failed, and where in the skill's own file.

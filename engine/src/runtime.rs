@@ -13,7 +13,6 @@ use tokio::sync::{mpsc, oneshot};
 use tokio_util::sync::CancellationToken;
 
 use crate::ops::{Backend, RunScope};
-use crate::skills::closest_names;
 use crate::{BotBackend, LoadError, RunOutcome, SkillError, SkillErrorKind, SkillLibrary, js_modules};
 
 #[derive(Debug, thiserror::Error)]
@@ -28,12 +27,14 @@ pub enum EngineError {
 
 enum Job {
     Run { skill: String, args: Vec<serde_json::Value>, limit: Duration, reply: oneshot::Sender<RunOutcome> },
+    Swap { library: SkillLibrary, reply: oneshot::Sender<Result<(), LoadError>> },
 }
 
 /// A handle to the engine thread; dropping it stops the thread once the current run ends.
 pub struct Engine {
     jobs: mpsc::UnboundedSender<Job>,
-    skill_names: Vec<String>,
+    pub(crate) backend: Arc<dyn BotBackend>,
+    library: parking_lot::RwLock<SkillLibrary>,
 }
 
 impl Engine {
@@ -41,7 +42,8 @@ impl Engine {
     pub fn start(backend: Arc<dyn BotBackend>, library: SkillLibrary) -> Result<Engine, EngineError> {
         let (jobs, mut job_rx) = mpsc::unbounded_channel();
         let (ready_tx, ready_rx) = std::sync::mpsc::channel();
-        let skill_names = library.names().map(str::to_string).collect();
+        let thread_backend = backend.clone();
+        let thread_library = library.clone();
         std::thread::Builder::new()
             .name("odyssey-js".into())
             .spawn(move || {
@@ -50,7 +52,7 @@ impl Engine {
                     Err(err) => return drop(ready_tx.send(Err(EngineError::Start(err.to_string())))),
                 };
                 runtime.block_on(async move {
-                    let mut host = match SkillHost::new(backend, &library) {
+                    let mut host = match SkillHost::new(thread_backend, &thread_library) {
                         Ok(host) => host,
                         Err(err) => return drop(ready_tx.send(Err(err))),
                     };
@@ -60,13 +62,16 @@ impl Engine {
                             Job::Run { skill, args, limit, reply } => {
                                 let _ = reply.send(host.run(&skill, args, limit).await);
                             }
+                            Job::Swap { library, reply } => {
+                                let _ = reply.send(host.swap(&library));
+                            }
                         }
                     }
                 });
             })
             .map_err(|err| EngineError::Start(err.to_string()))?;
         ready_rx.recv().map_err(|_| EngineError::Stopped)??;
-        Ok(Engine { jobs, skill_names })
+        Ok(Engine { jobs, backend, library: parking_lot::RwLock::new(library) })
     }
 
     /// Runs one skill with `args`, stopping it once `limit` has passed.
@@ -83,9 +88,20 @@ impl Engine {
         outcome.await.map_err(|_| EngineError::Stopped)
     }
 
-    /// The names of the loaded skills, sorted.
-    pub fn skill_names(&self) -> &[String] {
-        &self.skill_names
+    /// Makes `library` the one the next runs use. A run in progress finishes first, on the
+    /// code it started with; skills' global state and the connection stay. When the new code
+    /// fails to evaluate, the old library stays active.
+    pub async fn swap(&self, library: SkillLibrary) -> Result<(), EngineError> {
+        let (reply, done) = oneshot::channel();
+        self.jobs.send(Job::Swap { library: library.clone(), reply }).map_err(|_| EngineError::Stopped)?;
+        done.await.map_err(|_| EngineError::Stopped)??;
+        *self.library.write() = library;
+        Ok(())
+    }
+
+    /// The library now active.
+    pub fn library(&self) -> SkillLibrary {
+        self.library.read().clone()
     }
 }
 
@@ -96,6 +112,8 @@ struct SkillHost {
     invoke: v8::Global<v8::Function>,
     /// Skill name -> the file it came from.
     skills: BTreeMap<String, PathBuf>,
+    /// The files evaluated so far, with the source evaluated, so a swap evaluates only changes.
+    loaded: Vec<(PathBuf, String)>,
 }
 
 impl SkillHost {
@@ -111,24 +129,98 @@ impl SkillHost {
         let mut runtime = JsRuntime::try_new(RuntimeOptions { extensions: vec![extension], ..Default::default() })
             .map_err(|err| EngineError::Start(err.to_string()))?;
         let invoke = take_invoke_function(&mut runtime)?;
-        let mut host = SkillHost { runtime, backend, invoke, skills: BTreeMap::new() };
-        host.load(library)?;
+        let mut host = SkillHost { runtime, backend, invoke, skills: BTreeMap::new(), loaded: Vec::new() };
+        host.swap(library)?;
         Ok(host)
     }
 
-    /// Evaluates each skill file in the shared global scope, so skills call each other by name.
-    fn load(&mut self, library: &SkillLibrary) -> Result<(), LoadError> {
-        for file in &library.files {
-            let script_name = file.path.display().to_string();
-            self.runtime
-                .execute_script(script_name, file.source.clone())
-                .map_err(|err| script_error(&file.path, &err))?;
-            if !self.global_is_function(&file.name) {
-                return Err(LoadError::MissingFunction { path: file.path.clone(), name: file.name.clone() });
+    /// Evaluates the files of `library` that are new or changed, in the shared global scope so
+    /// skills call each other by name, and forgets skills it no longer has. Everything else in
+    /// the global scope, and the bot, stay as they are.
+    fn swap(&mut self, library: &SkillLibrary) -> Result<(), LoadError> {
+        let unchanged: std::collections::HashSet<(&std::path::Path, &str)> =
+            self.loaded.iter().map(|(path, source)| (path.as_path(), source.as_str())).collect();
+        let changed: Vec<&graph::SourceFile> = library
+            .graph
+            .library
+            .files
+            .iter()
+            .filter(|file| !unchanged.contains(&(file.path.as_path(), file.source.as_str())))
+            .collect();
+        // Declarations are hoisted, so a file that throws half-way has already replaced its
+        // functions: keep the old ones to put back.
+        let replaced: Vec<(String, Option<v8::Global<v8::Value>>)> = changed
+            .iter()
+            .flat_map(|file| file.functions.iter())
+            .map(|name| (name.clone(), self.global(name)))
+            .collect();
+        if let Err(err) = self.evaluate(&changed) {
+            for (name, old) in replaced {
+                self.set_global(&name, old);
             }
-            self.skills.insert(file.name.clone(), file.path.clone());
+            return Err(err);
+        }
+        let gone: Vec<String> =
+            self.skills.keys().filter(|name| !library.graph.library.skills.contains_key(*name)).cloned().collect();
+        for name in gone {
+            self.set_global(&name, None);
+        }
+        self.skills.clear();
+        self.loaded.clear();
+        for file in &library.graph.library.files {
+            for name in &file.functions {
+                self.skills.insert(name.clone(), file.path.clone());
+            }
+            self.loaded.push((file.path.clone(), file.source.clone()));
+        }
+        for skill in library.graph.library.skills.values() {
+            self.attach_meta(&skill.name, &skill.meta);
         }
         Ok(())
+    }
+
+    fn evaluate(&mut self, files: &[&graph::SourceFile]) -> Result<(), LoadError> {
+        for file in files {
+            self.runtime
+                .execute_script(file.path.display().to_string(), file.source.clone())
+                .map_err(|err| script_error(&file.path, &err))?;
+            if let Some(name) = file.functions.iter().find(|name| !self.global_is_function(name)) {
+                return Err(LoadError::MissingFunction { path: file.path.clone(), name: name.clone() });
+            }
+        }
+        Ok(())
+    }
+
+    fn global(&mut self, name: &str) -> Option<v8::Global<v8::Value>> {
+        deno_core::scope!(scope, &mut self.runtime);
+        let global = scope.get_current_context().global(scope);
+        let key = v8::String::new(scope, name)?;
+        let value = global.get(scope, key.into()).filter(|value| !value.is_undefined())?;
+        Some(v8::Global::new(scope, value))
+    }
+
+    /// Sets a global (to `undefined` for `None`: global function declarations cannot be deleted).
+    fn set_global(&mut self, name: &str, value: Option<v8::Global<v8::Value>>) {
+        deno_core::scope!(scope, &mut self.runtime);
+        let global = scope.get_current_context().global(scope);
+        let Some(key) = v8::String::new(scope, name) else { return };
+        let value = match value {
+            Some(value) => v8::Local::new(scope, value),
+            None => v8::undefined(scope).into(),
+        };
+        global.set(scope, key.into(), value);
+    }
+
+    /// `NAME.meta` is the skill's declared metadata, for skills that want to read it.
+    fn attach_meta(&mut self, name: &str, meta: &graph::SkillMeta) {
+        deno_core::scope!(scope, &mut self.runtime);
+        let global = scope.get_current_context().global(scope);
+        let (Some(key), Some(meta_key)) = (v8::String::new(scope, name), v8::String::new(scope, "meta")) else { return };
+        let Some(function) = global.get(scope, key.into()).filter(|value| value.is_function()) else { return };
+        let Ok(function) = v8::Local::<v8::Object>::try_from(function) else { return };
+        if let Ok(value) = serde_v8::to_v8(scope, meta) {
+            function.set(scope, meta_key.into(), value);
+        }
     }
 
     fn global_is_function(&mut self, name: &str) -> bool {
@@ -215,7 +307,7 @@ impl SkillHost {
     }
 
     fn unknown_skill(&self, skill: &str) -> SkillError {
-        let closest = closest_names(skill, self.skills.keys().map(String::as_str));
+        let closest = graph::closest_names(skill, self.skills.keys().map(String::as_str));
         let hint = if closest.is_empty() {
             format!("{} skills are loaded", self.skills.len())
         } else {

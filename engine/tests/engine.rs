@@ -5,7 +5,7 @@ use std::sync::Arc;
 use std::time::Duration;
 
 use engine::fake_backend::FakeBot;
-use engine::{Engine, LoadError, SkillErrorKind, SkillLibrary};
+use engine::{BotBackend, Engine, LoadError, SkillErrorKind, SkillLibrary};
 use protocol::BlockPos;
 use serde_json::json;
 
@@ -156,23 +156,26 @@ async function probe(bot) {
 fn a_syntax_error_names_the_file_and_line() {
     let dir = tempfile::tempdir().unwrap();
     write_skills(dir.path(), &[("good", SAY), ("bad", "async function bad(bot) {\n  const = 3;\n}\n")]);
-    let library = SkillLibrary::load_dir(dir.path()).unwrap();
-    let err = Engine::start(Arc::new(FakeBot::new()), library).err().expect("load fails");
-    let engine::EngineError::Load(LoadError::Script { path, line, .. }) = err else {
-        panic!("expected a script error, got {err}");
-    };
-    assert_eq!(path, dir.path().join("bad.js"));
-    assert_eq!(line, 2);
+    let err = SkillLibrary::load_dir(dir.path()).err().expect("load fails");
+    let LoadError::Problems(problems) = &err else { panic!("expected problems, got {err}") };
+    assert_eq!(problems.len(), 1, "{err}");
+    assert_eq!(problems[0].file, std::fs::canonicalize(dir.path()).unwrap().join("bad.js"));
+    assert_eq!(problems[0].line, 2);
 }
 
 #[test]
-fn a_file_without_its_function_is_rejected() {
-    let dir = tempfile::tempdir().unwrap();
-    write_skills(dir.path(), &[("mineBlock", "async function mine(bot) {}")]);
-    let err = Engine::start(Arc::new(FakeBot::new()), SkillLibrary::load_dir(dir.path()).unwrap())
-        .err()
-        .expect("load fails");
-    assert!(err.to_string().contains("defines no top-level function named mineBlock"), "{err}");
+fn a_voyager_file_defines_the_functions_it_holds() {
+    let (_bot, engine, _dir) = start(&[("useChest", "async function openIt(bot) { return 1; }\nasync function closeIt(bot) { return (await openIt(bot)) + 1; }")]);
+    let outcome = block_on(engine.run("closeIt", vec![], LIMIT)).unwrap();
+    assert_eq!(outcome.result, json!(2), "{:?}", outcome.error);
+}
+
+#[test]
+fn declared_metadata_is_readable_from_the_skill() {
+    let skill = "skill({ description: \"four sticks\", yields: [{ item: \"stick\", count: 4 }] });\nasync function craftSticks(bot) { return [craftSticks.meta.description, craftSticks.meta.yields[0].count]; }";
+    let (_bot, engine, _dir) = start(&[("craftSticks", skill)]);
+    let outcome = block_on(engine.run("craftSticks", vec![], LIMIT)).unwrap();
+    assert_eq!(outcome.result, json!(["four sticks", 4]), "{:?}", outcome.error);
 }
 
 #[test]
@@ -593,4 +596,102 @@ async function fight(bot) {
     assert_eq!(outcome.result, json!([1, null]));
     let hits = bot.attacked().len();
     assert!((3..=4).contains(&hits), "it stops hitting once the target is dead: {hits} hits");
+}
+
+/// Skills on the fake world for the resolver: logs to planks to a table, each declaring its
+/// provider and also calling it itself when the item is missing.
+const GET_LOG: &str = r#"
+skill({ yields: [{ item: "oak_log" }], batch: true });
+async function getLog(bot, count = 1) {
+  for (let i = 0; i < count; i++) {
+    const log = bot.findBlock({ matching: mcData.blocksByName.oak_log.id, maxDistance: 16 });
+    if (!log) { bot.chat("No oak_log nearby, please explore first"); return; }
+    await bot.dig(log);
+  }
+}"#;
+const MAKE_PLANKS: &str = r#"
+skill({ requires: [{ item: "oak_log", via: "getLog" }], yields: [{ item: "oak_planks", count: 4 }], batch: true });
+async function makePlanks(bot, count = 1) {
+  if (bot.inventory.count(mcData.itemsByName.oak_log.id) < count) await getLog(bot, count);
+  const [recipe] = bot.recipesFor(mcData.itemsByName.oak_planks.id, null, 1, null);
+  await bot.craft(recipe, count, null);
+}"#;
+const MAKE_TABLE: &str = r#"
+skill({ requires: [{ item: "oak_planks", count: 4, via: "makePlanks" }], yields: [{ item: "crafting_table" }] });
+async function makeTable(bot) {
+  if (bot.inventory.count(mcData.itemsByName.oak_planks.id) < 4) await makePlanks(bot, 1);
+  const [recipe] = bot.recipesFor(mcData.itemsByName.crafting_table.id, null, 1, null);
+  await bot.craft(recipe, 1, null);
+}"#;
+const USE_TABLE: &str = r#"
+skill({ requires: [{ item: "crafting_table", via: "makeTable", keep: true }] });
+async function useTable(bot) {
+  if (bot.inventory.count(mcData.itemsByName.crafting_table.id) === 0) await makeTable(bot);
+  return bot.inventory.count(mcData.itemsByName.crafting_table.id);
+}"#;
+
+fn resolver_world() -> (Arc<FakeBot>, Engine, tempfile::TempDir) {
+    start(&[("getLog", GET_LOG), ("makePlanks", MAKE_PLANKS), ("makeTable", MAKE_TABLE), ("useTable", USE_TABLE)])
+}
+
+#[test]
+fn the_resolver_runs_unmet_prerequisites_once_each_in_order() {
+    let (bot, engine, _dir) = resolver_world();
+    bot.set_block(BlockPos::new(2, 4, 0), "oak_log");
+    bot.set_block(BlockPos::new(3, 4, 0), "oak_log");
+    let run = block_on(engine.run_resolved("useTable", vec![], LIMIT)).unwrap();
+    assert!(run.outcome.success, "{:?}", run.outcome.error);
+    let ran: Vec<&str> = run.prerequisites.iter().map(|r| r.skill.as_str()).collect();
+    assert_eq!(ran, ["getLog", "makePlanks", "makeTable"]);
+    assert_eq!(run.outcome.result, json!(1));
+    // The skills' own fallback calls found their items and did nothing twice: one log dug.
+    assert_eq!(bot.block_at(BlockPos::new(3, 4, 0)).unwrap().unwrap().name, "oak_log");
+}
+
+#[test]
+fn met_requirements_run_nothing() {
+    let (bot, engine, _dir) = resolver_world();
+    bot.give(36, "crafting_table", 1);
+    let run = block_on(engine.run_resolved("useTable", vec![], LIMIT)).unwrap();
+    assert!(run.outcome.success && run.prerequisites.is_empty(), "{run:?}");
+}
+
+#[test]
+fn a_failed_prerequisite_fails_the_skill_with_the_chain() {
+    let (_bot, engine, _dir) = resolver_world();
+    let run = block_on(engine.run_resolved("useTable", vec![], LIMIT)).unwrap();
+    let error = run.outcome.error.expect("fails");
+    assert_eq!(error.kind, SkillErrorKind::Prerequisite);
+    assert_eq!(
+        error.message,
+        "useTable -> makeTable -> makePlanks -> getLog: No oak_log nearby, please explore first (has 0 of the 1 oak_log needed)"
+    );
+    assert_eq!(run.outcome.chat, ["No oak_log nearby, please explore first"]);
+}
+
+#[test]
+fn a_swap_changes_the_next_run_and_keeps_global_state() {
+    let dir = tempfile::tempdir().unwrap();
+    write_skills(dir.path(), &[("count", "async function count(bot) { globalThis.calls = (globalThis.calls ?? 0) + 1; return ['v1', calls]; }"), ("old", SAY)]);
+    let engine = Engine::start(Arc::new(FakeBot::new()), SkillLibrary::load_dir(dir.path()).unwrap()).unwrap();
+    assert_eq!(block_on(engine.run("count", vec![], LIMIT)).unwrap().result, json!(["v1", 1]));
+    std::fs::remove_file(dir.path().join("old.js")).unwrap();
+    write_skills(dir.path(), &[("count", "async function count(bot) { globalThis.calls += 1; return ['v2', calls]; }")]);
+    block_on(engine.swap(SkillLibrary::load_dir(dir.path()).unwrap())).unwrap();
+    assert_eq!(block_on(engine.run("count", vec![], LIMIT)).unwrap().result, json!(["v2", 2]));
+    let gone = block_on(engine.run("old", vec![json!("x")], LIMIT)).unwrap();
+    assert_eq!(gone.error.unwrap().kind, SkillErrorKind::UnknownSkill);
+    assert_eq!(engine.library().names().collect::<Vec<_>>(), ["count"]);
+}
+
+#[test]
+fn a_swap_whose_code_throws_at_load_keeps_the_old_library() {
+    let dir = tempfile::tempdir().unwrap();
+    write_skills(dir.path(), &[("say", SAY)]);
+    let engine = Engine::start(Arc::new(FakeBot::new()), SkillLibrary::load_dir(dir.path()).unwrap()).unwrap();
+    write_skills(dir.path(), &[("say", "throw new Error('boom');\nasync function say(bot) {}")]);
+    let err = block_on(engine.swap(SkillLibrary::load_dir(dir.path()).unwrap())).unwrap_err();
+    assert!(err.to_string().contains("boom"), "{err}");
+    assert_eq!(engine.library().graph.skill("say").unwrap().free_names.len(), 0);
+    assert_eq!(block_on(engine.run("say", vec![json!("hey")], LIMIT)).unwrap().result, json!(3));
 }
