@@ -29,6 +29,17 @@ pub enum ServerError {
     Exited { log: String },
 }
 
+/// Which world the test server generates.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum World {
+    /// flying-squid's superflat grass: bedrock, three dirt, grass at y 4.
+    #[default]
+    Flat,
+    /// `tests/server/lib/world-generator.js`: trees, ponds, stone and ores at depth, the same
+    /// world for the same seed.
+    Generated { seed: i64 },
+}
+
 /// A running test server; dropping it stops the server process.
 pub struct BundledServer {
     child: Child,
@@ -49,10 +60,15 @@ impl BundledServer {
     /// Installs the server's npm packages when missing, starts it on a free port and waits for
     /// its ready line.
     pub fn start() -> Result<Self, ServerError> {
-        Self::start_in(&Self::default_dir())
+        Self::start_in(&Self::default_dir(), World::Flat)
     }
 
-    pub fn start_in(dir: &Path) -> Result<Self, ServerError> {
+    /// The same with the generated world of `seed`.
+    pub fn start_generated(seed: i64) -> Result<Self, ServerError> {
+        Self::start_in(&Self::default_dir(), World::Generated { seed })
+    }
+
+    pub fn start_in(dir: &Path, world: World) -> Result<Self, ServerError> {
         let script = dir.join("start.js");
         if !script.is_file() {
             return Err(ServerError::Missing(dir.to_path_buf()));
@@ -62,6 +78,10 @@ impl BundledServer {
         let mut child = Command::new("node")
             .arg(&script)
             .args(["--port", &port.to_string()])
+            .args(match world {
+                World::Flat => vec!["--world".to_string(), "flat".to_string()],
+                World::Generated { seed } => vec!["--world".into(), "generated".into(), "--seed".into(), seed.to_string()],
+            })
             .current_dir(dir)
             .stdin(Stdio::piped())
             .stdout(Stdio::piped())

@@ -4,7 +4,7 @@ use std::path::PathBuf;
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
-use engine::{Engine, RunOutcome, SkillLibrary};
+use engine::{Engine, ResolvedRun, SkillLibrary};
 use protocol::{Bot, ConnectOptions, ItemSlot};
 use serde::Serialize;
 
@@ -18,8 +18,10 @@ pub struct ExecRequest {
     /// `host:port`; `None` starts the bundled test server.
     pub server: Option<String>,
     pub username: String,
-    pub skills_dir: PathBuf,
+    pub skills_dirs: Vec<PathBuf>,
     pub time_limit: Duration,
+    /// Run the skill's unmet prerequisites first, as the graph plans them.
+    pub prerequisites: bool,
 }
 
 /// The JSON report `odyssey exec` prints.
@@ -28,7 +30,7 @@ pub struct ExecReport {
     pub server: String,
     pub username: String,
     #[serde(flatten)]
-    pub outcome: RunOutcome,
+    pub run: ResolvedRun,
     pub inventory_before: Vec<ItemSlot>,
     pub inventory_after: Vec<ItemSlot>,
     /// Seconds from the command's start to the skill's first line running.
@@ -56,7 +58,7 @@ pub fn parse_skill_arg(raw: &str) -> serde_json::Value {
 /// Loads the skills, connects, runs the skill and disconnects.
 pub async fn exec(request: ExecRequest) -> Result<ExecReport, ExecError> {
     let started = Instant::now();
-    let library = SkillLibrary::load_dir(&request.skills_dir)?;
+    let library = SkillLibrary::load(&request.skills_dirs)?;
     let bundled = match &request.server {
         Some(_) => None,
         None => Some(tokio::task::spawn_blocking(BundledServer::start).await.expect("server start task")?),
@@ -66,15 +68,28 @@ pub async fn exec(request: ExecRequest) -> Result<ExecReport, ExecError> {
     let engine = Engine::start(bot.clone(), library)?;
     let inventory_before = bot.inventory()?;
     let startup_seconds = started.elapsed().as_secs_f64();
-    let outcome = engine.run(&request.skill, request.args.clone(), request.time_limit).await?;
+    let run = if request.prerequisites {
+        engine.run_resolved(&request.skill, request.args.clone(), request.time_limit).await?
+    } else {
+        let outcome = engine.run(&request.skill, request.args.clone(), request.time_limit).await?;
+        ResolvedRun { plan: None, prerequisites: Vec::new(), outcome }
+    };
     let inventory_after = bot.inventory().unwrap_or_default();
     bot.disconnect();
     Ok(ExecReport {
         server: address,
         username: request.username,
-        outcome,
+        run,
         inventory_before,
         inventory_after,
         startup_seconds,
     })
+}
+
+/// The item counts of a bot that connects to `server` for the moment it takes to read them.
+pub async fn remote_inventory(server: &str, username: &str) -> Result<graph::Inventory, ExecError> {
+    let bot = Bot::connect(ConnectOptions::new(server, username)).await?;
+    let inventory = bot.inventory();
+    bot.disconnect();
+    Ok(inventory?.into_iter().map(|slot| (slot.name, slot.count)).collect())
 }

@@ -3,3 +3,4 @@
 pub mod bench;
 pub mod bundled_server;
 pub mod exec;
+pub mod inspect;

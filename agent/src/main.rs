@@ -28,12 +28,56 @@ enum Command {
         /// Offline-mode username.
         #[arg(long, default_value = "odyssey")]
         username: String,
-        /// The skill folder.
-        #[arg(long, default_value = default_skills_dir())]
-        skills: PathBuf,
-        /// Seconds the skill may run before it is stopped.
+        #[command(flatten)]
+        skills: SkillDirs,
+        /// Seconds the skill may run before it is stopped, prerequisites included.
         #[arg(long, default_value_t = 120.0)]
         timeout: f64,
+        /// Run only the skill, without first running its unmet prerequisites.
+        #[arg(long)]
+        no_prerequisites: bool,
+    },
+    /// List or inspect the skill library.
+    Skills {
+        #[command(subcommand)]
+        command: SkillsCommand,
+    },
+    /// Check the skill library: every file parses, every required or called skill exists, no
+    /// cycles; notes where declared requirements and the calls in bodies disagree.
+    Check {
+        #[command(flatten)]
+        skills: SkillDirs,
+    },
+    /// Print the dependency graph, of the whole library or of one skill's prerequisites.
+    Graph {
+        /// Only this skill's closure.
+        skill: Option<String>,
+        /// tree, dot, mermaid or json.
+        #[arg(long, default_value = "tree", value_parser = agent::inspect::parse_format)]
+        format: graph::ExportFormat,
+        /// What depends on the skill, instead of what it depends on.
+        #[arg(long)]
+        reverse: bool,
+        #[command(flatten)]
+        skills: SkillDirs,
+    },
+    /// Print the steps that would run for a skill, given an inventory, without running them.
+    Plan {
+        skill: String,
+        /// A JSON inventory: {"stone_pickaxe": 1} or a list of {"name", "count"}; empty if absent.
+        #[arg(long, conflicts_with = "server")]
+        inventory: Option<PathBuf>,
+        /// Read the inventory of a bot connected to HOST:PORT instead.
+        #[arg(long)]
+        server: Option<String>,
+        /// Offline-mode username for --server.
+        #[arg(long, default_value = "odyssey")]
+        username: String,
+        /// Print the plan as JSON.
+        #[arg(long)]
+        json: bool,
+        #[command(flatten)]
+        skills: SkillDirs,
     },
     /// Print benchmark numbers: op round trips, engine and process start-up.
     Bench {
@@ -41,6 +85,22 @@ enum Command {
         #[arg(long, default_value_t = 3)]
         process_runs: usize,
     },
+}
+
+#[derive(Subcommand)]
+enum SkillsCommand {
+    /// Every skill with its category, format and description.
+    List {
+        #[command(flatten)]
+        skills: SkillDirs,
+    },
+}
+
+#[derive(clap::Args)]
+struct SkillDirs {
+    /// A skill folder, in odyssey's or Voyager's format; repeat it to load several side by side.
+    #[arg(long = "skills", default_value = default_skills_dir())]
+    dirs: Vec<PathBuf>,
 }
 
 fn default_skills_dir() -> &'static str {
@@ -57,19 +117,20 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let runtime = tokio::runtime::Runtime::new().expect("tokio runtime");
     match cli.command {
-        Command::Exec { skill, args, server, username, skills, timeout } => {
+        Command::Exec { skill, args, server, username, skills, timeout, no_prerequisites } => {
             let request = ExecRequest {
                 skill,
                 args: args.iter().map(|arg| parse_skill_arg(arg)).collect(),
                 server,
                 username,
-                skills_dir: skills,
+                skills_dirs: skills.dirs,
                 time_limit: Duration::from_secs_f64(timeout),
+                prerequisites: !no_prerequisites,
             };
             match runtime.block_on(exec(request)) {
                 Ok(report) => {
                     println!("{}", serde_json::to_string_pretty(&report).expect("report serialises"));
-                    if report.outcome.success { ExitCode::SUCCESS } else { ExitCode::from(1) }
+                    if report.run.outcome.success { ExitCode::SUCCESS } else { ExitCode::from(1) }
                 }
                 Err(err) => {
                     eprintln!("odyssey exec: {err}");
@@ -77,6 +138,34 @@ fn main() -> ExitCode {
                 }
             }
         }
+        Command::Skills { command: SkillsCommand::List { skills } } => inspect(&skills, |graph, _| {
+            print!("{}", agent::inspect::skills_list(graph));
+            Ok(true)
+        }),
+        Command::Check { skills } => inspect(&skills, |graph, problems| {
+            let (report, ok) = agent::inspect::check_report(graph, problems);
+            print!("{report}");
+            Ok(ok)
+        }),
+        Command::Graph { skill, format, reverse, skills } => inspect(&skills, |graph, problems| {
+            warn_errors(problems);
+            print!("{}", agent::inspect::graph_output(graph, skill.as_deref(), format, reverse)?);
+            Ok(true)
+        }),
+        Command::Plan { skill, inventory, server, username, json, skills } => inspect(&skills, |graph, problems| {
+            warn_errors(problems);
+            let inventory = match (inventory, server) {
+                (Some(path), _) => agent::inspect::read_inventory(&path)?,
+                (None, Some(server)) => runtime.block_on(agent::exec::remote_inventory(&server, &username))?,
+                (None, None) => graph::Inventory::default(),
+            };
+            match graph.plan(&skill, &inventory, graph::DEFAULT_MAX_DEPTH) {
+                Ok(plan) if json => println!("{}", serde_json::to_string_pretty(&plan)?),
+                Ok(plan) => print!("{plan}"),
+                Err(err) => anyhow::bail!("{err}"),
+            }
+            Ok(true)
+        }),
         Command::Bench { process_runs } => match runtime.block_on(agent::bench::run(process_runs)) {
             Ok(()) => ExitCode::SUCCESS,
             Err(err) => {
@@ -84,5 +173,27 @@ fn main() -> ExitCode {
                 ExitCode::from(2)
             }
         },
+    }
+}
+
+/// Loads the library and hands it to `command`; exit 1 when it reports failure, 2 on errors.
+fn inspect(
+    skills: &SkillDirs,
+    command: impl FnOnce(&graph::SkillGraph, &[graph::Problem]) -> anyhow::Result<bool>,
+) -> ExitCode {
+    let outcome = agent::inspect::load(&skills.dirs).and_then(|(graph, problems)| command(&graph, &problems));
+    match outcome {
+        Ok(true) => ExitCode::SUCCESS,
+        Ok(false) => ExitCode::from(1),
+        Err(err) => {
+            eprintln!("odyssey: {err:#}");
+            ExitCode::from(2)
+        }
+    }
+}
+
+fn warn_errors(problems: &[graph::Problem]) {
+    for problem in problems.iter().filter(|p| p.is_error()) {
+        eprintln!("{problem}");
     }
 }

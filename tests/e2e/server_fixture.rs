@@ -38,7 +38,7 @@ fn a_server_that_dies_at_start_is_an_error_carrying_its_log() {
     let dir = tempfile::tempdir().unwrap();
     std::fs::create_dir(dir.path().join("node_modules")).unwrap();
     std::fs::write(dir.path().join("start.js"), "console.error('world folder is read-only'); process.exit(3)").unwrap();
-    let err = BundledServer::start_in(dir.path()).err().expect("start fails");
+    let err = BundledServer::start_in(dir.path(), agent::bundled_server::World::Flat).err().expect("start fails");
     assert!(matches!(err, ServerError::Exited { .. }), "{err}");
     assert!(err.to_string().contains("world folder is read-only"), "{err}");
 }

@@ -1,6 +1,8 @@
 #!/usr/bin/env node
 // odyssey's test server: flying-squid serving Minecraft 26.1 offline on 127.0.0.1.
-// Usage: node start.js [--port N] [--version 26.1]
+// Usage: node start.js [--port N] [--version 26.1] [--world flat|generated] [--seed N]
+// `flat` (the default) is flying-squid's superflat grass; `generated` is lib/world-generator.js:
+// trees, ponds, stone and ores at depth, the same world for the same seed.
 // Prints exactly one line starting with READY_LINE once clients can connect; exits when
 // its standard input closes, so a test that dies never leaves a server behind.
 'use strict'
@@ -13,13 +15,19 @@ const { liftVersionCheck, registerChunkCodec } = require('./lib/compat')
 const READY_LINE = 'odyssey-test-server ready'
 
 function parseArgs (argv) {
-  const args = { port: 25565, version: '26.1' }
+  const args = { port: 25565, version: '26.1', world: 'flat', seed: 1 }
   for (let i = 0; i < argv.length; i++) {
     const flag = argv[i]
     const value = argv[i + 1]
-    if (flag === '--port') { args.port = Number(value); i++ } else if (flag === '--version') { args.version = value; i++ } else {
-      throw new Error(`unknown argument '${flag}' (expected --port N or --version V)`)
+    if (flag === '--port') { args.port = Number(value); i++ } else if (flag === '--version') { args.version = value; i++ } else if (flag === '--world') { args.world = value; i++ } else if (flag === '--seed') { args.seed = Number(value); i++ } else {
+      throw new Error(`unknown argument '${flag}' (expected --port N, --version V, --world flat|generated or --seed N)`)
     }
+  }
+  if (!['flat', 'generated'].includes(args.world)) {
+    throw new Error(`--world must be flat or generated, got '${args.world}'`)
+  }
+  if (!Number.isInteger(args.seed)) {
+    throw new Error(`--seed must be an integer, got '${argv[argv.indexOf('--seed') + 1]}'`)
   }
   if (!Number.isInteger(args.port) || args.port < 0 || args.port > 65535) {
     throw new Error(`--port must be an integer from 0 to 65535, got '${argv[argv.indexOf('--port') + 1]}'`)
@@ -47,7 +55,9 @@ function main () {
     'max-players': 20,
     gameMode: 0,
     difficulty: 1,
-    generation: { name: 'superflat', options: {} },
+    generation: args.world === 'generated'
+      ? { name: path.join(__dirname, 'lib', 'world-generator.js'), options: { seed: args.seed } }
+      : { name: 'superflat', options: {} },
     'everybody-op': true,
     'view-distance': 4,
     'max-entities': 200,
@@ -61,7 +71,8 @@ function main () {
       [path.join(__dirname, 'plugins', 'food.js')]: {},
       [path.join(__dirname, 'plugins', 'mobs.js')]: {},
       [path.join(__dirname, 'plugins', 'smelting.js')]: {},
-      [path.join(__dirname, 'plugins', 'windows.js')]: {}
+      [path.join(__dirname, 'plugins', 'windows.js')]: {},
+      [path.join(__dirname, 'plugins', 'spawn.js')]: { world: args.world }
     }
   })
 
