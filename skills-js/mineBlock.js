@@ -1,18 +1,29 @@
-// Mines `count` blocks named `name` (e.g. "oak_log", "stone"), nearest first: walks next to
-// each, digs it with the best tool at hand and picks up what it drops. Needs the blocks
-// within 32 blocks; yields their drops. Reports progress and failures through chat.
+skill({
+  category: "primitive",
+  description: "Mines `count` blocks named `name` (or any of a list of names), nearest first " +
+    "within 32 blocks: walks next to each, digs it with the best tool at hand and picks up " +
+    "what it drops. Chats \"No X nearby, please explore first\" when there is none; returns " +
+    "how many it mined.",
+});
 async function mineBlock(bot, name, count = 1) {
-  const blocks = bot.findBlocks({ matching: mcData.blocksByName[name]?.id ?? name, maxDistance: 32, count })
+  const names = Array.isArray(name) ? name : [name];
+  const ids = names.map((each) => {
+    const block = mcData.blocksByName[each];
+    if (!block) throw new Error(`mineBlock: no block named ${each}`);
+    return block.id;
+  });
+  const label = names.join(" or ");
+  const blocks = bot.findBlocks({ matching: ids, maxDistance: 32, count })
     .map((position) => bot.blockAt(position));
   if (blocks.length === 0) {
-    bot.chat(`No ${name} nearby, please explore first`);
+    bot.chat(`No ${label} nearby, please explore first`);
     return 0;
   }
   const mined = await bot.collectBlock.collect(blocks, { ignoreNoPath: true });
   if (mined < count) {
-    bot.chat(`I could only mine ${mined} of ${count} ${name}`);
+    bot.chat(`I could only mine ${mined} of ${count} ${label}`);
   } else {
-    bot.chat(`I mined ${mined} ${name}`);
+    bot.chat(`I mined ${mined} ${label}`);
   }
   return mined;
 }

@@ -8,7 +8,7 @@ use engine::{Engine, ResolvedRun, SkillLibrary};
 use protocol::{Bot, ConnectOptions, ItemSlot};
 use serde::Serialize;
 
-use crate::bundled_server::BundledServer;
+use crate::bundled_server::{BundledServer, World};
 
 /// What `odyssey exec` needs to know.
 #[derive(Clone, Debug)]
@@ -17,6 +17,8 @@ pub struct ExecRequest {
     pub args: Vec<serde_json::Value>,
     /// `host:port`; `None` starts the bundled test server.
     pub server: Option<String>,
+    /// The bundled server's world, when it is started.
+    pub world: World,
     pub username: String,
     pub skills_dirs: Vec<PathBuf>,
     pub time_limit: Duration,
@@ -61,7 +63,11 @@ pub async fn exec(request: ExecRequest) -> Result<ExecReport, ExecError> {
     let library = SkillLibrary::load(&request.skills_dirs)?;
     let bundled = match &request.server {
         Some(_) => None,
-        None => Some(tokio::task::spawn_blocking(BundledServer::start).await.expect("server start task")?),
+        None => {
+            let world = request.world;
+            let start = move || BundledServer::start_in(&BundledServer::default_dir(), world);
+            Some(tokio::task::spawn_blocking(start).await.expect("server start task")?)
+        }
     };
     let address = request.server.clone().unwrap_or_else(|| bundled.as_ref().expect("started").address());
     let bot = Arc::new(Bot::connect(ConnectOptions::new(&address, &request.username)).await?);

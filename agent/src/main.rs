@@ -4,6 +4,7 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 use std::time::Duration;
 
+use agent::bundled_server::World;
 use agent::exec::{ExecRequest, exec, parse_skill_arg};
 use clap::{Parser, Subcommand};
 
@@ -28,6 +29,12 @@ enum Command {
         /// Offline-mode username.
         #[arg(long, default_value = "odyssey")]
         username: String,
+        /// The bundled server's world: flat, or generated from --seed.
+        #[arg(long, default_value = "flat", value_parser = ["flat", "generated"])]
+        world: String,
+        /// The generated world's seed.
+        #[arg(long, default_value_t = 1)]
+        seed: i64,
         #[command(flatten)]
         skills: SkillDirs,
         /// Seconds the skill may run before it is stopped, prerequisites included.
@@ -117,11 +124,12 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let runtime = tokio::runtime::Runtime::new().expect("tokio runtime");
     match cli.command {
-        Command::Exec { skill, args, server, username, skills, timeout, no_prerequisites } => {
+        Command::Exec { skill, args, server, username, world, seed, skills, timeout, no_prerequisites } => {
             let request = ExecRequest {
                 skill,
                 args: args.iter().map(|arg| parse_skill_arg(arg)).collect(),
                 server,
+                world: if world == "generated" { World::Generated { seed } } else { World::Flat },
                 username,
                 skills_dirs: skills.dirs,
                 time_limit: Duration::from_secs_f64(timeout),

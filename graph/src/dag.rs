@@ -28,6 +28,10 @@ pub const GLOBAL_FUNCTIONS: &[&str] = &[
     "encodeURIComponent", "decodeURIComponent", "Vec3", "Movements", "skill",
 ];
 
+/// The library's primitive that calls a skill's declared providers for what is missing: a
+/// skill that calls it calls all of them.
+pub const GATHER_REQUIREMENTS: &str = "gatherRequirements";
+
 pub struct SkillGraph {
     pub library: Library,
     graph: DiGraph<String, Dependency>,
@@ -196,8 +200,9 @@ impl SkillGraph {
     fn disagreements(&self) -> Vec<Problem> {
         let mut notes = Vec::new();
         for skill in self.library.skills.values() {
+            let gathers = skill.free_names.iter().any(|free| free.called && free.name == GATHER_REQUIREMENTS);
             for (other, dependency) in self.dependencies(&skill.name) {
-                if dependency.declared && !dependency.called {
+                if dependency.declared && !dependency.called && !gathers {
                     notes.push(Problem::note(
                         &skill.file,
                         skill.meta_line,

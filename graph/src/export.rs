@@ -101,6 +101,7 @@ impl SkillGraph {
             count: u32,
             via: Option<&'a str>,
             keep: bool,
+            per: u32,
         }
         #[derive(Serialize)]
         struct Edge<'a> {
@@ -129,7 +130,7 @@ impl SkillGraph {
                         .meta
                         .requires
                         .iter()
-                        .map(|r| JsonRequirement { item: &r.item, count: r.count, via: r.via.as_deref(), keep: r.keep })
+                        .map(|r| JsonRequirement { item: &r.item, count: r.count, via: r.via.as_deref(), keep: r.keep, per: r.per })
                         .collect(),
                     yields: &skill.meta.yields,
                     batch: skill.meta.batch,

@@ -37,6 +37,16 @@ pub struct Requirement {
     /// and every skill that needs it.
     #[serde(default)]
     pub keep: bool,
+    /// One `count` serves this many runs (one coal smelts eight items).
+    #[serde(default = "one")]
+    pub per: u32,
+}
+
+impl Requirement {
+    /// How many items `runs` runs of the skill need.
+    pub fn amount(&self, runs: u32) -> u32 {
+        if self.keep { self.count } else { self.count * runs.div_ceil(self.per.max(1)) }
+    }
 }
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]

@@ -156,7 +156,7 @@ impl SkillGraph {
                 continue;
             }
             for requirement in &meta.requires {
-                let amount = if requirement.keep { requirement.count } else { requirement.count * runs };
+                let amount = requirement.amount(runs);
                 match &requirement.via {
                     Some(via) => demands.entry(via.clone()).or_default().push(Demand {
                         item: requirement.item.clone(),

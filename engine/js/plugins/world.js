@@ -6,8 +6,16 @@ export function inject(bot, ops, { Vec3 }) {
     const block = ops.op_odyssey_block_at(position);
     if (block === null) return null;
     const { properties, ...fields } = block;
+    // Mineflayer's Block carries its registry facts; skills test `boundingBox` for solidity.
+    const data = bot.registry.blocks[fields.type];
     return {
       ...fields,
+      displayName: data?.displayName,
+      boundingBox: data?.boundingBox ?? "block",
+      hardness: data?.hardness,
+      diggable: data?.diggable,
+      transparent: data?.transparent,
+      material: data?.material,
       position,
       getProperties: () => typedProperties(properties),
       /** `{id, name}`, looked up when read. */
