@@ -12,13 +12,13 @@ async function mineBlock(bot, name, count = 1) {
     if (!block) throw new Error(`mineBlock: no block named ${each}`);
     return block.id;
   });
-  const label = names.join(" or ");
   const blocks = bot.findBlocks({ matching: ids, maxDistance: 32, count })
     .map((position) => bot.blockAt(position));
   if (blocks.length === 0) {
-    bot.chat(`No ${label} nearby, please explore first`);
+    bot.chat(`No ${names.length > 3 ? `${names.slice(0, 3).join(", ")} or similar` : names.join(" or ")} nearby, please explore first`);
     return 0;
   }
+  const label = [...new Set(blocks.map((block) => block.name))].join(" and ");
   const mined = await bot.collectBlock.collect(blocks, { ignoreNoPath: true });
   if (mined < count) {
     bot.chat(`I could only mine ${mined} of ${count} ${label}`);

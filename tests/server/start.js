@@ -72,7 +72,7 @@ function main () {
       [path.join(__dirname, 'plugins', 'mobs.js')]: {},
       [path.join(__dirname, 'plugins', 'smelting.js')]: {},
       [path.join(__dirname, 'plugins', 'windows.js')]: {},
-      [path.join(__dirname, 'plugins', 'spawn.js')]: { world: args.world }
+      [path.join(__dirname, 'plugins', 'spawn.js')]: {}
     }
   })
 

@@ -2,8 +2,17 @@
 // what drops, as mineflayer-collectblock does.
 const PICKUP_TICKS = 40;
 
-export function inject(bot, _ops, { goals: { GoalBlock, GoalGetToBlock } }) {
+export function inject(bot, _ops, { goals: { GoalBlock, GoalGetToBlock, GoalInvert } }) {
   const itemTotal = () => bot.inventory.items().reduce((total, item) => total + item.count, 0);
+
+  const walkOnto = async (near) => {
+    const drop = bot.nearestEntity((entity) => entity.name === "item" && entity.position.distanceTo(near) < 4);
+    if (!drop) return;
+    const at = drop.position.floored();
+    const here = bot.entity.position.floored();
+    if (here.equals(at)) await bot.pathfinder.goto(new GoalInvert(new GoalBlock(at.x, at.y, at.z))).catch(() => {});
+    await bot.pathfinder.goto(new GoalBlock(at.x, at.y, at.z)).catch(() => {});
+  };
 
   bot.collectBlock = {
     /** Collects one block or a list; returns how many were dug. */
@@ -21,13 +30,20 @@ export function inject(bot, _ops, { goals: { GoalBlock, GoalGetToBlock } }) {
         const current = bot.blockAt(block.position);
         if (!current || current.name !== block.name) continue; // gone meanwhile
         await bot.tool.equipForBlock(current);
-        const before = itemTotal();
+        // Count what this block drops: drops of blocks the path dug through may still be
+        // arriving, and must not pass for this one.
+        const drops = bot.registry.blocks[current.type]?.drops ?? [];
+        const dropTotal = drops.length > 0 ? () => drops.reduce((total, id) => total + bot.inventory.count(id), 0) : itemTotal;
+        const before = dropTotal();
         await bot.dig(current);
         dug += 1;
-        // The drop lands in the dug cell: step in and wait for the pickup.
+        // The drop pops out of the dug cell and may bounce a block or two: step into the cell,
+        // then walk onto the item entity that landed near it. Standing still on a drop is not
+        // always enough for the server to hand it over, so each later try walks off and back.
         await bot.pathfinder.goto(new GoalBlock(x, y, z)).catch(() => {});
-        for (let tick = 0; tick < PICKUP_TICKS && itemTotal() <= before; tick++) {
+        for (let tick = 0; tick < PICKUP_TICKS && dropTotal() <= before; tick++) {
           await bot.waitForTicks(1);
+          if (tick % 12 === 11) await walkOnto(block.position);
         }
       }
       return dug;
