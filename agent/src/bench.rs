@@ -65,6 +65,9 @@ pub async fn run(process_runs: usize) -> anyhow::Result<()> {
         println!("{what}: {:.2} µs per call ({calls} calls)", per_call * 1e6);
     }
 
+    skill_graph()?;
+    hot_reload().await?;
+
     if process_runs > 0 {
         let server = tokio::task::spawn_blocking(BundledServer::start).await??;
         live_bot(&server, &library).await?;
@@ -82,6 +85,97 @@ pub async fn run(process_runs: usize) -> anyhow::Result<()> {
         println!(
             "process start to first skill running (connect and spawn included, bundled server): {}",
             summary(&mut startups)
+        );
+    }
+    Ok(())
+}
+
+const GRAPH_RUNS: usize = 20;
+const PLAN_RUNS: u32 = 10_000;
+
+/// Building and checking the bundled library, and planning mineDiamond from nothing.
+fn skill_graph() -> anyhow::Result<()> {
+    let dirs = [std::path::PathBuf::from(crate::DEFAULT_SKILLS_DIR)];
+    let mut builds = Vec::new();
+    let mut built = None;
+    for _ in 0..GRAPH_RUNS {
+        let started = Instant::now();
+        built = Some(SkillLibrary::load(&dirs)?);
+        builds.push(started.elapsed());
+    }
+    let library = built.expect("built at least once");
+    println!(
+        "skill library read, parsed, built and checked ({} skills): {}",
+        library.graph.library.skills.len(),
+        summary(&mut builds)
+    );
+    let empty = graph::Inventory::default();
+    let started = Instant::now();
+    for _ in 0..PLAN_RUNS {
+        std::hint::black_box(library.graph.plan("mineDiamond", &empty, graph::DEFAULT_MAX_DEPTH)?);
+    }
+    println!(
+        "plan mineDiamond from an empty inventory: {:.1} µs per plan ({PLAN_RUNS} plans)",
+        started.elapsed().as_secs_f64() * 1e6 / PLAN_RUNS as f64
+    );
+    Ok(())
+}
+
+const RELOADS: usize = 10;
+
+/// From a file's write to the new version being active in a running engine, through the
+/// watcher: one skill edited, and every file of the library rewritten at once.
+async fn hot_reload() -> anyhow::Result<()> {
+    let dir = tempfile::tempdir()?;
+    for entry in std::fs::read_dir(crate::DEFAULT_SKILLS_DIR)? {
+        let path = entry?.path();
+        if path.extension().is_some_and(|ext| ext == "js") {
+            std::fs::copy(&path, dir.path().join(path.file_name().expect("a file")))?;
+        }
+    }
+    let dirs = vec![dir.path().to_path_buf()];
+    let engine = Arc::new(Engine::start(Arc::new(FakeBot::new()), SkillLibrary::load(&dirs)?)?);
+    let reloader = Arc::new(crate::reload::Reloader::new(engine, dirs.clone()));
+    let (done_tx, mut done) = tokio::sync::mpsc::unbounded_channel();
+    let handle = tokio::runtime::Handle::current();
+    let on_change = {
+        let reloader = reloader.clone();
+        move || {
+            let (reloader, done_tx) = (reloader.clone(), done_tx.clone());
+            handle.spawn(async move { drop(done_tx.send(reloader.reload("watch").await)) });
+        }
+    };
+    let _watcher = crate::reload::watch(&dirs, on_change).map_err(anyhow::Error::msg)?;
+    let files: Vec<std::path::PathBuf> =
+        std::fs::read_dir(dir.path())?.filter_map(|entry| entry.ok().map(|entry| entry.path())).collect();
+    for (what, targets) in [("one skill", &files[..1]), ("the whole library", &files[..])] {
+        let mut samples = Vec::new();
+        for round in 0..RELOADS {
+            let started = Instant::now();
+            for file in targets {
+                let source = std::fs::read_to_string(file)?;
+                std::fs::write(file, format!("{source}// edit {round}\n"))?;
+            }
+            loop {
+                match done.recv().await {
+                    Some(crate::reload::ReloadOutcome::Reloaded { .. }) => break,
+                    Some(crate::reload::ReloadOutcome::ReloadRejected { problems, .. }) => {
+                        anyhow::bail!("reload rejected: {problems:?}")
+                    }
+                    Some(_) => continue,
+                    None => anyhow::bail!("the watcher stopped"),
+                }
+            }
+            samples.push(started.elapsed());
+            // Let the debouncer's burst for this round end before the next one starts.
+            tokio::time::sleep(crate::reload::DEBOUNCE * 3).await;
+            while done.try_recv().is_ok() {}
+        }
+        println!(
+            "hot reload, write to active ({what}, {} files, {}ms debounce included): {}",
+            targets.len(),
+            crate::reload::DEBOUNCE.as_millis(),
+            summary(&mut samples)
         );
     }
     Ok(())

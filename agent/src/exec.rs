@@ -49,6 +49,8 @@ pub enum ExecError {
     Server(#[from] crate::bundled_server::ServerError),
     #[error(transparent)]
     Connection(#[from] protocol::ProtocolError),
+    #[error("{0}")]
+    Watch(String),
 }
 
 /// Parses one command-line skill argument: JSON when it is JSON (`3`, `true`, `"x"`, `[1]`),

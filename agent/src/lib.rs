@@ -4,3 +4,8 @@ pub mod bench;
 pub mod bundled_server;
 pub mod exec;
 pub mod inspect;
+pub mod reload;
+pub mod serve;
+
+/// The bundled skill library of this source tree.
+pub const DEFAULT_SKILLS_DIR: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../skills-js");

@@ -44,6 +44,31 @@ enum Command {
         #[arg(long)]
         no_prerequisites: bool,
     },
+    /// Connect one bot and run skills as requested on stdin (`run SKILL [ARGS...]`, `reload`,
+    /// `quit`) or in chat by an operator (`odyssey run ...`), printing JSON lines.
+    Serve {
+        /// The server as HOST:PORT; without it the bundled test server is started.
+        #[arg(long)]
+        server: Option<String>,
+        #[arg(long, default_value = "odyssey")]
+        username: String,
+        /// The bundled server's world: flat, or generated from --seed.
+        #[arg(long, default_value = "flat", value_parser = ["flat", "generated"])]
+        world: String,
+        #[arg(long, default_value_t = 1)]
+        seed: i64,
+        #[command(flatten)]
+        skills: SkillDirs,
+        /// Reload the skills when their files change (SIGHUP and `reload` always do).
+        #[arg(long)]
+        watch: bool,
+        /// A player whose chat requests the bot obeys; repeat for several.
+        #[arg(long = "operator")]
+        operators: Vec<String>,
+        /// Seconds one request may run, prerequisites included.
+        #[arg(long, default_value_t = 600.0)]
+        timeout: f64,
+    },
     /// List or inspect the skill library.
     Skills {
         #[command(subcommand)]
@@ -106,13 +131,11 @@ enum SkillsCommand {
 #[derive(clap::Args)]
 struct SkillDirs {
     /// A skill folder, in odyssey's or Voyager's format; repeat it to load several side by side.
-    #[arg(long = "skills", default_value = default_skills_dir())]
+    #[arg(long = "skills", default_value = agent::DEFAULT_SKILLS_DIR)]
     dirs: Vec<PathBuf>,
 }
 
-fn default_skills_dir() -> &'static str {
-    concat!(env!("CARGO_MANIFEST_DIR"), "/../skills-js")
-}
+
 
 fn main() -> ExitCode {
     tracing_subscriber::fmt()
@@ -142,6 +165,24 @@ fn main() -> ExitCode {
                 }
                 Err(err) => {
                     eprintln!("odyssey exec: {err}");
+                    ExitCode::from(2)
+                }
+            }
+        }
+        Command::Serve { server, username, world, seed, skills, watch, operators, timeout } => {
+            let options = agent::serve::ServeOptions {
+                server,
+                world: if world == "generated" { World::Generated { seed } } else { World::Flat },
+                username,
+                skills_dirs: skills.dirs,
+                watch,
+                operators,
+                time_limit: Duration::from_secs_f64(timeout),
+            };
+            match runtime.block_on(agent::serve::serve(options)) {
+                Ok(()) => ExitCode::SUCCESS,
+                Err(err) => {
+                    eprintln!("odyssey serve: {err}");
                     ExitCode::from(2)
                 }
             }

@@ -42,9 +42,11 @@ pub struct WorldTime {
     pub time_of_day: u64,
 }
 
-#[derive(Default)]
 pub(crate) struct EventHub {
     queue: Mutex<VecDeque<BotEvent>>,
+    /// Chat for listeners outside skills (an operator's commands), which must not take
+    /// events from the skills' queue.
+    chat: tokio::sync::broadcast::Sender<ChatLine>,
     ready: Notify,
     /// Entity names by id, for `EntityGone` (the removal packet carries only ids).
     names: Mutex<HashMap<i32, String>>,
@@ -53,8 +55,31 @@ pub(crate) struct EventHub {
     pub(crate) window_data: Mutex<HashMap<u16, u16>>,
 }
 
+/// One chat message: who sent it (when the server says) and what it says.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct ChatLine {
+    pub username: Option<String>,
+    pub message: String,
+}
+
+impl Default for EventHub {
+    fn default() -> Self {
+        EventHub {
+            queue: Mutex::default(),
+            chat: tokio::sync::broadcast::channel(64).0,
+            ready: Notify::default(),
+            names: Mutex::default(),
+            time: Mutex::default(),
+            window_data: Mutex::default(),
+        }
+    }
+}
+
 impl EventHub {
     pub(crate) fn push(&self, event: BotEvent) {
+        if let BotEvent::Chat { username, message } = &event {
+            let _ = self.chat.send(ChatLine { username: username.clone(), message: message.clone() });
+        }
         let mut queue = self.queue.lock().expect("event queue lock");
         if queue.len() == QUEUE_LIMIT {
             queue.pop_front();
@@ -125,6 +150,11 @@ impl Bot {
             self.ensure_connected()?;
             notified.await;
         }
+    }
+
+    /// Every chat message from now on, independent of the skills' event queue.
+    pub fn subscribe_chat(&self) -> tokio::sync::broadcast::Receiver<ChatLine> {
+        self.events.chat.subscribe()
     }
 
     /// Forgets the events nobody has taken: a skill run sees what happens while it runs.

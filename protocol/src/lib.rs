@@ -26,7 +26,7 @@ pub use crafting::{CraftRecipe, CraftResult};
 pub use entities::EntityInfo;
 pub use equipment::Destination;
 pub use error::ProtocolError;
-pub use events::{BotEvent, WorldTime};
+pub use events::{BotEvent, ChatLine, WorldTime};
 pub use placing::Face;
 pub use state::SelfState;
 pub use movement::{Goal, Movements};

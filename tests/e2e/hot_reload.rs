@@ -1,0 +1,152 @@
+//! Hot reload in `odyssey serve`: skill files rewritten while the bot stays connected.
+
+use std::io::{BufRead, BufReader, Write};
+use std::path::Path;
+use std::process::{Child, ChildStdin, Command, Stdio};
+use std::sync::mpsc;
+use std::time::Duration;
+
+use agent::bundled_server::BundledServer;
+use serde_json::Value;
+
+use crate::support::{connect, runtime};
+
+/// `odyssey serve` with its stdin to write requests to and its JSON lines to read.
+struct Serve {
+    child: Child,
+    stdin: ChildStdin,
+    lines: mpsc::Receiver<Value>,
+}
+
+impl Serve {
+    fn start(server: &BundledServer, skills: &Path, extra: &[&str]) -> Serve {
+        let mut child = Command::new(env!("CARGO_BIN_EXE_odyssey"))
+            .args(["serve", "--server", &server.address(), "--skills", skills.to_str().unwrap()])
+            .args(extra)
+            .stdin(Stdio::piped())
+            .stdout(Stdio::piped())
+            .spawn()
+            .unwrap();
+        let stdin = child.stdin.take().unwrap();
+        let (tx, lines) = mpsc::channel();
+        let stdout = BufReader::new(child.stdout.take().unwrap());
+        std::thread::spawn(move || {
+            for line in stdout.lines().map_while(Result::ok) {
+                let value = serde_json::from_str(&line).unwrap_or_else(|err| panic!("not JSON ({err}): {line}"));
+                if tx.send(value).is_err() {
+                    return;
+                }
+            }
+        });
+        let mut serve = Serve { child, stdin, lines };
+        assert_eq!(serve.next()["event"], "ready");
+        serve
+    }
+
+    fn next(&mut self) -> Value {
+        self.lines.recv_timeout(Duration::from_secs(60)).expect("odyssey serve printed a line")
+    }
+
+    /// The next line with this event; others (e.g. `unchanged`) are skipped.
+    fn next_event(&mut self, event: &str) -> Value {
+        loop {
+            let line = self.next();
+            if line["event"] == event {
+                return line;
+            }
+            assert!(line["event"] == "unchanged", "expected {event}, got {line}");
+        }
+    }
+
+    fn run(&mut self, request: &str) -> Value {
+        writeln!(self.stdin, "run {request}").unwrap();
+        self.next_event("run")
+    }
+}
+
+impl Drop for Serve {
+    fn drop(&mut self) {
+        let _ = writeln!(self.stdin, "quit");
+        let _ = self.child.wait();
+    }
+}
+
+fn probe(version: u32) -> String {
+    format!(
+        "async function probe(bot) {{\n  globalThis.calls = (globalThis.calls ?? 0) + 1;\n  bot.chat(\"version {version}\");\n  return {{ version: {version}, calls }};\n}}\n"
+    )
+}
+
+#[test]
+fn edits_take_effect_on_the_next_call_without_a_reconnect() {
+    let server = BundledServer::start().unwrap();
+    let skills = tempfile::tempdir().unwrap();
+    let file = skills.path().join("probe.js");
+    std::fs::write(&file, probe(1)).unwrap();
+    let mut serve = Serve::start(&server, skills.path(), &["--watch", "--username", "reloader"]);
+
+    let first = serve.run("probe");
+    assert_eq!(first["result"], serde_json::json!({ "version": 1, "calls": 1 }), "{first}");
+    let entity_id = first["entity_id"].clone();
+
+    std::fs::write(&file, probe(2)).unwrap();
+    let reloaded = serve.next_event("reloaded");
+    assert_eq!(reloaded["changed"], serde_json::json!(["probe"]));
+    let second = serve.run("probe");
+    // New code, same connection, and the JS state skills keep between calls survived.
+    assert_eq!(second["result"], serde_json::json!({ "version": 2, "calls": 2 }), "{second}");
+    assert_eq!(second["chat"], serde_json::json!(["version 2"]));
+    assert_eq!(second["entity_id"], entity_id);
+
+    // A broken edit is rejected with its file and line; the old version keeps working.
+    std::fs::write(&file, "async function probe(bot) {\n  return { version: 3 ;\n}\n").unwrap();
+    let rejected = serve.next_event("reload_rejected");
+    let problem = rejected["problems"][0].as_str().unwrap();
+    assert!(problem.contains("probe.js:2: error:"), "{problem}");
+    assert_eq!(serve.run("probe")["result"]["version"], 2);
+
+    // Fixing it makes the new version active.
+    std::fs::write(&file, probe(4)).unwrap();
+    serve.next_event("reloaded");
+    assert_eq!(serve.run("probe")["result"]["version"], 4);
+
+    // New files are picked up and deleted ones go away.
+    let extra = skills.path().join("extra.js");
+    std::fs::write(&extra, "async function extra(bot) { return await probe(bot); }\n").unwrap();
+    assert_eq!(serve.next_event("reloaded")["changed"], serde_json::json!(["extra"]));
+    assert_eq!(serve.run("extra")["result"]["version"], 4);
+    std::fs::remove_file(&extra).unwrap();
+    serve.next_event("reloaded");
+    assert_eq!(serve.run("extra")["error"]["kind"], "unknown_skill");
+    // A skill calling one that is missing is a check error, not a silent break.
+    std::fs::write(&extra, "async function extra(bot) { return await probeTwo(bot); }\n").unwrap();
+    let problem = serve.next_event("reload_rejected")["problems"][0].as_str().unwrap().to_string();
+    assert!(problem.contains("extra.js:1: error: extra calls probeTwo"), "{problem}");
+    assert_eq!(serve.run("probe")["entity_id"], entity_id, "still the first connection");
+}
+
+#[test]
+fn sighup_and_an_operator_in_chat_trigger_a_reload() {
+    let server = BundledServer::start().unwrap();
+    let skills = tempfile::tempdir().unwrap();
+    let file = skills.path().join("probe.js");
+    std::fs::write(&file, probe(1)).unwrap();
+    let mut serve = Serve::start(&server, skills.path(), &["--username", "hupper", "--operator", "boss"]);
+
+    std::fs::write(&file, probe(2)).unwrap();
+    let status = Command::new("kill").args(["-HUP", &serve.child.id().to_string()]).status().unwrap();
+    assert!(status.success());
+    assert_eq!(serve.next_event("reloaded")["cause"], "SIGHUP");
+    assert_eq!(serve.run("probe")["result"]["version"], 2);
+
+    let runtime = runtime();
+    let intruder = connect(&runtime, &server.address(), "intruder");
+    let boss = connect(&runtime, &server.address(), "boss");
+    std::fs::write(&file, probe(3)).unwrap();
+    intruder.chat("odyssey reload").unwrap();
+    std::thread::sleep(Duration::from_millis(500));
+    boss.chat("odyssey reload").unwrap();
+    // The first reload is the operator's: the intruder's request was ignored.
+    assert_eq!(serve.next_event("reloaded")["cause"], "chat from boss");
+    assert_eq!(serve.run("probe")["result"]["version"], 3);
+}

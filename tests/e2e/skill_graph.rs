@@ -1,0 +1,106 @@
+//! The skill graph as a user inspects it (`odyssey check`, `graph`, `plan`) and as the resolver
+//! uses it: mineDiamond from an empty inventory on the generated world.
+
+use std::io::Write;
+use std::process::{Command, Stdio};
+
+use agent::bundled_server::BundledServer;
+
+use crate::support::{exec_report, odyssey};
+
+/// The chain below mineDiamond, providers first, each once.
+const MINE_DIAMOND_CHAIN: [&str; 13] = [
+    "mineWoodLog",
+    "craftWoodenPlanks",
+    "craftSticks",
+    "craftCraftingTable",
+    "craftWoodenPickaxe",
+    "mineCobblestone",
+    "craftStonePickaxe",
+    "mineIronOre",
+    "mineCoalOre",
+    "craftFurnace",
+    "smeltAllRawIron",
+    "craftIronPickaxe",
+    "mineDiamond",
+];
+
+fn stdout(output: &std::process::Output) -> String {
+    assert!(output.status.success(), "odyssey failed: {}", String::from_utf8_lossy(&output.stderr));
+    String::from_utf8(output.stdout.clone()).unwrap()
+}
+
+fn planned_skills(args: &[&str]) -> Vec<String> {
+    let plan: serde_json::Value = serde_json::from_str(&stdout(&odyssey(args))).unwrap();
+    plan["steps"].as_array().unwrap().iter().map(|step| step["skill"].as_str().unwrap().to_string()).collect()
+}
+
+#[test]
+fn the_bundled_library_checks_clean() {
+    let report = stdout(&odyssey(&["check"]));
+    assert!(report.trim_end().ends_with(": 0 errors, 0 notes"), "{report}");
+}
+
+#[test]
+fn check_reports_a_broken_folder_with_file_and_line() {
+    let skills = tempfile::tempdir().unwrap();
+    std::fs::write(skills.path().join("a.js"), "skill({ requires: [{ item: \"x\", via: \"b\" }] });\nasync function a(bot) { await b(bot); }\n").unwrap();
+    std::fs::write(skills.path().join("b.js"), "skill({ requires: [{ item: \"y\", via: \"a\" }] });\nasync function b(bot) {\n  await a(bot);\n  await mineBlok(bot);\n}\n").unwrap();
+    let output = odyssey(&["check", "--skills", skills.path().to_str().unwrap()]);
+    assert_eq!(output.status.code(), Some(1));
+    let report = String::from_utf8(output.stdout).unwrap();
+    assert!(report.contains("a.js:2: error: dependency cycle: a -> b -> a"), "{report}");
+    assert!(report.contains("b.js:4: error: b calls mineBlok, which is neither a skill nor a global function"), "{report}");
+}
+
+#[test]
+fn plan_from_an_empty_inventory_lists_the_whole_chain_once_each() {
+    assert_eq!(planned_skills(&["plan", "mineDiamond", "--json"]), MINE_DIAMOND_CHAIN);
+}
+
+#[test]
+fn plan_with_a_stone_pickaxe_drops_the_wooden_part() {
+    let inventory = tempfile::NamedTempFile::new().unwrap();
+    std::fs::write(inventory.path(), r#"{"stone_pickaxe": 1}"#).unwrap();
+    let planned = planned_skills(&["plan", "mineDiamond", "--json", "--inventory", inventory.path().to_str().unwrap()]);
+    let expected: Vec<&str> =
+        MINE_DIAMOND_CHAIN.into_iter().filter(|skill| !["craftWoodenPickaxe", "craftStonePickaxe"].contains(skill)).collect();
+    assert_eq!(planned, expected);
+}
+
+#[test]
+fn the_dot_export_renders_with_graphviz() {
+    let dot = stdout(&odyssey(&["graph", "mineDiamond", "--format", "dot"]));
+    let mut graphviz = Command::new("dot")
+        .arg("-Tsvg")
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .spawn()
+        .expect("graphviz's dot is installed (scripts/setup installs it)");
+    graphviz.stdin.take().unwrap().write_all(dot.as_bytes()).unwrap();
+    let svg = graphviz.wait_with_output().unwrap();
+    assert!(svg.status.success());
+    let svg = String::from_utf8(svg.stdout).unwrap();
+    for skill in MINE_DIAMOND_CHAIN {
+        assert!(svg.contains(&format!(">{skill}</text>")), "{skill} is drawn");
+    }
+}
+
+#[test]
+fn mine_diamond_from_an_empty_inventory_runs_the_chain_with_one_crafting_table() {
+    let server = BundledServer::start_generated(5).unwrap();
+    let output = odyssey(&["exec", "mineDiamond", "--server", &server.address(), "--username", "miner", "--timeout", "900"]);
+    let report = exec_report(&output);
+    assert!(output.status.success(), "mineDiamond failed: {report:#}");
+    let ran: Vec<&str> = report["prerequisites"].as_array().unwrap().iter().map(|run| run["skill"].as_str().unwrap()).collect();
+    assert_eq!(ran, MINE_DIAMOND_CHAIN[..12], "each prerequisite once, in order");
+    let count = |name: &str| -> u64 {
+        report["inventory_after"].as_array().unwrap().iter().filter(|slot| slot["name"] == name).map(|slot| slot["count"].as_u64().unwrap()).sum()
+    };
+    assert!(report["inventory_before"].as_array().unwrap().is_empty());
+    assert_eq!(count("diamond"), 1, "{report:#}");
+    // One table made, carried from craft to craft and back in the inventory at the end.
+    let tables_made = report["chat"].as_array().unwrap().iter().filter(|line| *line == "I crafted 1 crafting_table").count();
+    assert_eq!(tables_made, 1, "{report:#}");
+    assert_eq!(count("crafting_table"), 1);
+}
