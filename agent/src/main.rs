@@ -146,7 +146,7 @@ fn main() -> ExitCode {
         .init();
     let cli = Cli::parse();
     let runtime = tokio::runtime::Runtime::new().expect("tokio runtime");
-    match cli.command {
+    let code = match cli.command {
         Command::Exec { skill, args, server, username, world, seed, skills, timeout, no_prerequisites } => {
             let request = ExecRequest {
                 skill,
@@ -222,7 +222,10 @@ fn main() -> ExitCode {
                 ExitCode::from(2)
             }
         },
-    }
+    };
+    // `serve` leaves a read of stdin pending, which a normal runtime drop would wait for.
+    runtime.shutdown_background();
+    code
 }
 
 /// Loads the library and hands it to `command`; exit 1 when it reports failure, 2 on errors.

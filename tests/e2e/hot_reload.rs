@@ -67,7 +67,17 @@ impl Serve {
 impl Drop for Serve {
     fn drop(&mut self) {
         let _ = writeln!(self.stdin, "quit");
+        for _ in 0..100 {
+            if let Ok(Some(_)) = self.child.try_wait() {
+                return;
+            }
+            std::thread::sleep(Duration::from_millis(100));
+        }
+        let _ = self.child.kill();
         let _ = self.child.wait();
+        if !std::thread::panicking() {
+            panic!("odyssey serve did not quit within 10 s of `quit`");
+        }
     }
 }
 
