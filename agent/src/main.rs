@@ -23,18 +23,8 @@ enum Command {
         skill: String,
         /// The skill's arguments after `bot`: JSON values, or plain strings.
         args: Vec<String>,
-        /// The server as HOST:PORT; without it the bundled test server is started.
-        #[arg(long)]
-        server: Option<String>,
-        /// Offline-mode username.
-        #[arg(long, default_value = "odyssey")]
-        username: String,
-        /// The bundled server's world: flat, or generated from --seed.
-        #[arg(long, default_value = "flat", value_parser = ["flat", "generated"])]
-        world: String,
-        /// The generated world's seed.
-        #[arg(long, default_value_t = 1)]
-        seed: i64,
+        #[command(flatten)]
+        connection: Connection,
         #[command(flatten)]
         skills: SkillDirs,
         /// Seconds the skill may run before it is stopped, prerequisites included.
@@ -43,20 +33,16 @@ enum Command {
         /// Run only the skill, without first running its unmet prerequisites.
         #[arg(long)]
         no_prerequisites: bool,
+        /// Stay connected and run the skill again each time the skill folders change and
+        /// reload cleanly, printing `odyssey serve`'s JSON lines; ends when stdin closes.
+        #[arg(long, conflicts_with = "no_prerequisites")]
+        watch: bool,
     },
     /// Connect one bot and run skills as requested on stdin (`run SKILL [ARGS...]`, `reload`,
     /// `quit`) or in chat by an operator (`odyssey run ...`), printing JSON lines.
     Serve {
-        /// The server as HOST:PORT; without it the bundled test server is started.
-        #[arg(long)]
-        server: Option<String>,
-        #[arg(long, default_value = "odyssey")]
-        username: String,
-        /// The bundled server's world: flat, or generated from --seed.
-        #[arg(long, default_value = "flat", value_parser = ["flat", "generated"])]
-        world: String,
-        #[arg(long, default_value_t = 1)]
-        seed: i64,
+        #[command(flatten)]
+        connection: Connection,
         #[command(flatten)]
         skills: SkillDirs,
         /// Reload the skills when their files change (SIGHUP and `reload` always do).
@@ -128,6 +114,42 @@ enum SkillsCommand {
     },
 }
 
+/// Where the bot plays.
+#[derive(clap::Args)]
+struct Connection {
+    /// The server as HOST:PORT; without it the bundled test server is started.
+    #[arg(long)]
+    server: Option<String>,
+    /// Offline-mode username.
+    #[arg(long, default_value = "odyssey")]
+    username: String,
+    /// The bundled server's world: flat, or generated from --seed.
+    #[arg(long, default_value = "flat", value_parser = ["flat", "generated"])]
+    world: String,
+    /// The generated world's seed.
+    #[arg(long, default_value_t = 1)]
+    seed: i64,
+}
+
+impl Connection {
+    fn world(&self) -> World {
+        if self.world == "generated" { World::Generated { seed: self.seed } } else { World::Flat }
+    }
+
+    fn serve_options(self, skills: SkillDirs, timeout: f64) -> agent::serve::ServeOptions {
+        agent::serve::ServeOptions {
+            world: self.world(),
+            server: self.server,
+            username: self.username,
+            skills_dirs: skills.dirs,
+            watch: false,
+            operators: Vec::new(),
+            time_limit: Duration::from_secs_f64(timeout),
+            rerun: None,
+        }
+    }
+}
+
 #[derive(clap::Args)]
 struct SkillDirs {
     /// A skill folder, in odyssey's or Voyager's format; repeat it to load several side by side.
@@ -147,13 +169,18 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let runtime = tokio::runtime::Runtime::new().expect("tokio runtime");
     let code = match cli.command {
-        Command::Exec { skill, args, server, username, world, seed, skills, timeout, no_prerequisites } => {
+        Command::Exec { skill, args, connection, skills, timeout, watch: true, .. } => {
+            let rerun = Some((skill, args.iter().map(|arg| parse_skill_arg(arg)).collect()));
+            let options = agent::serve::ServeOptions { watch: true, rerun, ..connection.serve_options(skills, timeout) };
+            serve_exit(runtime.block_on(agent::serve::serve(options)))
+        }
+        Command::Exec { skill, args, connection, skills, timeout, no_prerequisites, watch: false } => {
             let request = ExecRequest {
                 skill,
                 args: args.iter().map(|arg| parse_skill_arg(arg)).collect(),
-                server,
-                world: if world == "generated" { World::Generated { seed } } else { World::Flat },
-                username,
+                world: connection.world(),
+                server: connection.server,
+                username: connection.username,
                 skills_dirs: skills.dirs,
                 time_limit: Duration::from_secs_f64(timeout),
                 prerequisites: !no_prerequisites,
@@ -169,23 +196,9 @@ fn main() -> ExitCode {
                 }
             }
         }
-        Command::Serve { server, username, world, seed, skills, watch, operators, timeout } => {
-            let options = agent::serve::ServeOptions {
-                server,
-                world: if world == "generated" { World::Generated { seed } } else { World::Flat },
-                username,
-                skills_dirs: skills.dirs,
-                watch,
-                operators,
-                time_limit: Duration::from_secs_f64(timeout),
-            };
-            match runtime.block_on(agent::serve::serve(options)) {
-                Ok(()) => ExitCode::SUCCESS,
-                Err(err) => {
-                    eprintln!("odyssey serve: {err}");
-                    ExitCode::from(2)
-                }
-            }
+        Command::Serve { connection, skills, watch, operators, timeout } => {
+            let options = agent::serve::ServeOptions { watch, operators, ..connection.serve_options(skills, timeout) };
+            serve_exit(runtime.block_on(agent::serve::serve(options)))
         }
         Command::Skills { command: SkillsCommand::List { skills } } => inspect(&skills, |graph, _| {
             print!("{}", agent::inspect::skills_list(graph));
@@ -247,5 +260,15 @@ fn inspect(
 fn warn_errors(problems: &[graph::Problem]) {
     for problem in problems.iter().filter(|p| p.is_error()) {
         eprintln!("{problem}");
+    }
+}
+
+fn serve_exit(outcome: Result<(), agent::exec::ExecError>) -> ExitCode {
+    match outcome {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(err) => {
+            eprintln!("odyssey: {err}");
+            ExitCode::from(2)
+        }
     }
 }

@@ -31,6 +31,8 @@ pub struct ServeOptions {
     /// Players whose chat requests are obeyed.
     pub operators: Vec<String>,
     pub time_limit: Duration,
+    /// `exec --watch`: run this at the start and again after every reload that took.
+    pub rerun: Option<(String, Vec<serde_json::Value>)>,
 }
 
 enum Request {
@@ -89,6 +91,9 @@ pub async fn serve(options: ServeOptions) -> Result<(), ExecError> {
     } else {
         None
     };
+    if let Some((skill, args)) = &options.rerun {
+        let _ = requests.send(Request::Run { skill: skill.clone(), args: args.clone() });
+    }
     forward_stdin(requests.clone());
     forward_sighup(requests.clone());
     forward_operator_chat(&bot, options.operators.clone(), requests.clone());
@@ -112,6 +117,10 @@ pub async fn serve(options: ServeOptions) -> Result<(), ExecError> {
                     ReloadOutcome::Unchanged { .. } => {}
                 }
                 print(&outcome);
+                if let (ReloadOutcome::Reloaded { .. }, Some((skill, args))) = (&outcome, &options.rerun) {
+                    let run = engine.run_resolved(skill, args.clone(), options.time_limit).await?;
+                    print(&Note::Run { run: &run, entity_id: entity_id() });
+                }
             }
             Request::Invalid { line } => {
                 print(&Note::Invalid { line: &line, expected: "run SKILL [ARGS...], reload or quit" })

@@ -19,9 +19,11 @@ struct Serve {
 }
 
 impl Serve {
-    fn start(server: &BundledServer, skills: &Path, extra: &[&str]) -> Serve {
+    /// `odyssey COMMAND... --server ... --skills ... EXTRA...`
+    fn start(command: &[&str], server: &BundledServer, skills: &Path, extra: &[&str]) -> Serve {
         let mut child = Command::new(env!("CARGO_BIN_EXE_odyssey"))
-            .args(["serve", "--server", &server.address(), "--skills", skills.to_str().unwrap()])
+            .args(command)
+            .args(["--server", &server.address(), "--skills", skills.to_str().unwrap()])
             .args(extra)
             .stdin(Stdio::piped())
             .stdout(Stdio::piped())
@@ -93,7 +95,7 @@ fn edits_take_effect_on_the_next_call_without_a_reconnect() {
     let skills = tempfile::tempdir().unwrap();
     let file = skills.path().join("probe.js");
     std::fs::write(&file, probe(1)).unwrap();
-    let mut serve = Serve::start(&server, skills.path(), &["--watch", "--username", "reloader"]);
+    let mut serve = Serve::start(&["serve"], &server, skills.path(), &["--watch", "--username", "reloader"]);
 
     let first = serve.run("probe");
     assert_eq!(first["result"], serde_json::json!({ "version": 1, "calls": 1 }), "{first}");
@@ -141,7 +143,7 @@ fn sighup_and_an_operator_in_chat_trigger_a_reload() {
     let skills = tempfile::tempdir().unwrap();
     let file = skills.path().join("probe.js");
     std::fs::write(&file, probe(1)).unwrap();
-    let mut serve = Serve::start(&server, skills.path(), &["--username", "hupper", "--operator", "boss"]);
+    let mut serve = Serve::start(&["serve"], &server, skills.path(), &["--username", "hupper", "--operator", "boss"]);
 
     std::fs::write(&file, probe(2)).unwrap();
     let status = Command::new("kill").args(["-HUP", &serve.child.id().to_string()]).status().unwrap();
@@ -159,4 +161,20 @@ fn sighup_and_an_operator_in_chat_trigger_a_reload() {
     // The first reload is the operator's: the intruder's request was ignored.
     assert_eq!(serve.next_event("reloaded")["cause"], "chat from boss");
     assert_eq!(serve.run("probe")["result"]["version"], 3);
+}
+
+#[test]
+fn exec_watch_runs_the_skill_again_after_each_reload() {
+    let server = BundledServer::start().unwrap();
+    let skills = tempfile::tempdir().unwrap();
+    let file = skills.path().join("probe.js");
+    std::fs::write(&file, probe(1)).unwrap();
+    let mut watching = Serve::start(&["exec", "probe", "--watch"], &server, skills.path(), &["--username", "watcher"]);
+    let first = watching.next_event("run");
+    assert_eq!(first["result"]["version"], 1);
+    std::fs::write(&file, probe(2)).unwrap();
+    watching.next_event("reloaded");
+    let again = watching.next_event("run");
+    assert_eq!(again["result"], serde_json::json!({ "version": 2, "calls": 2 }));
+    assert_eq!(again["entity_id"], first["entity_id"]);
 }
