@@ -104,3 +104,27 @@ fn mine_diamond_from_an_empty_inventory_runs_the_chain_with_one_crafting_table()
     assert_eq!(tables_made, 1, "{report:#}");
     assert_eq!(count("crafting_table"), 1);
 }
+
+fn voyager_folder() -> String {
+    format!("{}/../tests/fixtures/voyager-skills", env!("CARGO_MANIFEST_DIR"))
+}
+
+#[test]
+fn a_voyager_folder_loads_beside_ours_and_runs_unchanged() {
+    let list = stdout(&odyssey(&["skills", "list", "--skills", agent::DEFAULT_SKILLS_DIR, "--skills", &voyager_folder()]));
+    let line = list.lines().find(|line| line.starts_with("digTwoAndMineOne ")).expect("listed");
+    assert!(line.contains("voyager") && line.contains("Digs the two blocks under"), "{line}");
+
+    let server = BundledServer::start().unwrap();
+    let output = odyssey(&[
+        "exec", "digTwoAndMineOne", "--server", &server.address(), "--username", "voyager",
+        "--skills", agent::DEFAULT_SKILLS_DIR, "--skills", &voyager_folder(),
+    ]);
+    let report = exec_report(&output);
+    assert!(output.status.success(), "{report:#}");
+    assert_eq!(report["result"], serde_json::json!({ "dug": ["grass_block", "grass_block"], "mined": 1 }));
+    assert_eq!(report["chat"][0], "I dug grass_block and grass_block");
+    let dirt: u64 = report["inventory_after"].as_array().unwrap().iter().filter(|slot| slot["name"] == "dirt").map(|slot| slot["count"].as_u64().unwrap()).sum();
+    // mineBlock picks its drop up; bot.dig alone does not walk to the drops, as in Mineflayer.
+    assert!(dirt >= 1, "{report:#}");
+}
