@@ -2,17 +2,32 @@ skill({
   category: "primitive",
   description: "Mines `count` blocks of any of `names`, exploring when none is within 32 " +
     "blocks: down (digging) while the bot is above y `below`, otherwise sideways, up to a " +
-    "minute each time. Returns how many it mined.",
+    "minute each time. Chats what it mined once at the end; returns how many it mined.",
 });
 async function exploreAndMine(bot, names, count = 1, below = Infinity) {
-  const ids = names.map((name) => mcData.blocksByName[name].id);
+  const ids = names.map((name) => {
+    const block = mcData.blocksByName[name];
+    if (!block) throw new Error(`exploreAndMine: no block named ${name}`);
+    return block.id;
+  });
   const directions = [new Vec3(1, 0, 0), new Vec3(0, 0, 1), new Vec3(-1, 0, 0), new Vec3(0, 0, -1)];
+  const minedNames = new Set();
   let mined = 0;
   for (let attempt = 0; mined < count && attempt < count + 4; attempt++) {
     const direction = bot.entity.position.y > below ? new Vec3(0, -1, 0) : directions[attempt % directions.length];
     const found = await exploreUntil(bot, direction, 60, () => bot.findBlock({ matching: ids, maxDistance: 32 }));
     if (!found) break;
-    mined += await mineBlock(bot, names, count - mined);
+    const targets = bot.findBlocks({ matching: ids, maxDistance: 32, count: count - mined }).map((p) => bot.blockAt(p));
+    targets.forEach((block) => minedNames.add(block.name));
+    mined += await bot.collectBlock.collect(targets, { ignoreNoPath: true });
+  }
+  const label = minedNames.size > 0 ? [...minedNames].join(" and ") : names.slice(0, 3).join(" or ");
+  if (mined === 0) {
+    bot.chat(`No ${label} nearby, please explore first`);
+  } else if (mined < count) {
+    bot.chat(`I could only mine ${mined} of ${count} ${label}`);
+  } else {
+    bot.chat(`I mined ${mined} ${label}`);
   }
   return mined;
 }

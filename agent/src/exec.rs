@@ -59,20 +59,30 @@ pub fn parse_skill_arg(raw: &str) -> serde_json::Value {
     serde_json::from_str(raw).unwrap_or_else(|_| serde_json::Value::String(raw.to_string()))
 }
 
-/// Loads the skills, connects, runs the skill and disconnects.
-pub async fn exec(request: ExecRequest) -> Result<ExecReport, ExecError> {
-    let started = Instant::now();
-    let library = SkillLibrary::load(&request.skills_dirs)?;
-    let bundled = match &request.server {
+/// A bot connected to `server`, or to the bundled test server on `world` started for it
+/// (kept running while the returned handle lives); with the address it connected to.
+pub async fn connect(
+    server: Option<&str>,
+    world: World,
+    username: &str,
+) -> Result<(Option<BundledServer>, String, Arc<Bot>), ExecError> {
+    let bundled = match server {
         Some(_) => None,
         None => {
-            let world = request.world;
             let start = move || BundledServer::start_in(&BundledServer::default_dir(), world);
             Some(tokio::task::spawn_blocking(start).await.expect("server start task")?)
         }
     };
-    let address = request.server.clone().unwrap_or_else(|| bundled.as_ref().expect("started").address());
-    let bot = Arc::new(Bot::connect(ConnectOptions::new(&address, &request.username)).await?);
+    let address = server.map(str::to_string).unwrap_or_else(|| bundled.as_ref().expect("started").address());
+    let bot = Arc::new(Bot::connect(ConnectOptions::new(&address, username)).await?);
+    Ok((bundled, address, bot))
+}
+
+/// Loads the skills, connects, runs the skill and disconnects.
+pub async fn exec(request: ExecRequest) -> Result<ExecReport, ExecError> {
+    let started = Instant::now();
+    let library = SkillLibrary::load(&request.skills_dirs)?;
+    let (_bundled, address, bot) = connect(request.server.as_deref(), request.world, &request.username).await?;
     let engine = Engine::start(bot.clone(), library)?;
     let inventory_before = bot.inventory()?;
     let startup_seconds = started.elapsed().as_secs_f64();

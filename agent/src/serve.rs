@@ -8,12 +8,12 @@ use std::sync::Arc;
 use std::time::Duration;
 
 use engine::{Engine, SkillLibrary};
-use protocol::{Bot, ConnectOptions};
+use protocol::Bot;
 use serde::Serialize;
 use tokio::io::AsyncBufReadExt;
 use tokio::sync::mpsc;
 
-use crate::bundled_server::{BundledServer, World};
+use crate::bundled_server::World;
 use crate::exec::{ExecError, parse_skill_arg};
 use crate::reload::{ReloadOutcome, Reloader};
 
@@ -69,16 +69,7 @@ fn parse(line: &str, cause: &str) -> Option<Request> {
 
 pub async fn serve(options: ServeOptions) -> Result<(), ExecError> {
     let library = SkillLibrary::load(&options.skills_dirs)?;
-    let bundled = match &options.server {
-        Some(_) => None,
-        None => {
-            let world = options.world;
-            let start = move || BundledServer::start_in(&BundledServer::default_dir(), world);
-            Some(tokio::task::spawn_blocking(start).await.expect("server start task")?)
-        }
-    };
-    let address = options.server.clone().unwrap_or_else(|| bundled.as_ref().expect("started").address());
-    let bot = Arc::new(Bot::connect(ConnectOptions::new(&address, &options.username)).await?);
+    let (_bundled, address, bot) = crate::exec::connect(options.server.as_deref(), options.world, &options.username).await?;
     let skills = library.graph.library.skills.len();
     let engine = Arc::new(Engine::start(bot.clone(), library)?);
     let reloader = Reloader::new(engine.clone(), options.skills_dirs.clone());
