@@ -209,3 +209,16 @@ fn mermaid_output_of_one_closure() {
         "graph LR\n  craftItem\n  craftPlanks\n  craftTable\n  mineBlock\n  mineLog\n  craftPlanks -.-> craftItem\n  craftPlanks --> mineLog\n  craftTable -.-> craftItem\n  craftTable --> craftPlanks\n  mineLog -.-> mineBlock\n"
     );
 }
+
+#[test]
+fn one_item_serves_per_runs() {
+    let coal = provider("getCoal", "coal", &[]);
+    let smelt = "skill({ yields: [{ item: \"iron_ingot\" }], batch: true, requires: [{ item: \"coal\", via: \"getCoal\", per: 8 }] });\nasync function smelt(bot, n) {}\n";
+    let top = provider("top", "", &[("iron_ingot", 9, "smelt", false)]);
+    let (graph, problems) = build(&[("getCoal.js", &coal), ("smelt.js", smelt), ("top.js", &top)]);
+    assert!(errors(&problems).is_empty(), "{problems:?}");
+    let plan = graph.plan("top", &Inventory::default(), DEFAULT_MAX_DEPTH).unwrap();
+    let steps: Vec<(&str, u32)> = plan.steps.iter().map(|s| (s.skill.as_str(), s.runs)).collect();
+    // Nine smelts burn two coal: one per eight.
+    assert_eq!(steps, [("getCoal", 2), ("smelt", 9), ("top", 1)]);
+}
