@@ -2,7 +2,6 @@
 //! running engine, or rejected with every problem while the last good library stays active.
 //! Triggered by file changes (`watch`), SIGHUP, an operator's chat command or stdin.
 
-use std::collections::BTreeSet;
 use std::path::PathBuf;
 use std::sync::Arc;
 use std::time::{Duration, Instant};
@@ -47,32 +46,13 @@ impl Reloader {
             }
             Err(err) => return ReloadOutcome::ReloadRejected { cause, problems: vec![err.to_string()] },
         };
-        let changed = changed_skills(&self.engine.library(), &library);
-        if changed.is_empty() {
-            return ReloadOutcome::Unchanged { cause };
-        }
         let skills = library.graph.library.skills.len();
         match self.engine.swap(library).await {
-            Ok(()) => ReloadOutcome::Reloaded { cause, skills, changed, seconds: started.elapsed().as_secs_f64() },
+            Ok(changed) if changed.is_empty() => ReloadOutcome::Unchanged { cause },
+            Ok(changed) => ReloadOutcome::Reloaded { cause, skills, changed, seconds: started.elapsed().as_secs_f64() },
             Err(err) => ReloadOutcome::ReloadRejected { cause, problems: vec![err.to_string()] },
         }
     }
-}
-
-/// Skills added, removed, or defined in a file whose text changed.
-fn changed_skills(old: &SkillLibrary, new: &SkillLibrary) -> Vec<String> {
-    let sources = |library: &SkillLibrary| -> BTreeSet<(String, String)> {
-        library
-            .graph
-            .library
-            .files
-            .iter()
-            .flat_map(|file| file.functions.iter().map(|name| (name.clone(), file.source.clone())))
-            .collect()
-    };
-    let (old, new) = (sources(old), sources(new));
-    let changed: BTreeSet<String> = old.symmetric_difference(&new).map(|(name, _)| name.clone()).collect();
-    changed.into_iter().collect()
 }
 
 /// Calls `on_change` after each burst of changes to `*.js` files (or `description/*.txt`) in

@@ -46,14 +46,13 @@ impl Engine {
         let mut prerequisites = Vec::new();
         for step in plan.prerequisites() {
             if let Some(reason) = self.run_step(step, deadline, &mut prerequisites).await? {
-                let chat = prerequisites.iter().flat_map(|run: &RunOutcome| run.chat.clone()).collect();
                 let message = format!("{}: {reason}", step.chain.join(" -> "));
-                let outcome = failure(skill, message, chat, started);
+                let outcome = failure(skill, message, said(&prerequisites), started);
                 return Ok(ResolvedRun { plan: Some(plan), prerequisites, outcome });
             }
         }
         let mut outcome = self.run(skill, args, deadline.saturating_duration_since(Instant::now())).await?;
-        let mut chat: Vec<String> = prerequisites.iter().flat_map(|run| run.chat.clone()).collect();
+        let mut chat = said(&prerequisites);
         chat.append(&mut outcome.chat);
         outcome.chat = chat;
         outcome.elapsed = started.elapsed();
@@ -87,6 +86,11 @@ impl Engine {
         }
         Ok(None)
     }
+}
+
+/// Everything the runs said, in order.
+fn said(runs: &[RunOutcome]) -> Vec<String> {
+    runs.iter().flat_map(|run| run.chat.iter().cloned()).collect()
 }
 
 fn live_inventory(backend: &dyn BotBackend) -> Inventory {

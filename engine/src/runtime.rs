@@ -27,7 +27,7 @@ pub enum EngineError {
 
 enum Job {
     Run { skill: String, args: Vec<serde_json::Value>, limit: Duration, reply: oneshot::Sender<RunOutcome> },
-    Swap { library: SkillLibrary, reply: oneshot::Sender<Result<(), LoadError>> },
+    Swap { library: SkillLibrary, reply: oneshot::Sender<Result<Vec<String>, LoadError>> },
 }
 
 /// A handle to the engine thread; dropping it stops the thread once the current run ends.
@@ -88,15 +88,16 @@ impl Engine {
         outcome.await.map_err(|_| EngineError::Stopped)
     }
 
-    /// Makes `library` the one the next runs use. A run in progress finishes first, on the
-    /// code it started with; skills' global state and the connection stay. When the new code
-    /// fails to evaluate, the old library stays active.
-    pub async fn swap(&self, library: SkillLibrary) -> Result<(), EngineError> {
+    /// Makes `library` the one the next runs use and returns the skills that changed (added,
+    /// removed, or in a file that is new or whose path or text changed). A run in progress
+    /// finishes first, on the code it started with; skills' global state and the connection
+    /// stay. When the new code fails to evaluate, the old library stays active.
+    pub async fn swap(&self, library: SkillLibrary) -> Result<Vec<String>, EngineError> {
         let (reply, done) = oneshot::channel();
         self.jobs.send(Job::Swap { library: library.clone(), reply }).map_err(|_| EngineError::Stopped)?;
-        done.await.map_err(|_| EngineError::Stopped)??;
+        let changed = done.await.map_err(|_| EngineError::Stopped)??;
         *self.library.write() = library;
-        Ok(())
+        Ok(changed)
     }
 
     /// The library now active.
@@ -137,7 +138,7 @@ impl SkillHost {
     /// Evaluates the files of `library` that are new or changed, in the shared global scope so
     /// skills call each other by name, and forgets skills it no longer has. Everything else in
     /// the global scope, and the bot, stay as they are.
-    fn swap(&mut self, library: &SkillLibrary) -> Result<(), LoadError> {
+    fn swap(&mut self, library: &SkillLibrary) -> Result<Vec<String>, LoadError> {
         let unchanged: std::collections::HashSet<(&std::path::Path, &str)> =
             self.loaded.iter().map(|(path, source)| (path.as_path(), source.as_str())).collect();
         let changed: Vec<&graph::SourceFile> = library
@@ -162,9 +163,13 @@ impl SkillHost {
         }
         let gone: Vec<String> =
             self.skills.keys().filter(|name| !library.graph.library.skills.contains_key(*name)).cloned().collect();
-        for name in gone {
-            self.set_global(&name, None);
+        for name in &gone {
+            self.set_global(name, None);
         }
+        let mut changed_skills: Vec<String> =
+            changed.iter().flat_map(|file| file.functions.iter().cloned()).chain(gone).collect();
+        changed_skills.sort();
+        changed_skills.dedup();
         self.skills.clear();
         self.loaded.clear();
         for file in &library.graph.library.files {
@@ -176,7 +181,7 @@ impl SkillHost {
         for skill in library.graph.library.skills.values() {
             self.attach_meta(&skill.name, &skill.meta);
         }
-        Ok(())
+        Ok(changed_skills)
     }
 
     fn evaluate(&mut self, files: &[&graph::SourceFile]) -> Result<(), LoadError> {

@@ -677,7 +677,8 @@ fn a_swap_changes_the_next_run_and_keeps_global_state() {
     assert_eq!(block_on(engine.run("count", vec![], LIMIT)).unwrap().result, json!(["v1", 1]));
     std::fs::remove_file(dir.path().join("old.js")).unwrap();
     write_skills(dir.path(), &[("count", "async function count(bot) { globalThis.calls += 1; return ['v2', calls]; }")]);
-    block_on(engine.swap(SkillLibrary::load_dir(dir.path()).unwrap())).unwrap();
+    let changed = block_on(engine.swap(SkillLibrary::load_dir(dir.path()).unwrap())).unwrap();
+    assert_eq!(changed, ["count", "say"], "the edited skill and the deleted one");
     assert_eq!(block_on(engine.run("count", vec![], LIMIT)).unwrap().result, json!(["v2", 2]));
     let gone = block_on(engine.run("old", vec![json!("x")], LIMIT)).unwrap();
     assert_eq!(gone.error.unwrap().kind, SkillErrorKind::UnknownSkill);

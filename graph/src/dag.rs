@@ -12,7 +12,7 @@ use crate::problem::did_you_mean;
 use crate::{Library, Problem, Skill};
 
 /// How one skill depends on another.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
 pub struct Dependency {
     /// Listed as the provider of a requirement: the resolver runs it first when needed.
     pub declared: bool,
@@ -53,7 +53,7 @@ impl SkillGraph {
                 let Some(via) = &requirement.via else { continue };
                 let line = skill.requirement_lines.get(index).copied().unwrap_or(skill.meta_line);
                 if nodes.contains_key(via) {
-                    depends.entry(via).or_insert(Dependency { declared: false, called: false }).declared = true;
+                    depends.entry(via).or_default().declared = true;
                 } else {
                     problems.push(Problem::error(
                         &skill.file,
@@ -64,7 +64,7 @@ impl SkillGraph {
             }
             for free in skill.free_names.iter().filter(|free| free.name != skill.name) {
                 if nodes.contains_key(&free.name) {
-                    depends.entry(&free.name).or_insert(Dependency { declared: false, called: false }).called = true;
+                    depends.entry(&free.name).or_default().called = true;
                 } else if free.called && !GLOBAL_FUNCTIONS.contains(&free.name.as_str()) {
                     problems.push(Problem::error(
                         &skill.file,

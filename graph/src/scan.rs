@@ -24,7 +24,6 @@ pub struct ScannedFile {
 pub struct ScannedFunction {
     pub name: String,
     pub line: u32,
-    pub is_async: bool,
     /// Parameter names, `bot` first in skills.
     pub params: Vec<String>,
     /// Names used in the body but declared nowhere in the file, first use first.
@@ -83,7 +82,6 @@ pub fn scan(source: &str) -> Result<ScannedFile, ScanError> {
                 scanned.functions.push(ScannedFunction {
                     name: id.name.to_string(),
                     line: lines.locate(function.span.start).0,
-                    is_async: function.r#async,
                     params: function
                         .params
                         .items
