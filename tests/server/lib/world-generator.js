@@ -53,10 +53,67 @@ function generation (options) {
   }
   const S = Object.fromEntries([
     'bedrock', 'deepslate', 'stone', 'dirt', 'grass_block', 'sand', 'water', 'oak_log', 'birch_log',
-    'oak_leaves', 'birch_leaves', 'short_grass', 'gravel'
+    'oak_leaves', 'birch_leaves', 'short_grass', 'gravel', 'sugar_cane', 'dandelion', 'poppy', 'cornflower',
+    'pumpkin', 'melon', 'farmland'
   ].map((name) => [name, state(name)]))
   const ores = ORES.map(([ore, deep, low, high, veins, size]) => ({ ore: state(ore), deep: state(deep), low, high, veins, size }))
   const plains = registry.biomesByName.plains.id
+  // Ripe crops: the state of each crop block with its highest age.
+  const ripe = Object.fromEntries(Object.entries({ wheat: 7, carrots: 7, potatoes: 7, beetroots: 3 }).map(([name, age]) => {
+    const block = registry.blocksByName[name]
+    return [name, block.minStateId + age]
+  }))
+
+  // Added on their own random stream, after the rest, so the rock, ponds and trees of a seed
+  // stay as they were before these plants came: sugar cane beside pond water, flowers, a
+  // pumpkin or melon, gravel in the pond beds, and in some chunks a field of ripe crops
+  // watered from its middle.
+  function addPlants (chunk, rand, nearSpawn) {
+    const get = (x, y, z) => chunk.getBlockStateId(new Vec3(x, y, z))
+    const set = (x, y, z, stateId) => chunk.setBlockStateId(new Vec3(x, y, z), stateId)
+    const open = (x, z) => x >= 0 && x < 16 && z >= 0 && z < 16 && get(x, SURFACE + 1, z) === 0
+    for (let x = 0; x < 16; x++) {
+      for (let z = 0; z < 16; z++) {
+        if (get(x, SURFACE, z) === S.water && get(x, SURFACE - 1, z) === S.sand && rand() < 0.5) set(x, SURFACE - 1, z, S.gravel)
+        const ground = get(x, SURFACE, z)
+        if ((ground !== S.sand && ground !== S.grass_block) || !open(x, z)) continue
+        const besideWater = [[1, 0], [-1, 0], [0, 1], [0, -1]].some(([dx, dz]) => get(x + dx, SURFACE, z + dz) === S.water)
+        if (besideWater && rand() < 0.5) {
+          const height = 1 + Math.floor(rand() * 3)
+          for (let dy = 1; dy <= height; dy++) set(x, SURFACE + dy, z, S.sugar_cane)
+        }
+      }
+    }
+    for (let f = 0; f < 4; f++) {
+      const x = Math.floor(rand() * 16)
+      const z = Math.floor(rand() * 16)
+      const flower = [S.dandelion, S.poppy, S.cornflower][Math.floor(rand() * 3)]
+      if (!nearSpawn(x, z, 0) && get(x, SURFACE, z) === S.grass_block && open(x, z)) set(x, SURFACE + 1, z, flower)
+    }
+    if (rand() < 0.3) {
+      const x = Math.floor(rand() * 16)
+      const z = Math.floor(rand() * 16)
+      if (!nearSpawn(x, z, 0) && get(x, SURFACE, z) === S.grass_block && open(x, z)) set(x, SURFACE + 1, z, rand() < 0.5 ? S.pumpkin : S.melon)
+    }
+    if (rand() < 0.25) {
+      const crop = Object.values(ripe)[Math.floor(rand() * 4)]
+      const cx = 3 + Math.floor(rand() * 10)
+      const cz = 3 + Math.floor(rand() * 10)
+      for (let dx = -2; dx <= 2; dx++) {
+        for (let dz = -2; dz <= 2; dz++) {
+          const x = cx + dx
+          const z = cz + dz
+          if (nearSpawn(x, z, 1) || ![S.grass_block, S.dirt].includes(get(x, SURFACE, z)) || !open(x, z)) continue
+          if (dx === 0 && dz === 0) {
+            set(x, SURFACE, z, S.water)
+          } else {
+            set(x, SURFACE, z, S.farmland)
+            set(x, SURFACE + 1, z, crop)
+          }
+        }
+      }
+    }
+  }
 
   return function generateChunk (chunkX, chunkZ) {
     const rand = random(chunkSeed(seed, chunkX, chunkZ))
@@ -153,10 +210,12 @@ function generation (options) {
         set(x, SURFACE + 1, z, S.short_grass)
       }
     }
+    addPlants(chunk, random(chunkSeed(seed ^ 0x51a7, chunkX, chunkZ)), nearSpawn)
     return chunk
   }
 }
 
+generation.random = random
 generation.SURFACE = SURFACE
 generation.SPAWN = new Vec3(SPAWN_XZ + 0.5, SURFACE + 1, SPAWN_XZ + 0.5)
 module.exports = generation

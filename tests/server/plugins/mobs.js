@@ -47,6 +47,18 @@ module.exports.server = function (serv) {
     return mob
   }
 
+  /** Drops `count` of the item `name` at `position`, to be picked up half a second later. */
+  serv.dropItem = (world, position, name, count = 1) => {
+    if (count < 1) return
+    serv.spawnObject(registry.entitiesByName.item.id, world, position, {
+      velocity: new Vec3(0, 2, 0),
+      itemId: registry.itemsByName[name].id,
+      itemCount: count,
+      pickupTime: 500,
+      deathTime: 5 * 60 * 1000
+    })
+  }
+
   /** Deals damage; at 0 health the mob dies, drops its loot and is removed. */
   serv.hurtLiving = (mob, damage) => {
     if (mob.dead) return
@@ -57,15 +69,7 @@ module.exports.server = function (serv) {
     for (const drop of registry.entityLoot?.[mob.name]?.drops ?? []) {
       if (drop.playerKill || Math.random() >= drop.dropChance) continue
       const [min, max] = drop.stackSizeRange
-      const count = min + Math.floor(Math.random() * (max - min + 1))
-      if (count < 1) continue
-      serv.spawnObject(registry.entitiesByName.item.id, mob.world, mob.position.offset(0, 0.5, 0), {
-        velocity: new Vec3(0, 2, 0),
-        itemId: registry.itemsByName[drop.item].id,
-        itemCount: count,
-        pickupTime: 500,
-        deathTime: 5 * 60 * 1000
-      })
+      serv.dropItem(mob.world, mob.position.offset(0, 0.5, 0), drop.item, min + Math.floor(Math.random() * (max - min + 1)))
     }
     setTimeout(() => {
       mob.destroy()

@@ -51,7 +51,7 @@ module.exports.player = function (player, serv) {
 
 function injectCrafting (player, serv) {
   const { registry } = serv
-  const Item = require('prismarine-item')(registry)
+  const { Item, copy, store } = require('../lib/stacks')(registry)
   const windows = require('prismarine-windows')(registry)
   const inventory = player.inventory
   const acceptInInventory = inventory.acceptClick.bind(inventory)
@@ -230,32 +230,6 @@ function injectCrafting (player, serv) {
       consume()
     }
     return self
-  }
-
-  /** Puts a stack into the first slots of `first`..`last` with room; false when it does not fit. */
-  function store (window, item, first, last) {
-    for (let slot = first; slot <= last && item.count > 0; slot++) {
-      const there = window.slots[slot]
-      if (there && there.type === item.type && there.count < there.stackSize) {
-        const moved = Math.min(item.count, there.stackSize - there.count)
-        window.updateSlot(slot, copy({ ...there, count: there.count + moved }, slot))
-        item.count -= moved
-      }
-    }
-    for (let slot = first; slot <= last && item.count > 0; slot++) {
-      if (!window.slots[slot]) {
-        window.updateSlot(slot, copy(item, slot))
-        item.count = 0
-      }
-    }
-    return item.count === 0
-  }
-
-  function copy (item, slot) {
-    if (!item) return null
-    const result = new Item(item.type, item.count, item.metadata, item.nbt)
-    if (slot !== undefined) result.slot = slot
-    return result
   }
 
   function sameStack (a, b) {
