@@ -5,11 +5,13 @@ use std::path::{Path, PathBuf};
 
 use graph::{ExportFormat, Inventory, Library, Problem, Selection, SkillGraph};
 
-/// The library of `dirs` and every problem found loading and checking it.
+/// The library of `dirs` and every problem found loading and checking it, uses of bot members
+/// the engine's bot lacks included.
 pub fn load(dirs: &[PathBuf]) -> anyhow::Result<(SkillGraph, Vec<Problem>)> {
     let (library, mut problems) = Library::load(dirs)?;
     let (graph, more) = SkillGraph::build(library);
     problems.extend(more);
+    problems.extend(engine::Engine::describe_bot()?.check(&graph.library));
     problems.sort_by(|a, b| (a.severity, &a.file, a.line).cmp(&(b.severity, &b.file, b.line)));
     Ok((graph, problems))
 }

@@ -36,6 +36,29 @@ Object.defineProperty(globalThis, "mcData", { get: () => bot.registry, configura
 // has nothing left to do.
 globalThis.skill = (meta) => meta;
 
+// What the bot offers, taken once by the engine for `odyssey check`: each member, and the
+// members of those that are objects of the bot's own. Getters are not called: what they make
+// (`entity`, `heldItem`, ...) is not looked into.
+globalThis.__odysseyBotApi = describeMembers(bot);
+
+function describeMembers(object) {
+  const described = {};
+  for (const name of memberNames(object)) {
+    const property = Object.getOwnPropertyDescriptor(object, name);
+    const value = property && "value" in property ? property.value : undefined;
+    described[name] = value !== null && typeof value === "object" && !Array.isArray(value) ? memberNames(value) : null;
+  }
+  return described;
+}
+
+function memberNames(object) {
+  const names = new Set();
+  for (let at = object; at && at !== Object.prototype; at = Object.getPrototypeOf(at)) {
+    for (const name of Object.getOwnPropertyNames(at)) if (name !== "constructor") names.add(name);
+  }
+  return [...names];
+}
+
 // The engine takes this function once, then removes it from the global scope.
 globalThis.__odysseyInvoke = async (name, args) => {
   const skill = globalThis[name];

@@ -45,6 +45,8 @@ pub trait BotBackend: Send + Sync {
     /// Starts using the held item (eat, drink, draw a bow); `off_hand` picks the hand.
     async fn activate_item(&self, off_hand: bool) -> Result<(), ProtocolError>;
     async fn deactivate_item(&self) -> Result<(), ProtocolError>;
+    async fn steer_vehicle(&self, left: f32, forward: f32) -> Result<(), ProtocolError>;
+    async fn dismount(&self) -> Result<(), ProtocolError>;
     /// Right-clicks a block.
     async fn activate_block(&self, pos: BlockPos) -> Result<(), ProtocolError>;
     /// Crafts a recipe `times` times, at the crafting table at `table` or in the inventory grid.
@@ -141,6 +143,12 @@ impl BotBackend for Bot {
     }
     async fn deactivate_item(&self) -> Result<(), ProtocolError> {
         Bot::deactivate_item(self).await
+    }
+    async fn steer_vehicle(&self, left: f32, forward: f32) -> Result<(), ProtocolError> {
+        Bot::steer_vehicle(self, left, forward).await
+    }
+    async fn dismount(&self) -> Result<(), ProtocolError> {
+        Bot::dismount(self).await
     }
     async fn activate_block(&self, pos: BlockPos) -> Result<(), ProtocolError> {
         Bot::activate_block(self, pos).await

@@ -25,6 +25,7 @@ struct FakeWorld {
     said: Vec<String>,
     attacked: Vec<i32>,
     activated: Vec<BlockPos>,
+    vehicle_inputs: Vec<String>,
     food: u32,
     events: Vec<BotEvent>,
     /// Container contents by position, and which one is open.
@@ -68,6 +69,11 @@ impl FakeBot {
     pub fn push_event(&self, event: BotEvent) {
         self.world.lock().unwrap().events.push(event);
         self.event_ready.notify_one();
+    }
+
+    /// `steer LEFT FORWARD` and `dismount`, in the order the skills sent them.
+    pub fn vehicle_inputs(&self) -> Vec<String> {
+        self.world.lock().unwrap().vehicle_inputs.clone()
     }
 
     /// Everything sent through `chat`, commands included.
@@ -293,10 +299,20 @@ impl BotBackend for FakeBot {
         Ok(())
     }
 
-    /// Eats a food item held in the main hand: one less of it, food back to full.
+    /// Eats a food item held in the main hand: one less of it, food back to full. A fishing rod
+    /// reels in a bobber that has a bite, which leaves a cod in slot 9.
     async fn activate_item(&self, off_hand: bool) -> Result<(), ProtocolError> {
         let mut world = self.world.lock().unwrap();
         let hand = if off_hand { 45 } else { 36 + world.selected as u16 };
+        let rod = registry().item("fishing_rod").expect("a known item").id;
+        if world.items.iter().any(|item| item.slot == hand && item.id == rod) {
+            let before = world.entities.len();
+            world.entities.retain(|entity| entity.biting != Some(true));
+            if world.entities.len() < before {
+                world.items.push(ItemSlot::new(9, registry().item("cod").expect("a known item").id, 1));
+            }
+            return Ok(());
+        }
         if let Some(held) = world.items.iter_mut().find(|item| item.slot == hand) {
             held.count -= 1;
             world.items.retain(|item| item.count > 0);
@@ -306,6 +322,16 @@ impl BotBackend for FakeBot {
     }
 
     async fn deactivate_item(&self) -> Result<(), ProtocolError> {
+        Ok(())
+    }
+
+    async fn steer_vehicle(&self, left: f32, forward: f32) -> Result<(), ProtocolError> {
+        self.world.lock().unwrap().vehicle_inputs.push(format!("steer {left} {forward}"));
+        Ok(())
+    }
+
+    async fn dismount(&self) -> Result<(), ProtocolError> {
+        self.world.lock().unwrap().vehicle_inputs.push("dismount".into());
         Ok(())
     }
 

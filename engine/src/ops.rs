@@ -220,6 +220,18 @@ async fn op_odyssey_deactivate_item(state: Rc<RefCell<OpState>>) -> Result<(), J
 }
 
 #[op2]
+async fn op_odyssey_steer_vehicle(state: Rc<RefCell<OpState>>, left: f32, forward: f32) -> Result<(), JsErrorBox> {
+    let bot = backend(&state.borrow());
+    cancellable(&state, bot.steer_vehicle(left, forward)).await
+}
+
+#[op2]
+async fn op_odyssey_dismount(state: Rc<RefCell<OpState>>) -> Result<(), JsErrorBox> {
+    let bot = backend(&state.borrow());
+    cancellable(&state, bot.dismount()).await
+}
+
+#[op2]
 async fn op_odyssey_activate_block(state: Rc<RefCell<OpState>>, #[serde] pos: BlockPos) -> Result<(), JsErrorBox> {
     let bot = backend(&state.borrow());
     cancellable(&state, bot.activate_block(pos)).await
@@ -326,6 +338,8 @@ deno_core::extension!(
         op_odyssey_interact,
         op_odyssey_activate_item,
         op_odyssey_deactivate_item,
+        op_odyssey_steer_vehicle,
+        op_odyssey_dismount,
         op_odyssey_activate_block,
         op_odyssey_craft,
         op_odyssey_open_container,

@@ -34,6 +34,7 @@ enum Job {
 pub struct Engine {
     jobs: mpsc::UnboundedSender<Job>,
     pub(crate) backend: Arc<dyn BotBackend>,
+    bot_api: graph::BotApi,
     library: parking_lot::RwLock<SkillLibrary>,
 }
 
@@ -53,10 +54,12 @@ impl Engine {
                 };
                 runtime.block_on(async move {
                     let mut host = match SkillHost::new(thread_backend, &thread_library) {
-                        Ok(host) => host,
+                        Ok((host, bot_api)) => {
+                            let _ = ready_tx.send(Ok(bot_api));
+                            host
+                        }
                         Err(err) => return drop(ready_tx.send(Err(err))),
                     };
-                    let _ = ready_tx.send(Ok(()));
                     while let Some(job) = job_rx.recv().await {
                         match job {
                             Job::Run { skill, args, limit, reply } => {
@@ -70,8 +73,8 @@ impl Engine {
                 });
             })
             .map_err(|err| EngineError::Start(err.to_string()))?;
-        ready_rx.recv().map_err(|_| EngineError::Stopped)??;
-        Ok(Engine { jobs, backend, library: parking_lot::RwLock::new(library) })
+        let bot_api = ready_rx.recv().map_err(|_| EngineError::Stopped)??;
+        Ok(Engine { jobs, backend, bot_api, library: parking_lot::RwLock::new(library) })
     }
 
     /// Runs one skill with `args`, stopping it once `limit` has passed.
@@ -100,6 +103,17 @@ impl Engine {
         Ok(changed)
     }
 
+    /// The members the skills' `bot` has (`odyssey check` holds skills to them).
+    pub fn bot_api(&self) -> &graph::BotApi {
+        &self.bot_api
+    }
+
+    /// The bot's members without a connection: an engine on the in-memory bot, started for this.
+    pub fn describe_bot() -> Result<graph::BotApi, EngineError> {
+        let engine = Engine::start(Arc::new(crate::fake_backend::FakeBot::new()), SkillLibrary::empty())?;
+        Ok(engine.bot_api.clone())
+    }
+
     /// The library now active.
     pub fn library(&self) -> SkillLibrary {
         self.library.read().clone()
@@ -118,7 +132,8 @@ struct SkillHost {
 }
 
 impl SkillHost {
-    fn new(backend: Arc<dyn BotBackend>, library: &SkillLibrary) -> Result<SkillHost, EngineError> {
+    /// The host with `library` loaded, and the members of its bot.
+    fn new(backend: Arc<dyn BotBackend>, library: &SkillLibrary) -> Result<(SkillHost, graph::BotApi), EngineError> {
         let mut extension = crate::ops::odyssey::init();
         extension.esm_files = Cow::Owned(js_modules::sources());
         extension.esm_entry_point = Some(js_modules::ENTRY_POINT);
@@ -130,9 +145,10 @@ impl SkillHost {
         let mut runtime = JsRuntime::try_new(RuntimeOptions { extensions: vec![extension], ..Default::default() })
             .map_err(|err| EngineError::Start(err.to_string()))?;
         let invoke = take_invoke_function(&mut runtime)?;
+        let bot_api = take_bot_api(&mut runtime)?;
         let mut host = SkillHost { runtime, backend, invoke, skills: BTreeMap::new(), loaded: Vec::new() };
         host.swap(library)?;
-        Ok(host)
+        Ok((host, bot_api))
     }
 
     /// Evaluates the files of `library` that are new or changed, in the shared global scope so
@@ -347,6 +363,16 @@ fn take_invoke_function(runtime: &mut JsRuntime) -> Result<v8::Global<v8::Functi
     let function = v8::Local::<v8::Function>::try_from(local)
         .map_err(|_| EngineError::Start("the bootstrap defined no invoke function".into()))?;
     Ok(v8::Global::new(scope, function))
+}
+
+/// Takes the bootstrap's description of the bot's members.
+fn take_bot_api(runtime: &mut JsRuntime) -> Result<graph::BotApi, EngineError> {
+    let described = runtime
+        .execute_script("<odyssey>", "(() => { const api = globalThis.__odysseyBotApi; delete globalThis.__odysseyBotApi; return api; })()")
+        .map_err(|err| EngineError::Start(err.to_string()))?;
+    deno_core::scope!(scope, runtime);
+    let local = v8::Local::new(scope, described);
+    serde_v8::from_v8(scope, local).map_err(|err| EngineError::Start(format!("the bootstrap's bot description: {err}")))
 }
 
 /// A syntax or top-level error while loading a skill file, placed at its line.

@@ -59,6 +59,11 @@ impl SkillLibrary {
         Ok(SkillLibrary { graph: Arc::new(graph), notes })
     }
 
+    /// No skills at all.
+    pub fn empty() -> SkillLibrary {
+        SkillLibrary { graph: Arc::new(SkillGraph::build(Library::default()).0), notes: Vec::new() }
+    }
+
     pub fn names(&self) -> impl Iterator<Item = &str> {
         self.graph.library.names()
     }

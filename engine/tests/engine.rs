@@ -255,6 +255,7 @@ fn entities_are_found_nearest_first_and_can_be_attacked() {
         velocity: Vec3::default(),
         health: Some(20.0),
         item: None,
+        biting: None,
     };
     let skill = r#"
 async function hunt(bot) {
@@ -582,6 +583,7 @@ async function fight(bot) {
         velocity: Vec3::default(),
         health: Some(20.0),
         item: None,
+        biting: None,
     });
     let pusher = bot.clone();
     let killer = std::thread::spawn(move || {

@@ -2,6 +2,7 @@
 //! declared requirements and from the skills their bodies call, checks (cycles, missing skills,
 //! unknown functions), prerequisite plans against an inventory, and exports.
 
+mod bot_api;
 mod dag;
 mod export;
 mod item_pattern;
@@ -11,6 +12,7 @@ mod plan;
 mod problem;
 pub mod scan;
 
+pub use bot_api::BotApi;
 pub use dag::{Dependency, GLOBAL_FUNCTIONS, SkillGraph};
 pub use export::{ExportFormat, Selection};
 pub use item_pattern::ItemPattern;

@@ -9,7 +9,7 @@ use std::path::{Path, PathBuf};
 
 use serde::Serialize;
 
-use crate::scan::{self, FreeName, ScanError};
+use crate::scan::{self, BotMember, FreeName, ScanError};
 use crate::{Problem, SkillMeta};
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
@@ -35,6 +35,7 @@ pub struct Skill {
     pub requirement_lines: Vec<u32>,
     pub params: Vec<String>,
     pub free_names: Vec<FreeName>,
+    pub bot_members: Vec<BotMember>,
 }
 
 /// A source file the engine evaluates, with the skills it defines.
@@ -146,6 +147,7 @@ impl Library {
                     requirement_lines: if is_main { requirement_lines.clone() } else { Vec::new() },
                     params: function.params,
                     free_names: function.free_names,
+                    bot_members: function.bot_members,
                 },
             );
         }

@@ -7,7 +7,7 @@ use std::collections::{BTreeMap, HashSet};
 use oxc_allocator::Allocator;
 use oxc_ast::ast::{
     ArrayExpressionElement, BinaryOperator, BindingIdentifier, CallExpression, Expression, IdentifierReference, ObjectPropertyKind,
-    Program, Statement,
+    Program, Statement, StaticMemberExpression,
 };
 use oxc_ast_visit::{Visit, walk};
 use oxc_parser::Parser;
@@ -28,7 +28,19 @@ pub struct ScannedFunction {
     pub params: Vec<String>,
     /// Names used in the body but declared nowhere in the file, first use first.
     pub free_names: Vec<FreeName>,
+    /// The members of `bot` the body reads or calls, each at its first use.
+    pub bot_members: Vec<BotMember>,
 }
+
+/// `bot.pathfinder.goto` read as `["pathfinder", "goto"]`: the first two names after `bot`.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct BotMember {
+    pub path: Vec<String>,
+    pub line: u32,
+}
+
+/// The name skills give the bot, as their first parameter and in the global scope.
+pub const BOT: &str = "bot";
 
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct FreeName {
@@ -88,6 +100,7 @@ pub fn scan(source: &str) -> Result<ScannedFile, ScanError> {
                         .iter()
                         .map(|param| param.pattern.get_identifier_name().map(|n| n.to_string()).unwrap_or_default())
                         .collect(),
+                    bot_members: uses.bot_members(&lines),
                     free_names: uses.free_names(&file_bindings, &lines),
                 });
             }
@@ -213,6 +226,7 @@ struct Uses {
     bindings: HashSet<String>,
     references: Vec<(String, u32)>,
     callees: HashSet<u32>,
+    bot_members: Vec<(Vec<String>, u32)>,
 }
 
 impl Uses {
@@ -231,6 +245,31 @@ impl Uses {
         free.sort_by_key(|(order, _)| *order);
         free.into_iter().map(|(_, name)| name).collect()
     }
+
+    fn bot_members(&self, lines: &LineIndex) -> Vec<BotMember> {
+        let mut seen = HashSet::new();
+        let mut members: Vec<(u32, &Vec<String>)> = self.bot_members.iter().map(|(path, offset)| (*offset, path)).collect();
+        members.sort();
+        members
+            .into_iter()
+            .filter(|(_, path)| seen.insert(path.to_vec()))
+            .map(|(offset, path)| BotMember { path: path.clone(), line: lines.locate(offset).0 })
+            .collect()
+    }
+}
+
+/// `bot.a` as `["a"]` and `bot.a.b` as `["a", "b"]`; None for anything else.
+fn bot_member_path(member: &StaticMemberExpression) -> Option<Vec<String>> {
+    match member.object.without_parentheses() {
+        Expression::Identifier(id) if id.name == BOT => Some(vec![member.property.name.to_string()]),
+        Expression::StaticMemberExpression(inner) => match inner.object.without_parentheses() {
+            Expression::Identifier(id) if id.name == BOT => {
+                Some(vec![inner.property.name.to_string(), member.property.name.to_string()])
+            }
+            _ => None,
+        },
+        _ => None,
+    }
 }
 
 impl<'a> Visit<'a> for Uses {
@@ -240,6 +279,13 @@ impl<'a> Visit<'a> for Uses {
 
     fn visit_identifier_reference(&mut self, it: &IdentifierReference<'a>) {
         self.references.push((it.name.to_string(), it.span.start));
+    }
+
+    fn visit_static_member_expression(&mut self, it: &StaticMemberExpression<'a>) {
+        if let Some(path) = bot_member_path(it) {
+            self.bot_members.push((path, it.span.start));
+        }
+        walk::walk_static_member_expression(self, it);
     }
 
     fn visit_call_expression(&mut self, it: &CallExpression<'a>) {
@@ -297,6 +343,9 @@ async function craftSticks(bot) {
         let free: Vec<(&str, u32, bool)> =
             function.free_names.iter().map(|f| (f.name.as_str(), f.line, f.called)).collect();
         assert_eq!(free, [("craftWoodenPlanks", 11, true), ("craftItem", 13, true), ("Vec3", 14, false)]);
+        let members: Vec<(Vec<&str>, u32)> =
+            function.bot_members.iter().map(|m| (m.path.iter().map(String::as_str).collect(), m.line)).collect();
+        assert_eq!(members, [(vec!["inventory", "items"], 10), (vec!["inventory"], 10), (vec!["chat"], 14)]);
         let meta = scanned.meta.unwrap();
         assert_eq!(meta.line, 2);
         assert_eq!(meta.requirement_lines, [5]);

@@ -7,7 +7,7 @@ use azalea::protocol::packets::game::{ServerboundAttack, ServerboundGamePacket, 
 use azalea::protocol::write::serialize_packet;
 use azalea::ecs::entity::Entity;
 use azalea::ecs::query::Without;
-use azalea::entity::metadata::{Health, ItemItem};
+use azalea::entity::metadata::{Biting, Health, ItemItem};
 use azalea::entity::{EntityKindComponent, LocalEntity, Physics, Position};
 use azalea::player::GameProfileComponent;
 use azalea::world::WorldName;
@@ -35,6 +35,8 @@ pub struct EntityInfo {
     pub health: Option<f32>,
     /// What a dropped item entity holds: `{name, count}`.
     pub item: Option<DroppedItem>,
+    /// A fishing bobber only: a fish has bitten.
+    pub biting: Option<bool>,
 }
 
 #[derive(Clone, Debug, Serialize)]
@@ -61,11 +63,12 @@ impl Bot {
             Option<&Health>,
             Option<&GameProfileComponent>,
             Option<&ItemItem>,
+            Option<&Biting>,
         ), Without<LocalEntity>>();
         Ok(query
             .iter(&ecs)
             .filter(|(_, _, _, _, name, ..)| **name == world)
-            .map(|(id, kind, position, physics, _, health, profile, item)| EntityInfo {
+            .map(|(id, kind, position, physics, _, health, profile, item, biting)| EntityInfo {
                 id: id.0,
                 name: bare_name(kind.0.to_str()).to_string(),
                 username: profile.map(|profile| profile.name.clone()),
@@ -78,6 +81,7 @@ impl Bot {
                     name: bare_name(item.kind().to_str()).to_string(),
                     count: item.count().max(0) as u32,
                 }),
+                biting: biting.map(|biting| biting.0),
             })
             .collect())
     }

@@ -5,7 +5,7 @@ use azalea::core::direction::Direction;
 use azalea::entity::LookDirection;
 use azalea::protocol::packets::game::s_interact::InteractionHand;
 use azalea::protocol::packets::game::s_player_action::Action;
-use azalea::protocol::packets::game::{ServerboundPlayerAction, ServerboundUseItem};
+use azalea::protocol::packets::game::{ServerboundPlayerAction, ServerboundPlayerInput, ServerboundUseItem};
 
 use crate::{BlockPos, Bot, Face, ProtocolError};
 
@@ -33,6 +33,27 @@ impl Bot {
             direction: Direction::Down,
             seq: 0,
         });
+        self.wait_ticks(1).await
+    }
+
+    /// Steers the vehicle ridden for a tick, as one input packet (Mineflayer's `moveVehicle`):
+    /// `left` and `forward` from -1 to 1, their sign giving the key pressed.
+    pub async fn steer_vehicle(&self, left: f32, forward: f32) -> Result<(), ProtocolError> {
+        self.ensure_connected()?;
+        self.client.write_packet(ServerboundPlayerInput {
+            forward: forward > 0.0,
+            backward: forward < 0.0,
+            left: left > 0.0,
+            right: left < 0.0,
+            ..Default::default()
+        });
+        self.wait_ticks(1).await
+    }
+
+    /// Gets off the vehicle ridden: 26.1 has no packet of its own for it; the sneak input does it.
+    pub async fn dismount(&self) -> Result<(), ProtocolError> {
+        self.ensure_connected()?;
+        self.client.write_packet(ServerboundPlayerInput { shift: true, ..Default::default() });
         self.wait_ticks(1).await
     }
 
