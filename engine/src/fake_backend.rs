@@ -26,6 +26,8 @@ struct FakeWorld {
     attacked: Vec<i32>,
     activated: Vec<BlockPos>,
     vehicle_inputs: Vec<String>,
+    /// A fishing rod has been cast and not reeled in yet.
+    cast: bool,
     food: u32,
     events: Vec<BotEvent>,
     /// Container contents by position, and which one is open.
@@ -300,12 +302,17 @@ impl BotBackend for FakeBot {
     }
 
     /// Eats a food item held in the main hand: one less of it, food back to full. A fishing rod
-    /// reels in a bobber that has a bite, which leaves a cod in slot 9.
+    /// casts, and the next use reels in: a bobber (added by the test) that has a bite goes,
+    /// leaving a cod in slot 9.
     async fn activate_item(&self, off_hand: bool) -> Result<(), ProtocolError> {
         let mut world = self.world.lock().unwrap();
         let hand = if off_hand { 45 } else { 36 + world.selected as u16 };
         let rod = registry().item("fishing_rod").expect("a known item").id;
         if world.items.iter().any(|item| item.slot == hand && item.id == rod) {
+            world.cast = !world.cast;
+            if world.cast {
+                return Ok(());
+            }
             let before = world.entities.len();
             world.entities.retain(|entity| entity.biting != Some(true));
             if world.entities.len() < before {

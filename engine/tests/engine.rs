@@ -698,3 +698,54 @@ fn a_swap_whose_code_throws_at_load_keeps_the_old_library() {
     assert_eq!(engine.library().graph.skill("say").unwrap().free_names.len(), 0);
     assert_eq!(block_on(engine.run("say", vec![json!("hey")], LIMIT)).unwrap().result, json!(3));
 }
+
+#[test]
+fn fishing_waits_for_the_bite_and_reels_the_catch_in() {
+    use protocol::{EntityInfo, Vec3};
+    let skill = r#"
+async function fishOnce(bot) {
+  await bot.equip("fishing_rod", "hand");
+  await bot.fish();
+  return bot.inventory.count("cod");
+}"#;
+    let (bot, engine, _dir) = start(&[("fishOnce", skill)]);
+    bot.give(36, "fishing_rod", 1);
+    bot.add_entity(EntityInfo {
+        id: 7,
+        name: "fishing_bobber".into(),
+        username: None,
+        position: Vec3 { x: 3.0, y: 0.0, z: 0.0 },
+        velocity: Vec3::default(),
+        health: None,
+        item: None,
+        biting: Some(true),
+    });
+    let outcome = block_on(engine.run("fishOnce", vec![], LIMIT)).unwrap();
+    assert!(outcome.success, "{:?}", outcome.error);
+    assert_eq!(outcome.result, json!(1));
+
+    let without_rod = "async function noRod(bot) { await bot.fish(); }";
+    let (_bot, engine, _dir) = start(&[("noRod", without_rod)]);
+    let outcome = block_on(engine.run("noRod", vec![], LIMIT)).unwrap();
+    assert!(outcome.error.unwrap().message.contains("holds no fishing_rod"));
+}
+
+#[test]
+fn vehicles_are_steered_and_left() {
+    let skill = "async function ride(bot) { await bot.moveVehicle(0, 1); await bot.moveVehicle(-1, 0); await bot.dismount(); }";
+    let (bot, engine, _dir) = start(&[("ride", skill)]);
+    let outcome = block_on(engine.run("ride", vec![], LIMIT)).unwrap();
+    assert!(outcome.success, "{:?}", outcome.error);
+    assert_eq!(bot.vehicle_inputs(), ["steer 0 1", "steer -1 0", "dismount"]);
+}
+
+#[test]
+fn the_engine_describes_the_bot_it_gives_skills() {
+    let api = Engine::describe_bot().unwrap();
+    for member in ["chat", "dig", "fish", "moveVehicle", "dismount", "inventory", "pathfinder", "entity", "on"] {
+        assert!(api.0.contains_key(member), "bot.{member} is described: {:?}", api.0.keys());
+    }
+    let pathfinder = api.0["pathfinder"].as_ref().expect("pathfinder is an object of the bot's own");
+    assert!(pathfinder.contains("goto") && pathfinder.contains("setGoal"), "{pathfinder:?}");
+    assert!(!api.0.contains_key("hawkEye"));
+}

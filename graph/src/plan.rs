@@ -136,20 +136,32 @@ impl SkillGraph {
                 // The chain goes through the consumer that runs first.
                 let Some(first) = asked.last() else { continue };
                 parent.insert(name.clone(), first.consumer.clone());
-                let mut runs = 0;
                 let mut provides = Vec::new();
+                // What is still missing, per pattern asked for: consumed items add up, kept ones
+                // (a tool) are one item serving all.
+                let mut missing = Vec::new();
                 for (item, consumed, kept) in totals(&asked) {
-                    let had = inventory.take(&item, consumed) + inventory.count(&item).min(kept);
-                    let needed = consumed + kept;
-                    let per_run: u32 = meta.yields.iter().filter(|y| item.matches(&y.item)).map(|y| y.count).sum();
-                    if needed > had && per_run == 0 {
+                    let taken = inventory.take(&item, consumed);
+                    let kept_had = inventory.count(&item).min(kept);
+                    let (needed, had) = (consumed + kept, taken + kept_had);
+                    if needed > had && !meta.yields.iter().any(|y| item.matches(&y.item)) {
                         return Err(PlanError::NoYield { chain: chain_to(&parent, name), item });
                     }
-                    if needed > had {
-                        runs = runs.max((needed - had).div_ceil(per_run));
-                    }
+                    missing.push((item.clone(), consumed - taken, kept - kept_had));
                     provides.push(Provision { item, needed, had });
                 }
+                // Patterns that the same yield serves ("coal" and "coal or charcoal") share its runs.
+                let runs = meta
+                    .yields
+                    .iter()
+                    .map(|made| {
+                        let serving = missing.iter().filter(|(item, ..)| item.matches(&made.item));
+                        let consumed: u32 = serving.clone().map(|(_, consumed, _)| consumed).sum();
+                        let kept = serving.map(|(.., kept)| *kept).max().unwrap_or(0);
+                        (consumed + kept).div_ceil(made.count.max(1))
+                    })
+                    .max()
+                    .unwrap_or(0);
                 (runs, provides)
             };
             if runs == 0 {

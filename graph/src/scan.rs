@@ -345,7 +345,7 @@ async function craftSticks(bot) {
         assert_eq!(free, [("craftWoodenPlanks", 11, true), ("craftItem", 13, true), ("Vec3", 14, false)]);
         let members: Vec<(Vec<&str>, u32)> =
             function.bot_members.iter().map(|m| (m.path.iter().map(String::as_str).collect(), m.line)).collect();
-        assert_eq!(members, [(vec!["inventory", "items"], 10), (vec!["inventory"], 10), (vec!["chat"], 14)]);
+        assert_eq!(members, [(vec!["inventory"], 10), (vec!["inventory", "items"], 10), (vec!["chat"], 14)]);
         let meta = scanned.meta.unwrap();
         assert_eq!(meta.line, 2);
         assert_eq!(meta.requirement_lines, [5]);

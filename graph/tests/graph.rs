@@ -222,3 +222,35 @@ fn one_item_serves_per_runs() {
     // Nine smelts burn two coal: one per eight.
     assert_eq!(steps, [("getCoal", 2), ("smelt", 9), ("top", 1)]);
 }
+
+#[test]
+fn overlapping_patterns_for_one_provider_add_up() {
+    // Torches want "coal or charcoal", the furnace step wants "coal": both come from mineCoal.
+    let (graph, problems) = build(&[
+        ("mineCoal.js", "skill({ yields: [{ item: \"coal\" }], batch: true });\nasync function mineCoal(bot, n) {}\n"),
+        ("craftTorch.js", "skill({ yields: [{ item: \"torch\", count: 4 }], requires: [{ item: [\"coal\", \"charcoal\"], via: \"mineCoal\" }] });\nasync function craftTorch(bot) {}\n"),
+        ("smeltOre.js", "skill({ yields: [{ item: \"ingot\" }], requires: [{ item: \"coal\", via: \"mineCoal\" }, { item: \"torch\", via: \"craftTorch\" }] });\nasync function smeltOre(bot) {}\n"),
+    ]);
+    assert!(errors(&problems).is_empty(), "{problems:?}");
+    let plan = graph.plan("smeltOre", &Inventory::default(), DEFAULT_MAX_DEPTH).unwrap();
+    let steps: Vec<(&str, u32)> = plan.steps.iter().map(|s| (s.skill.as_str(), s.runs)).collect();
+    // The provider runs first (the torch needs it too), once, for both coals.
+    assert_eq!(steps, [("mineCoal", 2), ("craftTorch", 1), ("smeltOre", 1)]);
+}
+
+#[test]
+fn bot_members_the_api_lacks_are_errors_at_their_line() {
+    let (graph, _) = build(&[(
+        "flyAway.js",
+        "async function flyAway(bot) {\n  bot.chat(\"up\");\n  await bot.fly();\n  await bot.pathfinder.gotoo(null);\n  bot.entity.position.y;\n}\n",
+    )]);
+    let api: graph::BotApi = serde_json::from_str(r#"{ "chat": null, "entity": null, "pathfinder": ["goto", "setGoal", "stop"], "fish": null }"#).unwrap();
+    let problems: Vec<String> = api.check(&graph.library).iter().map(ToString::to_string).collect();
+    assert_eq!(
+        problems,
+        [
+            "/skills/flyAway.js:3: error: flyAway uses bot.fly, which the bot API does not have",
+            "/skills/flyAway.js:4: error: flyAway uses bot.pathfinder.gotoo, which the bot API does not have; did you mean bot.pathfinder.goto?",
+        ]
+    );
+}

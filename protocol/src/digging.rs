@@ -30,7 +30,10 @@ impl Bot {
             return Err(fail(format!("it is {distance:.1} blocks away; reach is {REACH}")));
         }
 
-        self.client.look_at(to_azalea(pos).center());
+        // azalea mines what the crosshair meets, so aim at a face the bot can see: the centre
+        // of a block in a wall niche is hidden behind the block above it.
+        let aim = self.visible_face_center(pos, crate::Vec3 { x: eyes.x, y: eyes.y, z: eyes.z });
+        self.client.look_at(azalea::Vec3::new(aim.x, aim.y, aim.z));
         self.client.start_mining(to_azalea(pos));
         let started = Instant::now();
         loop {
@@ -49,6 +52,25 @@ impl Bot {
                 return Err(fail("the server did not break it (out of reach, protected, or wrong game mode)".into()));
             }
         }
+    }
+
+    /// The centre of the nearest face of the block at `pos` that faces `eyes` and opens onto
+    /// air; the block's centre when none does.
+    fn visible_face_center(&self, pos: BlockPos, eyes: crate::Vec3) -> crate::Vec3 {
+        const FACES: [(i32, i32, i32); 6] = [(0, 1, 0), (0, -1, 0), (1, 0, 0), (-1, 0, 0), (0, 0, 1), (0, 0, -1)];
+        let center = pos.center();
+        FACES
+            .iter()
+            .map(|&(dx, dy, dz)| {
+                let face = crate::Vec3 { x: center.x + dx as f64 * 0.5, y: center.y + dy as f64 * 0.5, z: center.z + dz as f64 * 0.5 };
+                let toward = (eyes.x - face.x) * dx as f64 + (eyes.y - face.y) * dy as f64 + (eyes.z - face.z) * dz as f64;
+                (face, toward, BlockPos::new(pos.x + dx, pos.y + dy, pos.z + dz))
+            })
+            .filter(|(_, toward, _)| *toward > 0.0)
+            .filter(|(_, _, beside)| matches!(self.block_at(*beside), Ok(Some(block)) if is_air(&block.name) || block.name == "water"))
+            .map(|(face, ..)| face)
+            .min_by(|a, b| a.distance_to(eyes).total_cmp(&b.distance_to(eyes)))
+            .unwrap_or(center)
     }
 
     /// Abandons a dig in progress.
