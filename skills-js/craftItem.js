@@ -18,18 +18,7 @@ async function craftItem(bot, name, count = 1) {
   const recipe = byHand ?? (table ? bot.recipesFor(item.id, null, count, table)[0] : undefined);
   try {
     if (!recipe) {
-      const any = bot.recipesAll(item.id, null, true)[0];
-      if (!any) {
-        bot.chat(`I cannot make ${name}: it has no crafting recipe`);
-      } else if (any.requiresTable && !table) {
-        bot.chat(`I cannot make ${name} because I need: a crafting table`);
-      } else {
-        const times = Math.ceil(count / any.result.count);
-        const missing = any.delta
-          .filter((entry) => entry.count < 0 && bot.inventory.count(entry.id) < -entry.count * times)
-          .map((entry) => `${-entry.count * times - bot.inventory.count(entry.id)} more ${mcData.items[entry.id].name}`);
-        bot.chat(`I cannot make ${name} because I need: ${missing.join(", ")}`);
-      }
+      failedCraftFeedback(bot, name, item, table, count);
       return false;
     }
     if (table) await bot.pathfinder.goto(new GoalNear(table.position.x, table.position.y, table.position.z, 3));

@@ -27,7 +27,7 @@ const plugins = [registry, events, entity, inventory, equipment, entities, world
   using, craft, containers, tool, collectBlock, pvp];
 const bot = createBot(ops, plugins, { Vec3, goals, items });
 
-Object.assign(globalThis, { bot, Vec3, Movements, goals, ...goals });
+Object.assign(globalThis, { bot, Vec3, Movements, goals, ...goals, ...timers() });
 // Voyager's skills read `mcData` as a global; it is built on first use.
 Object.defineProperty(globalThis, "mcData", { get: () => bot.registry, configurable: true });
 
@@ -35,6 +35,33 @@ Object.defineProperty(globalThis, "mcData", { get: () => bot.registry, configura
 // object from the file statically and attaches it as `NAME.meta`; evaluating the call itself
 // has nothing left to do.
 globalThis.skill = (meta) => meta;
+
+// The web's timers, which Voyager's skills use (QuickJS has none). A timer belongs to the run
+// that set it: when the run ends, its pending waits are cancelled and their callbacks never run.
+function timers() {
+  let nextId = 1;
+  const live = new Set();
+  const wait = (millis) => ops.op_odyssey_sleep(Math.max(0, Math.floor(Number(millis) || 0)));
+  const setTimeout = (callback, millis, ...args) => {
+    const id = nextId++;
+    live.add(id);
+    wait(millis).then(() => live.delete(id) && callback(...args), () => live.delete(id));
+    return id;
+  };
+  const setInterval = (callback, millis, ...args) => {
+    const id = nextId++;
+    live.add(id);
+    const tick = () => wait(millis).then(() => {
+      if (!live.has(id)) return;
+      callback(...args);
+      tick();
+    }, () => live.delete(id));
+    tick();
+    return id;
+  };
+  const clear = (id) => { live.delete(id); };
+  return { setTimeout, setInterval, clearTimeout: clear, clearInterval: clear };
+}
 
 // What the bot offers, taken once by the engine for `odyssey check`: each member, and the
 // members of those that are objects of the bot's own. Getters are not called: what they make

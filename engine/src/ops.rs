@@ -309,6 +309,16 @@ async fn op_odyssey_wait_ticks(state: Rc<RefCell<OpState>>, ticks: u32) -> Resul
     cancellable(&state, bot.wait_ticks(ticks)).await
 }
 
+/// `setTimeout`'s wait, in wall-clock milliseconds; ends with the run like every other op.
+#[op2]
+async fn op_odyssey_sleep(state: Rc<RefCell<OpState>>, #[number] millis: u64) -> Result<(), JsErrorBox> {
+    cancellable(&state, async {
+        tokio::time::sleep(std::time::Duration::from_millis(millis)).await;
+        Ok(())
+    })
+    .await
+}
+
 deno_core::extension!(
     odyssey,
     ops = [
@@ -349,5 +359,6 @@ deno_core::extension!(
         op_odyssey_window_data,
         op_odyssey_goto,
         op_odyssey_wait_ticks,
+        op_odyssey_sleep,
     ],
 );

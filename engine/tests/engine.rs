@@ -749,3 +749,23 @@ fn the_engine_describes_the_bot_it_gives_skills() {
     assert!(pathfinder.contains("goto") && pathfinder.contains("setGoal"), "{pathfinder:?}");
     assert!(!api.0.contains_key("hawkEye"));
 }
+
+#[test]
+fn timers_call_back_and_can_be_cleared() {
+    let skill = r#"
+async function timed(bot) {
+  const seen = [];
+  const cleared = setTimeout(() => seen.push("cleared"), 10);
+  clearTimeout(cleared);
+  await new Promise((resolve) => setTimeout((word) => { seen.push(word); resolve(); }, 20, "later"));
+  let ticks = 0;
+  await new Promise((resolve) => {
+    const id = setInterval(() => { ticks += 1; if (ticks === 3) { clearInterval(id); resolve(); } }, 5);
+  });
+  return [seen, ticks];
+}"#;
+    let (_bot, engine, _dir) = start(&[("timed", skill)]);
+    let outcome = block_on(engine.run("timed", vec![], LIMIT)).unwrap();
+    assert!(outcome.success, "{:?}", outcome.error);
+    assert_eq!(outcome.result, json!([["later"], 3]));
+}

@@ -22,7 +22,7 @@ pub struct Dependency {
 
 /// Names a skill may call that are not skills: JavaScript's globals and the engine's.
 pub const GLOBAL_FUNCTIONS: &[&str] = &[
-    "setTimeout", "clearTimeout", "setInterval", "clearInterval", "queueMicrotask", "structuredClone",
+    "setTimeout", "clearTimeout", "setInterval", "clearInterval", "queueMicrotask",
     "parseInt", "parseFloat", "isNaN", "isFinite", "Number", "String", "Boolean", "Array", "Object", "Symbol",
     "BigInt", "Date", "Error", "TypeError", "RangeError", "ReferenceError", "Promise", "JSON", "Math",
     "encodeURIComponent", "decodeURIComponent", "Vec3", "Movements", "skill",

@@ -1,6 +1,7 @@
 // `bot.tool.equipForBlock`: the best tool of the inventory for a block, as mineflayer-tool.
-// Better tiers first; golden tools mine fast but harvest only what wooden ones do.
-const TIERS = ["netherite", "diamond", "iron", "stone", "golden", "wooden"];
+// Better tiers first (26.1 copper tools sit between iron and stone); golden tools mine fast
+// but harvest only what wooden ones do.
+const TIERS = ["netherite", "diamond", "iron", "copper", "stone", "golden", "wooden"];
 const TOOL_KINDS = ["pickaxe", "axe", "shovel", "hoe", "sword"];
 
 export function inject(bot) {

@@ -71,6 +71,8 @@ module.exports.server = function (serv) {
       const [min, max] = drop.stackSizeRange
       serv.dropItem(mob.world, mob.position.offset(0, 0.5, 0), drop.item, min + Math.floor(Math.random() * (max - min + 1)))
     }
+    // minecraft-data's sheep loot lacks the wool an unsheared sheep drops (vanilla: one, of its colour).
+    if (mob.name === 'sheep' && !mob.sheared) serv.dropItem(mob.world, mob.position.offset(0, 0.5, 0), 'white_wool', 1)
     setTimeout(() => {
       mob.destroy()
       delete serv.entities[mob.id]
