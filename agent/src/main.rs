@@ -97,12 +97,45 @@ enum Command {
         #[command(flatten)]
         skills: SkillDirs,
     },
-    /// Print benchmark numbers: op round trips, engine and process start-up.
+    /// Print benchmark numbers: op round trips, engine and process start-up; `bench tasks`
+    /// runs the paper's programmatic tasks.
     Bench {
         /// How many `odyssey exec` processes to time against the bundled server (0 skips).
         #[arg(long, default_value_t = 3)]
         process_runs: usize,
+        #[command(subcommand)]
+        suite: Option<BenchSuite>,
     },
+}
+
+#[derive(Subcommand)]
+enum BenchSuite {
+    /// The paper's five programmatic tasks (crafting table, wooden, stone and iron tool,
+    /// diamond), each from an empty inventory on fresh generated worlds: time and success rate
+    /// within 2, 5, 10 and 15 minutes, as Table 1 shows them.
+    Tasks {
+        /// Runs per task; run i plays on seed FIRST_SEED + i.
+        #[arg(long, default_value_t = 5)]
+        runs: usize,
+        #[arg(long, default_value_t = 1)]
+        first_seed: i64,
+        /// Only these tasks (crafting-table, wooden-tool, stone-tool, iron-tool, diamond); all by default.
+        #[arg(long, value_delimiter = ',', value_parser = parse_task)]
+        tasks: Vec<agent::programmatic::Task>,
+        /// Minutes before a run counts as failed.
+        #[arg(long, default_value_t = 15.0)]
+        limit_minutes: f64,
+        /// Also write the results as JSON here.
+        #[arg(long)]
+        json: Option<PathBuf>,
+        #[command(flatten)]
+        skills: SkillDirs,
+    },
+}
+
+fn parse_task(name: &str) -> Result<agent::programmatic::Task, String> {
+    agent::programmatic::task_named(name)
+        .ok_or_else(|| format!("no task {name}: crafting-table, wooden-tool, stone-tool, iron-tool or diamond"))
 }
 
 #[derive(Subcommand)]
@@ -228,7 +261,36 @@ fn main() -> ExitCode {
             }
             Ok(true)
         }),
-        Command::Bench { process_runs } => match runtime.block_on(agent::bench::run(process_runs)) {
+        Command::Bench { suite: Some(BenchSuite::Tasks { runs, first_seed, tasks, limit_minutes, json, skills }), .. } => {
+            let options = agent::programmatic::Options {
+                tasks: if tasks.is_empty() { agent::programmatic::TASKS.to_vec() } else { tasks },
+                runs: runs.max(1),
+                first_seed,
+                limit: Duration::from_secs_f64(limit_minutes * 60.0),
+                skills_dirs: skills.dirs,
+            };
+            let progress = |run: &agent::programmatic::TaskRun| {
+                let outcome = run.error.as_deref().unwrap_or("done");
+                eprintln!("{} (seed {}): {:.1} s, {outcome}", run.task, run.seed, run.seconds);
+            };
+            match runtime.block_on(agent::programmatic::run(&options, progress)) {
+                Ok(results) => {
+                    print!("{}", agent::programmatic::markdown(&results));
+                    match json.map(|path| std::fs::write(&path, serde_json::to_string_pretty(&results).expect("serializes")).map_err(|err| (path, err))) {
+                        Some(Err((path, err))) => {
+                            eprintln!("odyssey bench tasks: cannot write {}: {err}", path.display());
+                            ExitCode::from(2)
+                        }
+                        _ => ExitCode::SUCCESS,
+                    }
+                }
+                Err(err) => {
+                    eprintln!("odyssey bench tasks: {err:#}");
+                    ExitCode::from(2)
+                }
+            }
+        }
+        Command::Bench { process_runs, suite: None } => match runtime.block_on(agent::bench::run(process_runs)) {
             Ok(()) => ExitCode::SUCCESS,
             Err(err) => {
                 eprintln!("odyssey bench: {err:#}");

@@ -5,17 +5,7 @@ use std::time::Duration;
 use agent::bundled_server::BundledServer;
 use protocol::BlockPos;
 
-use crate::support::{connect, exec_report, odyssey, runtime, wait_until};
-
-fn count_of(inventory: &serde_json::Value, name: &str) -> u64 {
-    inventory
-        .as_array()
-        .expect("an inventory is a list")
-        .iter()
-        .filter(|slot| slot["name"] == name)
-        .map(|slot| slot["count"].as_u64().unwrap())
-        .sum()
-}
+use crate::support::{connect, count_of, exec_report, odyssey, runtime, wait_until};
 
 #[test]
 fn exec_walks_to_a_block_digs_it_and_picks_up_the_drop() {

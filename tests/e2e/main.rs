@@ -1,6 +1,7 @@
 //! End-to-end tests: the real `odyssey` binary and engine against the bundled test server
 //! (flying-squid speaking Minecraft 26.1) on 127.0.0.1.
 
+mod benchmark;
 mod bot_api;
 mod combat;
 mod connection;
@@ -10,6 +11,8 @@ mod exec_cli;
 mod hot_reload;
 mod server_fixture;
 mod skill_graph;
+mod skill_library;
 mod skill_limits;
 mod smelting;
+mod using;
 mod support;

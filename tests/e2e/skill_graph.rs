@@ -6,7 +6,7 @@ use std::process::{Command, Stdio};
 
 use agent::bundled_server::BundledServer;
 
-use crate::support::{exec_report, odyssey};
+use crate::support::{count_of, exec_report, odyssey};
 
 /// The chain below mineDiamond, providers first, each once.
 const MINE_DIAMOND_CHAIN: [&str; 13] = [
@@ -94,9 +94,7 @@ fn mine_diamond_from_an_empty_inventory_runs_the_chain_with_one_crafting_table()
     assert!(output.status.success(), "mineDiamond failed: {report:#}");
     let ran: Vec<&str> = report["prerequisites"].as_array().unwrap().iter().map(|run| run["skill"].as_str().unwrap()).collect();
     assert_eq!(ran, MINE_DIAMOND_CHAIN[..12], "each prerequisite once, in order");
-    let count = |name: &str| -> u64 {
-        report["inventory_after"].as_array().unwrap().iter().filter(|slot| slot["name"] == name).map(|slot| slot["count"].as_u64().unwrap()).sum()
-    };
+    let count = |name: &str| count_of(&report["inventory_after"], name);
     assert!(report["inventory_before"].as_array().unwrap().is_empty());
     assert_eq!(count("diamond"), 1, "{report:#}");
     // One table made, carried from craft to craft and back in the inventory at the end.
@@ -124,7 +122,7 @@ fn a_voyager_folder_loads_beside_ours_and_runs_unchanged() {
     assert!(output.status.success(), "{report:#}");
     assert_eq!(report["result"], serde_json::json!({ "dug": ["grass_block", "grass_block"], "mined": 1 }));
     assert_eq!(report["chat"][0], "I dug grass_block and grass_block");
-    let dirt: u64 = report["inventory_after"].as_array().unwrap().iter().filter(|slot| slot["name"] == "dirt").map(|slot| slot["count"].as_u64().unwrap()).sum();
+    let dirt = count_of(&report["inventory_after"], "dirt");
     // mineBlock picks its drop up; bot.dig alone does not walk to the drops, as in Mineflayer.
     assert!(dirt >= 1, "{report:#}");
 }

@@ -32,6 +32,22 @@ pub fn exec_report(output: &Output) -> serde_json::Value {
     })
 }
 
+/// How many items of an inventory listing (`inventory_before`/`inventory_after` of a report)
+/// match `pattern`: a name, or a glob with `*` such as `*_log`.
+pub fn count_of(inventory: &serde_json::Value, pattern: &str) -> u64 {
+    let matches = |name: &str| match pattern.split_once('*') {
+        Some((prefix, suffix)) => name.len() >= prefix.len() + suffix.len() && name.starts_with(prefix) && name.ends_with(suffix),
+        None => name == pattern,
+    };
+    inventory
+        .as_array()
+        .expect("an inventory is a list")
+        .iter()
+        .filter(|slot| slot["name"].as_str().is_some_and(matches))
+        .map(|slot| slot["count"].as_u64().unwrap())
+        .sum()
+}
+
 /// Polls `condition` until it holds, failing the test with `what` after `limit`.
 pub fn wait_until(what: &str, limit: Duration, mut condition: impl FnMut() -> bool) {
     let started = Instant::now();
@@ -44,9 +60,14 @@ pub fn wait_until(what: &str, limit: Duration, mut condition: impl FnMut() -> bo
 /// Runs one skill, given as source, with a bot of its own on a fresh test server, and returns
 /// what it returned; a failing skill fails the test with the server's log.
 pub fn run_skill(username: &str, skill: &str, source: &str, limit: Duration) -> serde_json::Value {
+    run_skill_in(agent::bundled_server::World::Flat, username, skill, source, limit)
+}
+
+/// The same on the given world.
+pub fn run_skill_in(world: agent::bundled_server::World, username: &str, skill: &str, source: &str, limit: Duration) -> serde_json::Value {
     let skills = tempfile::tempdir().unwrap();
     std::fs::write(skills.path().join(format!("{skill}.js")), source).unwrap();
-    let server = agent::bundled_server::BundledServer::start().unwrap();
+    let server = agent::bundled_server::BundledServer::start_in(&agent::bundled_server::BundledServer::default_dir(), world).unwrap();
     let runtime = runtime();
     let bot = std::sync::Arc::new(connect(&runtime, &server.address(), username));
     let engine = engine::Engine::start(bot, engine::SkillLibrary::load_dir(skills.path()).unwrap()).unwrap();

@@ -1,0 +1,107 @@
+//! The skill library on the generated world: the chain to a diamond skill by skill, each from
+//! an empty inventory, and skills of every other category, each checked on the inventory after.
+
+use std::path::Path;
+
+use crate::support::{count_of, exec_report, odyssey};
+
+/// The world these tests play on; mineDiamond's test uses it too.
+const SEED: &str = "5";
+
+/// Runs `skill` with `odyssey exec` on a fresh generated world and returns its report; a
+/// failed run fails the test with the report. `extra` is a folder of wrapper skills.
+fn run(skill: &str, extra: Option<&Path>) -> serde_json::Value {
+    let mut args = vec!["exec", skill, "--world", "generated", "--seed", SEED, "--timeout", "600", "--username", "librarian"];
+    let extra_dir;
+    if let Some(dir) = extra {
+        extra_dir = dir.display().to_string();
+        args.extend(["--skills", agent::DEFAULT_SKILLS_DIR, "--skills", &extra_dir]);
+    }
+    let output = odyssey(&args);
+    let report = exec_report(&output);
+    assert!(output.status.success(), "{skill} failed: {report:#}");
+    report
+}
+
+/// Runs `skill` from an empty inventory and checks that it left at least `at_least` of `item`.
+fn from_empty(skill: &str, item: &str, at_least: u64) -> serde_json::Value {
+    let report = run(skill, None);
+    assert_eq!(count_of(&report["inventory_before"], "*"), 0, "{skill} starts with nothing");
+    let have = count_of(&report["inventory_after"], item);
+    assert!(have >= at_least, "{skill} left {have} {item}, wanted {at_least}: {report:#}");
+    report
+}
+
+/// Runs `body` (JavaScript, `bot` in scope) as a wrapper skill, e.g. to be given items first.
+fn wrapped(name: &str, body: &str) -> serde_json::Value {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join(format!("{name}.js")), format!("async function {name}(bot) {{\n{body}\n}}\n")).unwrap();
+    run(name, Some(dir.path()))
+}
+
+/// A wrapper body that gives the bot items with `/give`, then runs `skill`.
+fn given(items: &[(&str, u32)], skill: &str) -> String {
+    let gives: String = items.iter().map(|(item, count)| format!("  bot.chat(\"/give @s {item} {count}\");\n")).collect();
+    format!("{gives}  await bot.waitForTicks(10);\n  return await {skill}(bot);")
+}
+
+fn chat(report: &serde_json::Value) -> Vec<String> {
+    report["chat"].as_array().unwrap().iter().map(|line| line.as_str().unwrap().to_string()).collect()
+}
+
+// The chain to a diamond, one skill at a time; mineDiamond itself is in skill_graph.rs.
+
+#[test]
+fn mine_wood_log_from_empty() {
+    from_empty("mineWoodLog", "*_log", 1);
+}
+
+#[test]
+fn craft_wooden_planks_from_empty() {
+    from_empty("craftWoodenPlanks", "*_planks", 4);
+}
+
+#[test]
+fn craft_sticks_from_empty() {
+    from_empty("craftSticks", "stick", 4);
+}
+
+#[test]
+fn craft_crafting_table_from_empty() {
+    from_empty("craftCraftingTable", "crafting_table", 1);
+}
+
+#[test]
+fn craft_wooden_pickaxe_from_empty() {
+    from_empty("craftWoodenPickaxe", "wooden_pickaxe", 1);
+}
+
+#[test]
+fn mine_cobblestone_from_empty() {
+    from_empty("mineCobblestone", "cobblestone", 1);
+}
+
+#[test]
+fn craft_stone_pickaxe_from_empty() {
+    from_empty("craftStonePickaxe", "stone_pickaxe", 1);
+}
+
+#[test]
+fn craft_furnace_from_empty() {
+    from_empty("craftFurnace", "furnace", 1);
+}
+
+#[test]
+fn mine_iron_ore_from_empty() {
+    from_empty("mineIronOre", "raw_iron", 1);
+}
+
+#[test]
+fn smelt_all_raw_iron_from_empty() {
+    from_empty("smeltAllRawIron", "iron_ingot", 1);
+}
+
+#[test]
+fn craft_iron_pickaxe_from_empty() {
+    from_empty("craftIronPickaxe", "iron_pickaxe", 1);
+}
