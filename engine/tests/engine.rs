@@ -249,6 +249,7 @@ fn entities_are_found_nearest_first_and_can_be_attacked() {
     use protocol::{EntityInfo, Vec3};
     let entity = |id, name: &str, x| EntityInfo {
         id,
+        uuid: None,
         name: name.into(),
         username: None,
         position: Vec3 { x, y: 0.0, z: 0.0 },
@@ -577,6 +578,7 @@ async function fight(bot) {
     let (bot, engine, _dir) = start(&[("fight", skill)]);
     bot.add_entity(EntityInfo {
         id: 42,
+        uuid: None,
         name: "zombie".into(),
         username: None,
         position: Vec3 { x: 1.0, y: 0.0, z: 0.0 },
@@ -712,6 +714,7 @@ async function fishOnce(bot) {
     bot.give(36, "fishing_rod", 1);
     bot.add_entity(EntityInfo {
         id: 7,
+        uuid: None,
         name: "fishing_bobber".into(),
         username: None,
         position: Vec3 { x: 3.0, y: 0.0, z: 0.0 },

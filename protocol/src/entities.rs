@@ -8,7 +8,7 @@ use azalea::protocol::write::serialize_packet;
 use azalea::ecs::entity::Entity;
 use azalea::ecs::query::Without;
 use azalea::entity::metadata::{Biting, Health, ItemItem};
-use azalea::entity::{EntityKindComponent, LocalEntity, Physics, Position};
+use azalea::entity::{EntityKindComponent, EntityUuid, LocalEntity, Physics, Position};
 use azalea::player::GameProfileComponent;
 use azalea::world::WorldName;
 use serde::Serialize;
@@ -25,6 +25,7 @@ const ENTITY_REACH: f64 = 4.5;
 #[serde(rename_all = "camelCase")]
 pub struct EntityInfo {
     pub id: i32,
+    pub uuid: Option<String>,
     /// Registry name without `minecraft:`, e.g. `zombie`, `item`, `player`.
     pub name: String,
     /// A player's name.
@@ -56,6 +57,7 @@ impl Bot {
         let mut ecs = self.client.ecs.write();
         let mut query = ecs.query_filtered::<(
             &MinecraftEntityId,
+            Option<&EntityUuid>,
             &EntityKindComponent,
             &Position,
             Option<&Physics>,
@@ -67,9 +69,10 @@ impl Bot {
         ), Without<LocalEntity>>();
         Ok(query
             .iter(&ecs)
-            .filter(|(_, _, _, _, name, ..)| **name == world)
-            .map(|(id, kind, position, physics, _, health, profile, item, biting)| EntityInfo {
+            .filter(|(_, _, _, _, _, name, ..)| **name == world)
+            .map(|(id, uuid, kind, position, physics, _, health, profile, item, biting)| EntityInfo {
                 id: id.0,
+                uuid: uuid.map(|uuid| uuid.to_string()),
                 name: bare_name(kind.0.to_str()).to_string(),
                 username: profile.map(|profile| profile.name.clone()),
                 position: Vec3 { x: position.x, y: position.y, z: position.z },

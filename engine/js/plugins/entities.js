@@ -4,6 +4,7 @@ export function inject(bot, ops, { Vec3 }) {
     const info = bot.registry.entitiesByName[raw.name];
     return {
       id: raw.id,
+      uuid: raw.uuid ?? undefined,
       name: raw.name,
       displayName: info?.displayName ?? raw.name,
       type: raw.name === "player" ? "player" : info?.type ?? "other",
