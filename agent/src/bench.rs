@@ -86,8 +86,52 @@ pub async fn run(process_runs: usize) -> anyhow::Result<()> {
             "process start to first skill running (connect and spawn included, bundled server): {}",
             summary(&mut startups)
         );
+        memory_beside_mineflayer(&server).await?;
     }
     Ok(())
+}
+
+/// How long a freshly connected bot is left to settle before its memory is read.
+const SETTLE: Duration = Duration::from_secs(5);
+
+/// Resident memory of a whole `odyssey serve` process with one connected bot, and of a Node.js
+/// process with one Mineflayer bot (`tests/server/bench/mineflayer-bot.js`), on the same server.
+async fn memory_beside_mineflayer(server: &BundledServer) -> anyhow::Result<()> {
+    let mut odyssey = tokio::process::Command::new(std::env::current_exe()?);
+    odyssey.args(["serve", "--server", &server.address(), "--username", "benchserve"]);
+    let odyssey_kib = settled_resident_kib(&mut odyssey).await?;
+    println!("memory: odyssey serve, one connected bot and the whole library loaded: {odyssey_kib} KiB resident");
+    let script = BundledServer::default_dir().join("bench/mineflayer-bot.js");
+    let mut mineflayer = tokio::process::Command::new("node");
+    mineflayer.arg(&script).args([&server.address(), "benchmineflayer"]);
+    match settled_resident_kib(&mut mineflayer).await {
+        Ok(kib) => println!(
+            "memory: Node.js with one connected Mineflayer bot (no skills loaded): {kib} KiB resident ({:.1}x odyssey)",
+            kib as f64 / odyssey_kib as f64
+        ),
+        Err(err) => println!("memory: Mineflayer not measured ({err:#}); `npm ci` in tests/server installs it"),
+    }
+    Ok(())
+}
+
+/// Starts `command`, waits for its first line on stdout (it is in the world then) and `SETTLE`
+/// more, reads its resident memory and stops it.
+async fn settled_resident_kib(command: &mut tokio::process::Command) -> anyhow::Result<u64> {
+    use tokio::io::AsyncBufReadExt;
+    let mut child = command
+        .stdin(std::process::Stdio::piped())
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::null())
+        .kill_on_drop(true)
+        .spawn()?;
+    let stdout = child.stdout.take().expect("piped");
+    let first = tokio::time::timeout(Duration::from_secs(60), tokio::io::BufReader::new(stdout).lines().next_line()).await;
+    anyhow::ensure!(matches!(first, Ok(Ok(Some(_)))), "it printed nothing within a minute");
+    tokio::time::sleep(SETTLE).await;
+    let pid = child.id().ok_or_else(|| anyhow::anyhow!("it exited"))?;
+    let kib = resident_kib_of(&format!("/proc/{pid}/status")).ok_or_else(|| anyhow::anyhow!("no VmRSS for {pid}"))?;
+    child.kill().await?;
+    Ok(kib)
 }
 
 const GRAPH_RUNS: usize = 20;
@@ -153,8 +197,12 @@ async fn hot_reload() -> anyhow::Result<()> {
         for round in 0..RELOADS {
             let started = Instant::now();
             for file in targets {
+                // As editors save: a whole new file renamed over the old, so the watcher never
+                // reads one half written.
                 let source = std::fs::read_to_string(file)?;
-                std::fs::write(file, format!("{source}// edit {round}\n"))?;
+                let staged = file.with_extension("js.saving");
+                std::fs::write(&staged, format!("{source}// edit {round}\n"))?;
+                std::fs::rename(&staged, file)?;
             }
             loop {
                 match done.recv().await {
@@ -213,7 +261,11 @@ async fn live_bot(server: &BundledServer, library: &SkillLibrary) -> anyhow::Res
 
 /// This process's resident memory (Linux), in KiB.
 fn resident_kib() -> Option<u64> {
-    let status = std::fs::read_to_string("/proc/self/status").ok()?;
+    resident_kib_of("/proc/self/status")
+}
+
+fn resident_kib_of(status: &str) -> Option<u64> {
+    let status = std::fs::read_to_string(status).ok()?;
     let line = status.lines().find(|line| line.starts_with("VmRSS:"))?;
     line.split_whitespace().nth(1)?.parse().ok()
 }
