@@ -184,3 +184,30 @@ fn movements_decide_whether_the_pathfinder_may_dig() {
     let result = run_skill("digger", "digDown", DIG_DOWN, Duration::from_secs(60));
     assert_eq!(result, json!({ "refused": true, "arrivedAt": -2 }));
 }
+
+const DIG_STONE: &str = r#"
+async function digStone(bot) {
+  const here = bot.entity.position.floored();
+  const digAndWalkOnto = async (position) => {
+    await bot.dig(bot.blockAt(position));
+    await bot.pathfinder.goto(new GoalBlock(position.x, position.y, position.z));
+    await bot.waitForTicks(20);
+    return bot.inventory.count("cobblestone");
+  };
+  const [left, right] = [here.offset(-2, 0, 0), here.offset(2, 0, 0)];
+  bot.chat(`/setblock ${left.x} ${left.y} ${left.z} stone`);
+  bot.chat(`/setblock ${right.x} ${right.y} ${right.z} stone`);
+  await bot.waitForTicks(10);
+  const byHand = await digAndWalkOnto(left);
+  bot.chat("/give @s wooden_pickaxe 1");
+  await bot.waitForTicks(10);
+  await bot.equip("wooden_pickaxe", "hand");
+  await bot.pathfinder.goto(new GoalNear(right.x, right.y, right.z, 2));
+  return [byHand, await digAndWalkOnto(right)];
+}
+"#;
+
+#[test]
+fn stone_drops_cobblestone_only_to_a_pickaxe() {
+    assert_eq!(run_skill("quarry", "digStone", DIG_STONE, Duration::from_secs(60)), json!([0, 1]));
+}
