@@ -21,10 +21,11 @@ import * as containers from "ext:odyssey/plugins/containers.js";
 import * as tool from "ext:odyssey/plugins/tool.js";
 import * as collectBlock from "ext:odyssey/plugins/collectBlock.js";
 import * as pvp from "ext:odyssey/plugins/pvp.js";
+import * as hawkEye from "ext:odyssey/plugins/hawkEye.js";
 
 const { goals, Movements } = pathfinder;
 const plugins = [registry, events, entity, inventory, equipment, entities, world, chat, pathfinder,
-  using, craft, containers, tool, collectBlock, pvp];
+  using, craft, containers, tool, collectBlock, pvp, hawkEye];
 const bot = createBot(ops, plugins, { Vec3, goals, items });
 
 Object.assign(globalThis, { bot, Vec3, Movements, goals, ...goals, ...timers() });

@@ -13,6 +13,9 @@ use protocol::{
 
 use crate::BotBackend;
 
+/// Where a standing player's eyes are above its feet.
+const EYE_HEIGHT: f64 = 1.62;
+
 #[derive(Default)]
 struct FakeWorld {
     position: Vec3,
@@ -257,7 +260,9 @@ impl BotBackend for FakeBot {
     async fn look_at(&self, point: Vec3) -> Result<(), ProtocolError> {
         let mut world = self.world.lock().unwrap();
         let (dx, dz) = (point.x - world.position.x, point.z - world.position.z);
+        let dy = point.y - (world.position.y + EYE_HEIGHT);
         world.yaw = (-dx.atan2(dz)).to_degrees() as f32;
+        world.pitch = (-dy.atan2(dx.hypot(dz))).to_degrees() as f32;
         Ok(())
     }
 

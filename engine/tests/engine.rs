@@ -750,7 +750,8 @@ fn the_engine_describes_the_bot_it_gives_skills() {
     }
     let pathfinder = api.0["pathfinder"].as_ref().expect("pathfinder is an object of the bot's own");
     assert!(pathfinder.contains("goto") && pathfinder.contains("setGoal"), "{pathfinder:?}");
-    assert!(!api.0.contains_key("hawkEye"));
+    assert!(!api.0.contains_key("fly"));
+    assert!(api.0["hawkEye"].as_ref().is_some_and(|members| members.contains("autoAttack")));
 }
 
 #[test]
@@ -771,4 +772,36 @@ async function timed(bot) {
     let outcome = block_on(engine.run("timed", vec![], LIMIT)).unwrap();
     assert!(outcome.success, "{:?}", outcome.error);
     assert_eq!(outcome.result, json!([["later"], 3]));
+}
+
+#[test]
+fn hawk_eye_aims_above_a_distant_target_and_says_when_it_stops() {
+    use protocol::{EntityInfo, Vec3};
+    let skill = r#"
+async function oneArrow(bot) {
+  await bot.equip("bow", "hand");
+  const target = bot.nearestEntity((e) => e.name === "skeleton");
+  let stopped = null;
+  bot.on("auto_shot_stopped", (entity) => { stopped = entity.id; });
+  await bot.hawkEye.oneShot(target, "bow");
+  return [bot.entity.pitch > 0.05, stopped];
+}"#;
+    let (bot, engine, _dir) = start(&[("oneArrow", skill)]);
+    bot.give(36, "bow", 1);
+    bot.give(9, "arrow", 5);
+    bot.add_entity(EntityInfo {
+        id: 9,
+        uuid: None,
+        name: "skeleton".into(),
+        username: None,
+        position: Vec3 { x: 30.0, y: 0.0, z: 0.0 },
+        velocity: Vec3::default(),
+        health: Some(20.0),
+        item: None,
+        biting: None,
+    });
+    let outcome = block_on(engine.run("oneArrow", vec![], LIMIT)).unwrap();
+    assert!(outcome.success, "{:?}", outcome.error);
+    // Looking up: at 30 blocks an arrow drops about 2.5 blocks, more than the eyes sit above the target's middle.
+    assert_eq!(outcome.result, json!([true, 9]));
 }

@@ -76,3 +76,39 @@ fn pvp_walks_up_to_a_zombie_and_fights_it_to_death() {
     let result = run_skill("brawler", "pvpZombie", PVP_ZOMBIE, Duration::from_secs(60));
     assert_eq!(result, json!({ "gone": true, "stopped": true }));
 }
+
+const BOW_FIGHT: &str = r#"
+async function bowFight(bot) {
+  bot.chat("/give @s bow 1");
+  bot.chat("/give @s arrow 16");
+  const feet = bot.entity.position.floored();
+  bot.chat(`/summon skeleton ${feet.x + 12} ${feet.y} ${feet.z + 5}`);
+  let skeleton = null;
+  for (let tick = 0; tick < 100 && !skeleton; tick++) {
+    await bot.waitForTicks(1);
+    skeleton = bot.nearestEntity((entity) => entity.name === "skeleton");
+  }
+  if (!skeleton) throw new Error("the skeleton never appeared");
+  let stopped = 0;
+  bot.on("auto_shot_stopped", () => { stopped += 1; });
+  const hit = await shoot(bot, "bow", skeleton);
+  // The body goes a second after death; the shooting loop notices the stop on its next turn.
+  for (let tick = 0; tick < 60 && (bot.entities[skeleton.id] || stopped === 0); tick++) await bot.waitForTicks(1);
+  return [hit, stopped, 16 - bot.inventory.count("arrow") > 0, Boolean(bot.entities[skeleton.id])];
+}
+"#;
+
+#[test]
+fn a_bow_kills_a_skeleton_from_a_distance() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("bowFight.js"), BOW_FIGHT).unwrap();
+    let dirs = [std::path::PathBuf::from(agent::DEFAULT_SKILLS_DIR), dir.path().to_path_buf()];
+    let server = agent::bundled_server::BundledServer::start().unwrap();
+    let runtime = crate::support::runtime();
+    let bot = std::sync::Arc::new(crate::support::connect(&runtime, &server.address(), "archer"));
+    let engine = engine::Engine::start(bot, engine::SkillLibrary::load(&dirs).unwrap()).unwrap();
+    let outcome = runtime.block_on(engine.run("bowFight", vec![], Duration::from_secs(90))).unwrap();
+    assert!(outcome.success, "{:?}\n{:?}", outcome.error, outcome.chat);
+    // Killed by arrows (shoot says so), the shooting stopped once, arrows were used.
+    assert_eq!(outcome.result, json!([true, 1, true, false]), "{:?}", outcome.chat);
+}
