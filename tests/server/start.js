@@ -68,7 +68,7 @@ function main () {
     logging: false,
     plugins: {
       [path.join(__dirname, 'plugins', 'protocol-fixes.js')]: {},
-      [path.join(__dirname, 'plugins', 'drops.js')]: {},
+      [path.join(__dirname, 'plugins', 'digging.js')]: {},
       [path.join(__dirname, 'plugins', 'food.js')]: {},
       [path.join(__dirname, 'plugins', 'mobs.js')]: {},
       [path.join(__dirname, 'plugins', 'animals.js')]: {},
