@@ -24,7 +24,14 @@ async function collectMilkWithBucket(bot) {
     await bot.equip(bucket, "hand");
     const target = bot.entities[cow.id] ?? cow;
     await bot.lookAt(target.position.offset(0, 1, 0));
-    await bot.activateEntity(target);
+    try {
+      await bot.activateEntity(target);
+    } catch (err) {
+      // Seen out of reach for a moment while its position updates: the next attempt may retry it.
+      tried.delete(cow.id);
+      await bot.waitForTicks(4);
+      continue;
+    }
     for (let tick = 0; tick < 20 && bot.inventory.count("milk_bucket") <= before; tick++) await bot.waitForTicks(1);
     if (bot.inventory.count("milk_bucket") > before) {
       bot.chat("I collected 1 milk_bucket");

@@ -54,11 +54,24 @@ async function feedAnimals(bot, count = 1, type = null) {
     } catch {
       continue; // unreachable: try the next one
     }
-    const live = bot.entities[animal.id];
-    if (!live) continue;
+    if (!bot.entities[animal.id]) continue;
     await bot.equip(food, "hand");
-    await bot.lookAt(live.position.offset(0, (live.height ?? 1) / 2, 0));
-    await bot.activateEntity(live);
+    // The bot can see an entity out of reach for a tick while its position updates: look
+    // again and retry a few times before giving up on this animal.
+    let fedThis = false;
+    for (let attempt = 0; attempt < 3 && !fedThis; attempt++) {
+      const live = bot.entities[animal.id];
+      if (!live) break;
+      await bot.lookAt(live.position.offset(0, (live.height ?? 1) / 2, 0));
+      try {
+        await bot.activateEntity(live);
+        fedThis = true;
+      } catch (err) {
+        if (attempt === 2) bot.chat(`I could not feed the ${kind}: ${err.message}`);
+        await bot.waitForTicks(4);
+      }
+    }
+    if (!fedThis) continue;
     feedings += 1;
     await bot.waitForTicks(5);
   }

@@ -24,7 +24,14 @@ async function shearOneSheep(bot) {
     }
     await bot.equip(shears, "hand");
     await bot.lookAt(sheep.position.offset(0, (sheep.height ?? 1) / 2, 0));
-    await bot.activateEntity(sheep);
+    try {
+      await bot.activateEntity(sheep);
+    } catch (err) {
+      // Seen out of reach for a moment while its position updates: the next attempt may retry it.
+      tried.delete(seen.id);
+      await bot.waitForTicks(4);
+      continue;
+    }
     // The wool pops out of the sheep and can be picked up after 10 ticks.
     await bot.waitForTicks(15);
     await pickUpItems(bot, sheep.position, 5);

@@ -1,7 +1,8 @@
 skill({
   category: "primitive",
   description: "Smelts `count` of `itemName` with `fuelName` in a furnace within 32 blocks, " +
-    "or in the one from the inventory, placed beside the bot and taken back afterwards. " +
+    "or in the one from the inventory, placed beside the bot and taken back afterwards (with " +
+    "a pickaxe; without one it stays placed). " +
     "Waits for the furnace and takes the output. Chats why it cannot (no furnace, not " +
     "enough items or fuel); returns how many it smelted.",
 });
@@ -43,6 +44,7 @@ async function smeltItem(bot, itemName, fuelName, count = 1) {
     bot.chat(smelted < count ? `I could only smelt ${smelted} of ${count} ${itemName}` : `I smelted ${smelted} ${itemName}`);
     return smelted;
   } finally {
-    if (placed) await bot.collectBlock.collect(bot.blockAt(block.position));
+    // A furnace dug without a pickaxe drops nothing: without one it stays where it is.
+    if (placed && countItems(bot, "*_pickaxe") > 0) await bot.collectBlock.collect(bot.blockAt(block.position));
   }
 }

@@ -14,6 +14,8 @@ const REACH: f64 = 4.5;
 const POLL: Duration = Duration::from_millis(50);
 /// How long a dig may go without progress before the server is taken to have refused it.
 const START_GRACE: Duration = Duration::from_millis(1500);
+/// How often a dig azalea gave up on is started again before it counts as refused.
+const MAX_RESTARTS: u32 = 3;
 
 impl Bot {
     /// Digs the block at `pos` and waits until the server has removed it. Fails when the block
@@ -33,9 +35,14 @@ impl Bot {
         // azalea mines what the crosshair meets, so aim at a face the bot can see: the centre
         // of a block in a wall niche is hidden behind the block above it.
         let aim = self.visible_face_center(pos, crate::Vec3 { x: eyes.x, y: eyes.y, z: eyes.z });
-        self.client.look_at(azalea::Vec3::new(aim.x, aim.y, aim.z));
-        self.client.start_mining(to_azalea(pos));
+        let start = || {
+            self.client.look_at(azalea::Vec3::new(aim.x, aim.y, aim.z));
+            self.client.start_mining(to_azalea(pos));
+        };
+        start();
         let started = Instant::now();
+        let mut since_start = Instant::now();
+        let mut restarts = 0;
         loop {
             tokio::time::sleep(POLL).await;
             self.ensure_connected()?;
@@ -48,8 +55,15 @@ impl Bot {
                 self.stop_digging();
                 return Err(ProtocolError::Timeout { action: format!("digging {block} at {pos}"), timeout: limit });
             }
-            if !self.client.is_mining() && started.elapsed() > START_GRACE {
-                return Err(fail("the server did not break it (out of reach, protected, or wrong game mode)".into()));
+            if !self.client.is_mining() && since_start.elapsed() > START_GRACE {
+                // azalea gives a dig up when the held item changes (an item picked up into an
+                // empty hand) or the look moves; a player would keep the button down.
+                if restarts == MAX_RESTARTS {
+                    return Err(fail("the server did not break it (out of reach, protected, or wrong game mode)".into()));
+                }
+                restarts += 1;
+                start();
+                since_start = Instant::now();
             }
         }
     }

@@ -105,3 +105,83 @@ fn smelt_all_raw_iron_from_empty() {
 fn craft_iron_pickaxe_from_empty() {
     from_empty("craftIronPickaxe", "iron_pickaxe", 1);
 }
+
+// One skill (or more) of every other category. Where a skill's own prerequisites would take
+// minutes (a furnace and coal), the bot is given them first; the rest start from nothing.
+
+#[test]
+fn collect_wheat_seeds_from_empty() {
+    from_empty("collectWheatSeeds", "wheat_seeds", 1);
+}
+
+#[test]
+fn collect_milk_with_a_bucket() {
+    let report = wrapped("milkCow", &given(&[("bucket", 1)], "collectMilkWithBucket"));
+    assert_eq!(count_of(&report["inventory_after"], "milk_bucket"), 1, "{report:#}");
+}
+
+#[test]
+fn kill_one_cow_from_empty() {
+    from_empty("killOneCow", "beef", 1);
+}
+
+#[test]
+fn equip_sword_or_craft_one_from_empty() {
+    let report = from_empty("equipSwordOrCraftOne", "wooden_sword", 1);
+    assert_eq!(report["result"], true, "{report:#}");
+}
+
+#[test]
+fn smelt_sand_into_glass_with_a_furnace_and_coal() {
+    let report = wrapped("makeGlass", &given(&[("furnace", 1), ("coal", 1)], "smeltSandIntoGlass"));
+    assert!(count_of(&report["inventory_after"], "glass") >= 1, "{report:#}");
+}
+
+#[test]
+fn cook_beef_with_a_furnace_and_coal() {
+    let report = wrapped("makeSteak", &given(&[("furnace", 1), ("coal", 1)], "cookBeef"));
+    assert!(count_of(&report["inventory_after"], "cooked_beef") >= 1, "{report:#}");
+}
+
+#[test]
+fn place_chest_from_empty() {
+    let report = from_empty("placeChest", "crafting_table", 1);
+    assert!(chat(&report).iter().any(|line| line == "I placed chest"), "{report:#}");
+}
+
+#[test]
+fn breed_cow_with_wheat() {
+    let report = wrapped("twoCows", &given(&[("wheat", 2)], "breedCow"));
+    assert_eq!(report["result"], true, "a calf appeared: {report:#}");
+    assert_eq!(count_of(&report["inventory_after"], "wheat"), 0, "{report:#}");
+}
+
+#[test]
+fn plant_wheat_seeds_from_empty() {
+    let report = from_empty("plantWheatSeeds", "*_hoe", 1);
+    assert_eq!(report["result"], true, "{report:#}");
+    assert!(chat(&report).iter().any(|line| line == "I planted wheat_seeds"), "{report:#}");
+}
+
+#[test]
+fn make_sugar_from_empty() {
+    from_empty("makeSugar", "sugar", 1);
+}
+
+#[test]
+fn hoe_farmland_from_empty() {
+    let report = from_empty("hoeFarmland", "wooden_hoe", 1);
+    assert_eq!(report["result"], true, "{report:#}");
+}
+
+#[test]
+fn shear_one_sheep_with_shears() {
+    let report = wrapped("shearSheep", &given(&[("shears", 1)], "shearOneSheep"));
+    assert!(count_of(&report["inventory_after"], "white_wool") >= 1, "{report:#}");
+}
+
+#[test]
+fn catch_fish_with_a_rod() {
+    let report = wrapped("goFishing", &given(&[("fishing_rod", 1)], "catchFish"));
+    assert!(count_of(&report["inventory_after"], "cod") + count_of(&report["inventory_after"], "salmon") >= 1, "{report:#}");
+}

@@ -90,7 +90,8 @@ function main () {
   }
   server.on('error', (err) => { console.error('server error:', err); stop(1) })
   server.on('listening', (port) => {
-    server.waitForReady(10000).then(() => {
+    // Plugins may have more to do before players come (the generated world's herds).
+    server.waitForReady(10000).then(() => Promise.all(server.readyTasks ?? [])).then(() => {
       console.log(`${READY_LINE} port=${port} version=${args.version}`)
     }, (err) => { console.error('server never became ready:', err); stop(1) })
   })

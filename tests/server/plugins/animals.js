@@ -78,8 +78,10 @@ module.exports.server = function (serv, settings) {
     shear(player, animal, hand) || milk(player, animal, hand) || breed(player, animal, hand)
 
   if (String(settings.generation?.name ?? '').endsWith('world-generator.js')) {
-    serv.once('pluginsReady', () => placeHerds(Number(settings.generation.options?.seed ?? 1)).catch((err) => {
-      console.error('placing the herds failed:', err)
+    // start.js waits for these before it says the server is ready.
+    serv.readyTasks = serv.readyTasks ?? []
+    serv.readyTasks.push(new Promise((resolve, reject) => {
+      serv.once('pluginsReady', () => placeHerds(Number(settings.generation.options?.seed ?? 1)).then(resolve, reject))
     }))
   }
 
