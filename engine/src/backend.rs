@@ -47,6 +47,8 @@ pub trait BotBackend: Send + Sync {
     async fn deactivate_item(&self) -> Result<(), ProtocolError>;
     async fn steer_vehicle(&self, left: f32, forward: f32) -> Result<(), ProtocolError>;
     async fn dismount(&self) -> Result<(), ProtocolError>;
+    fn is_sleeping(&self) -> Result<bool, ProtocolError>;
+    async fn wake(&self) -> Result<(), ProtocolError>;
     /// Right-clicks a block.
     async fn activate_block(&self, pos: BlockPos) -> Result<(), ProtocolError>;
     /// Crafts a recipe `times` times, at the crafting table at `table` or in the inventory grid.
@@ -149,6 +151,12 @@ impl BotBackend for Bot {
     }
     async fn dismount(&self) -> Result<(), ProtocolError> {
         Bot::dismount(self).await
+    }
+    fn is_sleeping(&self) -> Result<bool, ProtocolError> {
+        Bot::is_sleeping(self)
+    }
+    async fn wake(&self) -> Result<(), ProtocolError> {
+        Bot::wake(self).await
     }
     async fn activate_block(&self, pos: BlockPos) -> Result<(), ProtocolError> {
         Bot::activate_block(self, pos).await

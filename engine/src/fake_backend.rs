@@ -31,6 +31,9 @@ struct FakeWorld {
     vehicle_inputs: Vec<String>,
     /// A fishing rod has been cast and not reeled in yet.
     cast: bool,
+    /// In a bed: right-clicking a bed at night puts the bot in it.
+    sleeping: bool,
+    time_of_day: u64,
     food: u32,
     events: Vec<BotEvent>,
     /// Container contents by position, and which one is open.
@@ -51,7 +54,13 @@ impl FakeBot {
     pub fn new() -> Self {
         let bot = Self::default();
         bot.set_food(20);
+        bot.set_time_of_day(1_000);
         bot
+    }
+
+    /// Sets the clock, 0-23999 (1000 when the bot is made: morning).
+    pub fn set_time_of_day(&self, time: u64) {
+        self.world.lock().unwrap().time_of_day = time;
     }
 
     pub fn set_block(&self, pos: BlockPos, name: &str) {
@@ -348,7 +357,19 @@ impl BotBackend for FakeBot {
     }
 
     async fn activate_block(&self, pos: BlockPos) -> Result<(), ProtocolError> {
-        self.world.lock().unwrap().activated.push(pos);
+        let mut world = self.world.lock().unwrap();
+        world.activated.push(pos);
+        let night = (12_542..=23_459).contains(&world.time_of_day);
+        world.sleeping |= night && world.blocks.get(&pos).is_some_and(|name| name.ends_with("_bed"));
+        Ok(())
+    }
+
+    fn is_sleeping(&self) -> Result<bool, ProtocolError> {
+        Ok(self.world.lock().unwrap().sleeping)
+    }
+
+    async fn wake(&self) -> Result<(), ProtocolError> {
+        self.world.lock().unwrap().sleeping = false;
         Ok(())
     }
 
@@ -466,7 +487,7 @@ impl BotBackend for FakeBot {
     }
 
     fn time(&self) -> Option<WorldTime> {
-        Some(WorldTime { age: 24_000, time_of_day: 1_000 })
+        Some(WorldTime { age: 24_000, time_of_day: self.world.lock().unwrap().time_of_day })
     }
 
     async fn next_events(&self) -> Result<Vec<BotEvent>, ProtocolError> {

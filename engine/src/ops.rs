@@ -225,6 +225,17 @@ async fn op_odyssey_steer_vehicle(state: Rc<RefCell<OpState>>, left: f32, forwar
     cancellable(&state, bot.steer_vehicle(left, forward)).await
 }
 
+#[op2(fast)]
+fn op_odyssey_is_sleeping(state: &mut OpState) -> Result<bool, JsErrorBox> {
+    backend(state).is_sleeping().map_err(js_error)
+}
+
+#[op2]
+async fn op_odyssey_wake(state: Rc<RefCell<OpState>>) -> Result<(), JsErrorBox> {
+    let bot = backend(&state.borrow());
+    cancellable(&state, bot.wake()).await
+}
+
 #[op2]
 async fn op_odyssey_dismount(state: Rc<RefCell<OpState>>) -> Result<(), JsErrorBox> {
     let bot = backend(&state.borrow());
@@ -350,6 +361,8 @@ deno_core::extension!(
         op_odyssey_deactivate_item,
         op_odyssey_steer_vehicle,
         op_odyssey_dismount,
+        op_odyssey_is_sleeping,
+        op_odyssey_wake,
         op_odyssey_activate_block,
         op_odyssey_craft,
         op_odyssey_open_container,

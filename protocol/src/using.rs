@@ -5,7 +5,10 @@ use azalea::core::direction::Direction;
 use azalea::entity::LookDirection;
 use azalea::protocol::packets::game::s_interact::InteractionHand;
 use azalea::protocol::packets::game::s_player_action::Action;
-use azalea::protocol::packets::game::{ServerboundPlayerAction, ServerboundPlayerInput, ServerboundUseItem};
+use azalea::core::entity_id::MinecraftEntityId;
+use azalea::entity::metadata::SleepingPos;
+use azalea::protocol::packets::game::s_player_command;
+use azalea::protocol::packets::game::{ServerboundPlayerAction, ServerboundPlayerCommand, ServerboundPlayerInput, ServerboundUseItem};
 
 use crate::{BlockPos, Bot, Face, ProtocolError};
 
@@ -54,6 +57,19 @@ impl Bot {
     pub async fn dismount(&self) -> Result<(), ProtocolError> {
         self.ensure_connected()?;
         self.client.write_packet(ServerboundPlayerInput { shift: true, ..Default::default() });
+        self.wait_ticks(1).await
+    }
+
+    /// Whether the server has the bot lying in a bed (its sleeping position is set).
+    pub fn is_sleeping(&self) -> Result<bool, ProtocolError> {
+        self.ensure_connected()?;
+        Ok(self.client.get_component::<SleepingPos>().is_some_and(|bed| bed.0.is_some()))
+    }
+
+    /// Gets out of bed (Mineflayer's `wake`).
+    pub async fn wake(&self) -> Result<(), ProtocolError> {
+        let id = MinecraftEntityId(self.entity_id()?);
+        self.client.write_packet(ServerboundPlayerCommand { id, action: s_player_command::Action::StopSleeping, data: 0 });
         self.wait_ticks(1).await
     }
 

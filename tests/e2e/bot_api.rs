@@ -211,3 +211,23 @@ async function digStone(bot) {
 fn stone_drops_cobblestone_only_to_a_pickaxe() {
     assert_eq!(run_skill("quarry", "digStone", DIG_STONE, Duration::from_secs(60)), json!([0, 1]));
 }
+
+const SLEEP_THE_NIGHT: &str = r#"
+async function sleepTheNight(bot) {
+  const feet = bot.entity.position.floored();
+  bot.chat(`/setblock ${feet.x + 1} ${feet.y} ${feet.z} red_bed`);
+  bot.chat("/time set 18000");
+  for (let tick = 0; tick < 40 && bot.time.timeOfDay < 12542; tick++) await bot.waitForTicks(1);
+  const bed = bot.blockAt(feet.offset(1, 0, 0));
+  await bot.sleep(bed);
+  const asleep = bot.isSleeping;
+  // Alone on the server, the bot sleeps the night away within 100 ticks.
+  for (let tick = 0; tick < 200 && bot.isSleeping; tick++) await bot.waitForTicks(1);
+  return [bed.name, asleep, bot.isSleeping, bot.time.timeOfDay < 1000];
+}
+"#;
+
+#[test]
+fn the_bot_sleeps_through_the_night_in_a_bed() {
+    assert_eq!(run_skill("sleeper", "sleepTheNight", SLEEP_THE_NIGHT, Duration::from_secs(60)), json!(["red_bed", true, false, true]));
+}

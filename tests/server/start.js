@@ -75,6 +75,7 @@ function main () {
       [path.join(__dirname, 'plugins', 'farming.js')]: {},
       [path.join(__dirname, 'plugins', 'fishing.js')]: {},
       [path.join(__dirname, 'plugins', 'archery.js')]: {},
+      [path.join(__dirname, 'plugins', 'sleeping.js')]: {},
       [path.join(__dirname, 'plugins', 'smelting.js')]: {},
       [path.join(__dirname, 'plugins', 'windows.js')]: {},
       [path.join(__dirname, 'plugins', 'spawn.js')]: {}
