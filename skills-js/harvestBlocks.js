@@ -5,8 +5,9 @@ skill({
     "or a predicate over blocks such as a ripe-crop test), nearest first, picking up the " +
     "drops; explores sideways when none is near. Options: `pick(block)` (dig another block " +
     "of the same plant instead, or skip it with null), `rank(block)` (lower first), " +
-    "`maxDigs`, `explore` (tries), `radius` (of the pickup), `label` (what is looked for), " +
-    "`itemLabel` (what is collected). Chats \"I collected N X\"; returns how many it gained.",
+    "`maxDigs`, `explore` (tries, each in another direction), `radius` (of the pickup), " +
+    "`label` (what is looked for), `itemLabel` (what is collected). Chats \"I collected N " +
+    "X\"; returns how many it gained.",
 });
 async function harvestBlocks(bot, item, count = 1, matching, options = {}) {
   const items = Array.isArray(item) ? item : [item];
@@ -38,13 +39,19 @@ async function harvestBlocks(bot, item, count = 1, matching, options = {}) {
     .map(({ block }) => block);
   const directions = [new Vec3(1, 0, 0), new Vec3(1, 0, 1), new Vec3(0, 0, 1), new Vec3(-1, 0, 1),
     new Vec3(-1, 0, 0), new Vec3(-1, 0, -1), new Vec3(0, 0, -1), new Vec3(1, 0, -1)];
+  // Each exploration heads a different way: crops grow in one chunk of four, and a second
+  // walk along the same line would search the same strip again.
+  for (let i = directions.length - 1; i > 0; i--) {
+    const j = Math.floor(Math.random() * (i + 1));
+    [directions[i], directions[j]] = [directions[j], directions[i]];
+  }
   let digs = 0;
   let explored = 0;
   while (gained() < count && digs < maxDigs) {
     const [target] = candidates();
     if (!target) {
       if (explored >= explore) break;
-      const direction = directions[Math.floor(Math.random() * directions.length)];
+      const direction = directions[explored % directions.length];
       explored += 1;
       await exploreUntil(bot, direction, 60, () => candidates().length > 0 || null);
       continue;

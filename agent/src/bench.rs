@@ -66,6 +66,7 @@ pub async fn run(process_runs: usize) -> anyhow::Result<()> {
     }
 
     skill_graph()?;
+    retrieval()?;
     hot_reload().await?;
 
     if process_runs > 0 {
@@ -161,6 +162,21 @@ fn skill_graph() -> anyhow::Result<()> {
     println!(
         "plan mineDiamond from an empty inventory: {:.1} µs per plan ({PLAN_RUNS} plans)",
         started.elapsed().as_secs_f64() * 1e6 / PLAN_RUNS as f64
+    );
+    Ok(())
+}
+
+/// Top-1 and top-5 accuracy of skill retrieval over the labelled subgoals.
+fn retrieval() -> anyhow::Result<()> {
+    let (graph, _) = crate::inspect::load(&[std::path::PathBuf::from(crate::DEFAULT_SKILLS_DIR)])?;
+    let labelled = crate::retrieval::labelled_subgoals();
+    let bm25 = crate::retrieval::Bm25::new(&graph);
+    let (top1, top5) = crate::retrieval::accuracy(&labelled, |query, k| bm25.search(query, k));
+    println!(
+        "skill retrieval, BM25 ({} labelled subgoals): top-1 {:.1}%, top-5 {:.1}%",
+        labelled.len(),
+        100.0 * top1,
+        100.0 * top5
     );
     Ok(())
 }

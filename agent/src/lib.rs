@@ -6,6 +6,7 @@ pub mod exec;
 pub mod inspect;
 pub mod programmatic;
 pub mod reload;
+pub mod retrieval;
 pub mod serve;
 
 /// The bundled skill library of this source tree.

@@ -145,6 +145,16 @@ enum SkillsCommand {
         #[command(flatten)]
         skills: SkillDirs,
     },
+    /// The skills that best serve a subgoal in words ("get some wood"), ranked with scores
+    /// (BM25 over names and descriptions).
+    Search {
+        query: String,
+        /// How many to show.
+        #[arg(long, default_value_t = 5)]
+        top: usize,
+        #[command(flatten)]
+        skills: SkillDirs,
+    },
 }
 
 /// Where the bot plays.
@@ -236,6 +246,16 @@ fn main() -> ExitCode {
         Command::Skills { command: SkillsCommand::List { skills } } => inspect(&skills, |graph, _| {
             print!("{}", agent::inspect::skills_list(graph));
             Ok(true)
+        }),
+        Command::Skills { command: SkillsCommand::Search { query, top, skills } } => inspect(&skills, |graph, _| {
+            let ranked = agent::retrieval::Bm25::new(graph).search(&query, top);
+            if ranked.is_empty() {
+                println!("no skill matches {query:?}");
+            }
+            for (rank, hit) in ranked.iter().enumerate() {
+                println!("{:2}. {:32} {:.3}", rank + 1, hit.skill, hit.score);
+            }
+            Ok(!ranked.is_empty())
         }),
         Command::Check { skills } => inspect(&skills, |graph, problems| {
             let (report, ok) = agent::inspect::check_report(graph, problems);

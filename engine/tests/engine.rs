@@ -319,12 +319,16 @@ async function pickTool(bot) {
   let refused;
   try { await bot.tool.equipForBlock(bot.blockAt(new Vec3(3, 4, 0)), { requireHarvest: true }); }
   catch (err) { refused = err.message; }
-  return [chosen, bot.heldItem.name, dirtTool, refused];
+  await bot.equip("wooden_pickaxe", "hand");
+  // 26.1 gives ores the material "incorrect_for_wooden_tool": the harvesting tools tell the kind.
+  const forIron = (await bot.tool.equipForBlock(bot.blockAt(new Vec3(4, 4, 0)))).name;
+  return [chosen, bot.heldItem.name, dirtTool, refused, forIron];
 }"#;
     let (bot, engine, _dir) = start(&[("pickTool", skill)]);
     bot.set_block(BlockPos::new(1, 4, 0), "stone");
     bot.set_block(BlockPos::new(2, 4, 0), "dirt");
     bot.set_block(BlockPos::new(3, 4, 0), "obsidian");
+    bot.set_block(BlockPos::new(4, 4, 0), "iron_ore");
     bot.give(20, "wooden_pickaxe", 1);
     bot.give(21, "golden_pickaxe", 1);
     bot.give(22, "stone_pickaxe", 1);
@@ -335,6 +339,7 @@ async function pickTool(bot) {
     assert_eq!(outcome.result[2], json!(null), "no tool helps with dirt among pickaxes");
     let refused = outcome.result[3].as_str().unwrap();
     assert!(refused.contains("can harvest obsidian") && refused.contains("diamond_pickaxe"), "{refused}");
+    assert_eq!(outcome.result[4], "stone_pickaxe");
 }
 
 #[test]

@@ -5,9 +5,15 @@ const TIERS = ["netherite", "diamond", "iron", "copper", "stone", "golden", "woo
 const TOOL_KINDS = ["pickaxe", "axe", "shovel", "hoe", "sword"];
 
 export function inject(bot) {
-  /** The tool kinds that mine a block faster, from its material ("mineable/pickaxe;..."). */
-  const kindsFor = (info) =>
-    String(info?.material ?? "").split(";").map((part) => part.replace("mineable/", "")).filter((k) => TOOL_KINDS.includes(k));
+  /**
+   * The tool kinds that mine a block faster: from its material ("mineable/pickaxe;...") and
+   * from the tools that harvest it (26.1's ores have the material "incorrect_for_wooden_tool").
+   */
+  const kindsFor = (info) => {
+    const fromMaterial = String(info?.material ?? "").split(";").map((part) => part.replace("mineable/", ""));
+    const fromTools = (info?.harvestTools ?? []).map((id) => bot.registry.items[id]?.name.split("_").pop());
+    return TOOL_KINDS.filter((kind) => fromMaterial.includes(kind) || fromTools.includes(kind));
+  };
   const tier = (item) => {
     const index = TIERS.indexOf(item.name.split("_")[0]);
     return index === -1 ? TIERS.length : index;

@@ -4,6 +4,7 @@
 'use strict'
 
 const SOUND_PACKETS = new Set(['sound_effect', 'entity_sound_effect'])
+const ENTITY_RESEND_MS = 1000
 // 26.1 heightmaps pack 256 nine-bit entries (world height 384) into 37 longs.
 const HEIGHTMAP_LONGS = 37
 
@@ -79,4 +80,10 @@ module.exports.player = function (player) {
     await changeBlock(position, blockType, blockData)
     player.sendBlock(position, await player.world.getBlockStateId(position))
   }
+  // The entities around a joining player go out with its first chunks, and a client still
+  // settling into the world (azalea, on a loaded machine) can lose them all; flying-squid never
+  // sends them again. Send them once more when the client has had a second to settle.
+  player.once('spawned', () => setTimeout(() => {
+    if (!player._client.ended) player.nearbyEntities.forEach((entity) => player.spawnEntity(entity))
+  }, ENTITY_RESEND_MS))
 }
