@@ -62,7 +62,8 @@ function rewritePacket (serv, name, params) {
   }
 }
 
-module.exports.server = function (serv) {
+module.exports.server = function (serv, settings) {
+  serv.viewDistance = settings['view-distance']
   serv._server.on('connection', (client) => {
     const write = client.write.bind(client)
     client.write = (name, params) => {
@@ -72,7 +73,11 @@ module.exports.server = function (serv) {
   })
 }
 
-module.exports.player = function (player) {
+module.exports.player = function (player, serv) {
+  // flying-squid learns the client's view distance from the play-state settings packet, which
+  // 26.1 clients send during configuration instead; without it no chunk beyond the first
+  // seven by seven around the spawn is ever sent. Use the server's view distance.
+  player.view = player.view ?? serv.viewDistance
   // flying-squid tells only the other players about a finished dig; the digger's client
   // then rolls the block back when the dig is acknowledged, so tell the digger too.
   const changeBlock = player.changeBlock
