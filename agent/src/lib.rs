@@ -4,6 +4,7 @@ pub mod bench;
 pub mod bundled_server;
 pub mod exec;
 pub mod inspect;
+pub mod llm;
 pub mod programmatic;
 pub mod reload;
 pub mod retrieval;

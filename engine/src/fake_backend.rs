@@ -29,6 +29,8 @@ struct FakeWorld {
     attacked: Vec<i32>,
     activated: Vec<BlockPos>,
     vehicle_inputs: Vec<String>,
+    /// `interact ID`, `use HAND ITEM`, `release`: what the bot was told to use, in order.
+    uses: Vec<String>,
     /// A fishing rod has been cast and not reeled in yet.
     cast: bool,
     /// In a bed: right-clicking a bed at night puts the bot in it.
@@ -83,6 +85,11 @@ impl FakeBot {
     pub fn push_event(&self, event: BotEvent) {
         self.world.lock().unwrap().events.push(event);
         self.event_ready.notify_one();
+    }
+
+    /// `interact ID`, `use main|off ITEM` and `release`, in the order the skills sent them.
+    pub fn uses(&self) -> Vec<String> {
+        self.world.lock().unwrap().uses.clone()
     }
 
     /// `steer LEFT FORWARD` and `dismount`, in the order the skills sent them.
@@ -321,6 +328,8 @@ impl BotBackend for FakeBot {
     async fn activate_item(&self, off_hand: bool) -> Result<(), ProtocolError> {
         let mut world = self.world.lock().unwrap();
         let hand = if off_hand { 45 } else { 36 + world.selected as u16 };
+        let held = world.items.iter().find(|item| item.slot == hand).map(|item| item.name.clone()).unwrap_or_else(|| "nothing".into());
+        world.uses.push(format!("use {} {held}", if off_hand { "off" } else { "main" }));
         let rod = registry().item("fishing_rod").expect("a known item").id;
         if world.items.iter().any(|item| item.slot == hand && item.id == rod) {
             world.cast = !world.cast;
@@ -343,6 +352,7 @@ impl BotBackend for FakeBot {
     }
 
     async fn deactivate_item(&self) -> Result<(), ProtocolError> {
+        self.world.lock().unwrap().uses.push("release".into());
         Ok(())
     }
 
@@ -406,9 +416,9 @@ impl BotBackend for FakeBot {
     }
 
     async fn interact(&self, entity_id: i32) -> Result<(), ProtocolError> {
-        let world = self.world.lock().unwrap();
+        let mut world = self.world.lock().unwrap();
         match world.entities.iter().any(|entity| entity.id == entity_id) {
-            true => Ok(()),
+            true => Ok(world.uses.push(format!("interact {entity_id}"))),
             false => Err(ProtocolError::NoEntity(entity_id)),
         }
     }

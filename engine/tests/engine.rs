@@ -831,3 +831,39 @@ async function bedtime(bot) {
     let outcome = block_on(engine.run("bedtime", vec![], LIMIT)).unwrap();
     assert_eq!(outcome.result, json!(["slept", false]), "asleep, then awake: {:?}", outcome.error);
 }
+
+#[test]
+fn items_are_used_on_entities_and_released() {
+    use protocol::{EntityInfo, Vec3};
+    let skill = r#"
+async function useAll(bot) {
+  const cow = bot.nearestEntity((e) => e.name === "cow");
+  await bot.equip("bucket", "hand");
+  await bot.useOn(cow);
+  await bot.activateEntity(cow);
+  await bot.activateItem();
+  await bot.deactivateItem();
+  await bot.activateItem(true);
+  let missing;
+  try { await bot.activateEntity({ id: 99 }); } catch (err) { missing = err.message; }
+  return missing;
+}"#;
+    let (bot, engine, _dir) = start(&[("useAll", skill)]);
+    bot.give(36, "bucket", 1);
+    bot.give(45, "shield", 1);
+    bot.add_entity(EntityInfo {
+        id: 5,
+        uuid: None,
+        name: "cow".into(),
+        username: None,
+        position: Vec3 { x: 1.0, y: 0.0, z: 0.0 },
+        velocity: Vec3::default(),
+        health: Some(10.0),
+        item: None,
+        biting: None,
+    });
+    let outcome = block_on(engine.run("useAll", vec![], LIMIT)).unwrap();
+    assert!(outcome.success, "{:?}", outcome.error);
+    assert!(outcome.result.as_str().unwrap().contains("99"), "{}", outcome.result);
+    assert_eq!(bot.uses(), ["interact 5", "interact 5", "use main bucket", "release", "use off shield"]);
+}
