@@ -217,12 +217,14 @@ async function sleepTheNight(bot) {
   const feet = bot.entity.position.floored();
   bot.chat(`/setblock ${feet.x + 1} ${feet.y} ${feet.z} red_bed`);
   bot.chat("/time set 18000");
-  for (let tick = 0; tick < 40 && bot.time.timeOfDay < 12542; tick++) await bot.waitForTicks(1);
+  for (let tick = 0; tick < 200 && bot.time.timeOfDay < 12542; tick++) await bot.waitForTicks(1);
   const bed = bot.blockAt(feet.offset(1, 0, 0));
   await bot.sleep(bed);
   const asleep = bot.isSleeping;
   // Alone on the server, the bot sleeps the night away within 100 ticks.
   for (let tick = 0; tick < 200 && bot.isSleeping; tick++) await bot.waitForTicks(1);
+  // The new day's time may come a moment after the bot is up.
+  for (let tick = 0; tick < 40 && bot.time.timeOfDay >= 1000; tick++) await bot.waitForTicks(1);
   return [bed.name, asleep, bot.isSleeping, bot.time.timeOfDay < 1000];
 }
 "#;
