@@ -35,6 +35,10 @@ async function feedAnimals(bot, count = 1, type = null) {
   }
   const fed = new Set();
   const key = (entity) => entity.uuid ?? entity.id;
+  // The second of a pair must stand within 8 blocks of the first, or they will not breed.
+  const nearestTo = (from, accept) => Object.values(bot.entities).filter(accept)
+    .sort((a, b) => a.position.distanceTo(from) - b.position.distanceTo(from))[0] ?? null;
+  let mate = null;
   let feedings = 0;
   while (feedings < count * 2) {
     const food = carriedFood(kind);
@@ -42,7 +46,8 @@ async function feedAnimals(bot, count = 1, type = null) {
       bot.chat(`I cannot feed more ${kind} because I need: 1 more ${FOOD[kind][0]}`);
       break;
     }
-    const animal = bot.nearestEntity((entity) => entity.name === kind && near(entity) && !fed.has(key(entity)));
+    const animal = nearestTo(mate?.position ?? bot.entity.position, (entity) => entity.name === kind && near(entity) &&
+      !fed.has(key(entity)) && (!mate || entity.position.distanceTo(mate.position) <= 8));
     if (!animal) {
       if (feedings === 0) bot.chat(`No ${kind} nearby, please explore first`);
       break;
@@ -73,6 +78,7 @@ async function feedAnimals(bot, count = 1, type = null) {
     }
     if (!fedThis) continue;
     feedings += 1;
+    mate = feedings % 2 === 1 ? animal : null;
     await bot.waitForTicks(5);
   }
   if (feedings > 0) bot.chat(`I fed ${feedings} ${kind}`);

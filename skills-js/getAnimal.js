@@ -17,12 +17,16 @@ async function getAnimal(bot, type = null, x, y, z) {
     bot.chat(`No ${type ?? "farm animal"} nearby, please explore first`);
     return null;
   }
-  const { x: ax, y: ay, z: az } = animal.position.floored();
-  try {
-    await bot.pathfinder.goto(new GoalNear(ax, ay, az, 2));
-  } catch (err) {
-    bot.chat(`I cannot get to the ${animal.name}: ${err.message}`);
-    return null;
+  // A second try a moment later, a little less close: the world around may still be loading.
+  for (const [radius, wait] of [[2, 0], [3, 20]]) {
+    await bot.waitForTicks(wait);
+    const { x: ax, y: ay, z: az } = (bot.entities[animal.id] ?? animal).position.floored();
+    try {
+      await bot.pathfinder.goto(new GoalNear(ax, ay, az, radius));
+      return bot.entities[animal.id] ?? animal;
+    } catch (err) {
+      if (radius === 3) bot.chat(`I cannot get to the ${animal.name}: ${err.message}`);
+    }
   }
-  return bot.entities[animal.id] ?? animal;
+  return null;
 }
