@@ -6,24 +6,5 @@ skill({
   requires: [{ item: "wheat", count: 2, via: "collectWheat" }],
 });
 async function breedCow(bot) {
-  if (!(await gatherRequirements(bot, breedCow))) return false;
-  const others = (entity) => Object.values(bot.entities).filter((other) => other.id !== entity.id &&
-    other.name === "cow" && other.position.distanceTo(entity.position) <= 8);
-  const first = await findEntityOrExplore(bot, "cow", (entity) => others(entity).length > 0);
-  if (!first) return false;
-  if (!(await getAnimal(bot, "cow", first.position))) return false;
-  const known = new Set(Object.keys(bot.entities).map(Number));
-  let born = null;
-  const onSpawn = (entity) => {
-    if (entity.name === "cow" && !known.has(entity.id) && entity.position.distanceTo(bot.entity.position) <= 16) born = entity;
-  };
-  bot.on("entitySpawn", onSpawn);
-  try {
-    if ((await feedAnimals(bot, 1, "cow")) < 2) return false;
-    for (let tick = 0; tick < 200 && !born; tick += 5) await bot.waitForTicks(5);
-  } finally {
-    bot.removeListener("entitySpawn", onSpawn);
-  }
-  bot.chat(born ? "I bred two cows: a baby cow appeared" : "I fed two cows but no baby appeared");
-  return Boolean(born);
+  return (await gatherRequirements(bot, breedCow)) && (await breedAnimals(bot, "cow"));
 }

@@ -7,13 +7,6 @@ skill({
   batch: true,
 });
 async function collectBamboo(bot, count = 1) {
-  const isBamboo = (position) => bot.blockAt(position)?.name === "bamboo";
-  const pick = (block) => {
-    if (isBamboo(block.position.offset(0, -1, 0))) return null;
-    const above = block.position.offset(0, 1, 0);
-    return isBamboo(above) ? bot.blockAt(above) : block;
-  };
-  const rank = (block) => (isBamboo(block.position.offset(0, -1, 0)) ? 0 : 1);
   // A tall stalk drops its pieces over a wide patch.
-  return await harvestBlocks(bot, "bamboo", count, ["bamboo"], { pick, rank, radius: 8 });
+  return await harvestBlocks(bot, "bamboo", count, ["bamboo"], { stalk: true, radius: 8 });
 }

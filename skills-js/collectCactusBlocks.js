@@ -7,12 +7,5 @@ skill({
   batch: true,
 });
 async function collectCactusBlocks(bot, count = 1) {
-  const isCactus = (position) => bot.blockAt(position)?.name === "cactus";
-  const pick = (block) => {
-    if (isCactus(block.position.offset(0, -1, 0))) return null;
-    const above = block.position.offset(0, 1, 0);
-    return isCactus(above) ? bot.blockAt(above) : block;
-  };
-  const rank = (block) => (isCactus(block.position.offset(0, -1, 0)) ? 0 : 1);
-  return await harvestBlocks(bot, "cactus", count, ["cactus"], { pick, rank });
+  return await harvestBlocks(bot, "cactus", count, ["cactus"], { stalk: true });
 }

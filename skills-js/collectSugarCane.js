@@ -8,13 +8,5 @@ skill({
   batch: true,
 });
 async function collectSugarCane(bot, count = 1) {
-  const isCane = (position) => bot.blockAt(position)?.name === "sugar_cane";
-  // Only the bottom block of a stalk is a candidate; dig the one above it when there is one.
-  const pick = (block) => {
-    if (isCane(block.position.offset(0, -1, 0))) return null;
-    const above = block.position.offset(0, 1, 0);
-    return isCane(above) ? bot.blockAt(above) : block;
-  };
-  const rank = (block) => (isCane(block.position.offset(0, -1, 0)) ? 0 : 1);
-  return await harvestBlocks(bot, "sugar_cane", count, ["sugar_cane"], { pick, rank, label: "sugar cane" });
+  return await harvestBlocks(bot, "sugar_cane", count, ["sugar_cane"], { stalk: true, label: "sugar cane" });
 }

@@ -5,17 +5,26 @@ skill({
     "or a predicate over blocks such as a ripe-crop test), nearest first, picking up the " +
     "drops; explores sideways when none is near. Options: `pick(block)` (dig another block " +
     "of the same plant instead, or skip it with null), `rank(block)` (lower first), " +
-    "`maxDigs`, `explore` (tries, each in another direction), `radius` (of the pickup), " +
+    "`stalk` (a plant growing in stalks: dig the second block of each so the bottom one " +
+    "regrows, a one-block stalk last), `maxDigs`, `explore` (tries, each in another " +
+    "direction), `radius` (of the pickup), " +
     "`label` (what is looked for), `itemLabel` (what is collected). Chats \"I collected N " +
     "X\"; returns how many it gained.",
 });
 async function harvestBlocks(bot, item, count = 1, matching, options = {}) {
   const items = Array.isArray(item) ? item : [item];
+  const sameBelow = (block) => bot.blockAt(block.position.offset(0, -1, 0))?.name === block.name;
+  const secondOfStalk = (block) => {
+    if (sameBelow(block)) return null;
+    const above = bot.blockAt(block.position.offset(0, 1, 0));
+    return above?.name === block.name ? above : block;
+  };
   const {
+    stalk = false,
     itemLabel = items.join(" or "),
     label = itemLabel,
-    pick = (block) => block,
-    rank = () => 0,
+    pick = stalk ? secondOfStalk : (block) => block,
+    rank = stalk ? (block) => (sameBelow(block) ? 0 : 1) : () => 0,
     maxDigs = 3 * count + 5,
     explore = 2,
     radius = 4,
