@@ -5,15 +5,17 @@ use std::path::{Path, PathBuf};
 
 use graph::{ExportFormat, Inventory, Library, Problem, Selection, SkillGraph};
 
-/// The library of `dirs` and every problem found loading and checking it, uses of bot members
-/// the engine's bot lacks included.
+/// The library of `dirs` and every problem found loading and checking it.
 pub fn load(dirs: &[PathBuf]) -> anyhow::Result<(SkillGraph, Vec<Problem>)> {
     let (library, mut problems) = Library::load(dirs)?;
     let (graph, more) = SkillGraph::build(library);
     problems.extend(more);
-    problems.extend(engine::Engine::describe_bot()?.check(&graph.library));
-    problems.sort_by(|a, b| (a.severity, &a.file, a.line).cmp(&(b.severity, &b.file, b.line)));
+    sort(&mut problems);
     Ok((graph, problems))
+}
+
+fn sort(problems: &mut [Problem]) {
+    problems.sort_by(|a, b| (a.severity, &a.file, a.line).cmp(&(b.severity, &b.file, b.line)));
 }
 
 /// One line per skill: name, category, format and the first sentence of its description.
@@ -29,17 +31,21 @@ pub fn skills_list(graph: &SkillGraph) -> String {
     out
 }
 
-/// The problems, then a summary line; `ok` is false when any is an error.
-pub fn check_report(graph: &SkillGraph, problems: &[Problem]) -> (String, bool) {
+/// The problems, those of uses of bot members the engine's bot lacks added (only this check
+/// starts an engine to ask it), then a summary line; `ok` is false when any is an error.
+pub fn check_report(graph: &SkillGraph, problems: &[Problem]) -> anyhow::Result<(String, bool)> {
+    let mut problems = problems.to_vec();
+    problems.extend(engine::Engine::describe_bot()?.check(&graph.library));
+    sort(&mut problems);
     let mut out = String::new();
-    for problem in problems {
+    for problem in &problems {
         let _ = writeln!(out, "{problem}");
     }
     let errors = problems.iter().filter(|p| p.is_error()).count();
     let notes = problems.len() - errors;
     let files = graph.library.files.len();
     let _ = writeln!(out, "{} skills in {files} files: {errors} errors, {notes} notes", graph.library.skills.len());
-    (out, errors == 0)
+    Ok((out, errors == 0))
 }
 
 pub fn parse_format(name: &str) -> Result<ExportFormat, String> {

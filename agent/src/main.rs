@@ -258,7 +258,7 @@ fn main() -> ExitCode {
             Ok(!ranked.is_empty())
         }),
         Command::Check { skills } => inspect(&skills, |graph, problems| {
-            let (report, ok) = agent::inspect::check_report(graph, problems);
+            let (report, ok) = agent::inspect::check_report(graph, problems)?;
             print!("{report}");
             Ok(ok)
         }),

@@ -103,12 +103,8 @@ impl Engine {
         Ok(changed)
     }
 
-    /// The members the skills' `bot` has (`odyssey check` holds skills to them).
-    pub fn bot_api(&self) -> &graph::BotApi {
-        &self.bot_api
-    }
-
-    /// The bot's members without a connection: an engine on the in-memory bot, started for this.
+    /// The members the skills' `bot` has (`odyssey check` holds skills to them), from an engine
+    /// on the in-memory bot started for this.
     pub fn describe_bot() -> Result<graph::BotApi, EngineError> {
         let engine = Engine::start(Arc::new(crate::fake_backend::FakeBot::new()), SkillLibrary::empty())?;
         Ok(engine.bot_api.clone())
@@ -353,11 +349,16 @@ impl SkillHost {
     }
 }
 
-/// Takes the bootstrap's invoke function and removes it from the skills' global scope.
+/// Takes a value the bootstrap left for the engine under `name`, removing it from the skills'
+/// global scope.
+fn take_global(runtime: &mut JsRuntime, name: &str) -> Result<v8::Global<v8::Value>, EngineError> {
+    let script = format!("(() => {{ const value = globalThis.{name}; delete globalThis.{name}; return value; }})()");
+    runtime.execute_script("<odyssey>", script).map_err(|err| EngineError::Start(err.to_string()))
+}
+
+/// The bootstrap's invoke function.
 fn take_invoke_function(runtime: &mut JsRuntime) -> Result<v8::Global<v8::Function>, EngineError> {
-    let invoke = runtime
-        .execute_script("<odyssey>", "(() => { const f = globalThis.__odysseyInvoke; delete globalThis.__odysseyInvoke; return f; })()")
-        .map_err(|err| EngineError::Start(err.to_string()))?;
+    let invoke = take_global(runtime, "__odysseyInvoke")?;
     deno_core::scope!(scope, runtime);
     let local = v8::Local::new(scope, invoke);
     let function = v8::Local::<v8::Function>::try_from(local)
@@ -365,11 +366,9 @@ fn take_invoke_function(runtime: &mut JsRuntime) -> Result<v8::Global<v8::Functi
     Ok(v8::Global::new(scope, function))
 }
 
-/// Takes the bootstrap's description of the bot's members.
+/// The bootstrap's description of the bot's members.
 fn take_bot_api(runtime: &mut JsRuntime) -> Result<graph::BotApi, EngineError> {
-    let described = runtime
-        .execute_script("<odyssey>", "(() => { const api = globalThis.__odysseyBotApi; delete globalThis.__odysseyBotApi; return api; })()")
-        .map_err(|err| EngineError::Start(err.to_string()))?;
+    let described = take_global(runtime, "__odysseyBotApi")?;
     deno_core::scope!(scope, runtime);
     let local = v8::Local::new(scope, described);
     serde_v8::from_v8(scope, local).map_err(|err| EngineError::Start(format!("the bootstrap's bot description: {err}")))

@@ -29,6 +29,21 @@ fn block_on<T>(future: impl std::future::Future<Output = T>) -> T {
     tokio::runtime::Builder::new_current_thread().enable_all().build().unwrap().block_on(future)
 }
 
+/// A living entity on the x axis with 20 health, as the fake bot's world holds them.
+fn mob(id: i32, name: &str, x: f64) -> protocol::EntityInfo {
+    protocol::EntityInfo {
+        id,
+        uuid: None,
+        name: name.into(),
+        username: None,
+        position: protocol::Vec3 { x, y: 0.0, z: 0.0 },
+        velocity: protocol::Vec3::default(),
+        health: Some(20.0),
+        item: None,
+        biting: None,
+    }
+}
+
 const SAY: &str = "async function say(bot, text) { bot.chat(text); return text.length; }";
 
 #[test]
@@ -246,18 +261,6 @@ async function gear(bot) {
 
 #[test]
 fn entities_are_found_nearest_first_and_can_be_attacked() {
-    use protocol::{EntityInfo, Vec3};
-    let entity = |id, name: &str, x| EntityInfo {
-        id,
-        uuid: None,
-        name: name.into(),
-        username: None,
-        position: Vec3 { x, y: 0.0, z: 0.0 },
-        velocity: Vec3::default(),
-        health: Some(20.0),
-        item: None,
-        biting: None,
-    };
     let skill = r#"
 async function hunt(bot) {
   const golem = bot.nearestEntity((e) => e.name === "iron_golem");
@@ -267,9 +270,9 @@ async function hunt(bot) {
     bot.nearestEntity((e) => e.name === "zombie")];
 }"#;
     let (bot, engine, _dir) = start(&[("hunt", skill)]);
-    bot.add_entity(entity(7, "iron_golem", 9.0));
-    bot.add_entity(entity(8, "iron_golem", 4.0));
-    bot.add_entity(entity(9, "pig", 2.0));
+    bot.add_entity(mob(7, "iron_golem", 9.0));
+    bot.add_entity(mob(8, "iron_golem", 4.0));
+    bot.add_entity(mob(9, "pig", 2.0));
     let outcome = block_on(engine.run("hunt", vec![], LIMIT)).unwrap();
     assert!(outcome.success, "{:?}", outcome.error);
     assert_eq!(outcome.result, json!([8, "mob", "Iron Golem", 9, 3, null]));
@@ -571,7 +574,7 @@ async function logs(bot) {
 
 #[test]
 fn pvp_hits_until_the_target_dies_and_then_says_so() {
-    use protocol::{BotEvent, EntityInfo, Vec3};
+    use protocol::BotEvent;
     let skill = r#"
 async function fight(bot) {
   const zombie = bot.nearestEntity((e) => e.name === "zombie");
@@ -581,17 +584,7 @@ async function fight(bot) {
   return [stopped, bot.pvp.target];
 }"#;
     let (bot, engine, _dir) = start(&[("fight", skill)]);
-    bot.add_entity(EntityInfo {
-        id: 42,
-        uuid: None,
-        name: "zombie".into(),
-        username: None,
-        position: Vec3 { x: 1.0, y: 0.0, z: 0.0 },
-        velocity: Vec3::default(),
-        health: Some(20.0),
-        item: None,
-        biting: None,
-    });
+    bot.add_entity(mob(42, "zombie", 1.0));
     let pusher = bot.clone();
     let killer = std::thread::spawn(move || {
         while pusher.attacked().len() < 3 {
@@ -708,7 +701,7 @@ fn a_swap_whose_code_throws_at_load_keeps_the_old_library() {
 
 #[test]
 fn fishing_waits_for_the_bite_and_reels_the_catch_in() {
-    use protocol::{EntityInfo, Vec3};
+    use protocol::EntityInfo;
     let skill = r#"
 async function fishOnce(bot) {
   await bot.equip("fishing_rod", "hand");
@@ -717,17 +710,7 @@ async function fishOnce(bot) {
 }"#;
     let (bot, engine, _dir) = start(&[("fishOnce", skill)]);
     bot.give(36, "fishing_rod", 1);
-    bot.add_entity(EntityInfo {
-        id: 7,
-        uuid: None,
-        name: "fishing_bobber".into(),
-        username: None,
-        position: Vec3 { x: 3.0, y: 0.0, z: 0.0 },
-        velocity: Vec3::default(),
-        health: None,
-        item: None,
-        biting: Some(true),
-    });
+    bot.add_entity(EntityInfo { health: None, biting: Some(true), ..mob(7, "fishing_bobber", 3.0) });
     let outcome = block_on(engine.run("fishOnce", vec![], LIMIT)).unwrap();
     assert!(outcome.success, "{:?}", outcome.error);
     assert_eq!(outcome.result, json!(1));
@@ -781,7 +764,6 @@ async function timed(bot) {
 
 #[test]
 fn hawk_eye_aims_above_a_distant_target_and_says_when_it_stops() {
-    use protocol::{EntityInfo, Vec3};
     let skill = r#"
 async function oneArrow(bot) {
   await bot.equip("bow", "hand");
@@ -794,17 +776,7 @@ async function oneArrow(bot) {
     let (bot, engine, _dir) = start(&[("oneArrow", skill)]);
     bot.give(36, "bow", 1);
     bot.give(9, "arrow", 5);
-    bot.add_entity(EntityInfo {
-        id: 9,
-        uuid: None,
-        name: "skeleton".into(),
-        username: None,
-        position: Vec3 { x: 30.0, y: 0.0, z: 0.0 },
-        velocity: Vec3::default(),
-        health: Some(20.0),
-        item: None,
-        biting: None,
-    });
+    bot.add_entity(mob(9, "skeleton", 30.0));
     let outcome = block_on(engine.run("oneArrow", vec![], LIMIT)).unwrap();
     assert!(outcome.success, "{:?}", outcome.error);
     // Looking up: at 30 blocks an arrow drops about 2.5 blocks, more than the eyes sit above the target's middle.
@@ -834,7 +806,7 @@ async function bedtime(bot) {
 
 #[test]
 fn items_are_used_on_entities_and_released() {
-    use protocol::{EntityInfo, Vec3};
+    use protocol::EntityInfo;
     let skill = r#"
 async function useAll(bot) {
   const cow = bot.nearestEntity((e) => e.name === "cow");
@@ -851,17 +823,7 @@ async function useAll(bot) {
     let (bot, engine, _dir) = start(&[("useAll", skill)]);
     bot.give(36, "bucket", 1);
     bot.give(45, "shield", 1);
-    bot.add_entity(EntityInfo {
-        id: 5,
-        uuid: None,
-        name: "cow".into(),
-        username: None,
-        position: Vec3 { x: 1.0, y: 0.0, z: 0.0 },
-        velocity: Vec3::default(),
-        health: Some(10.0),
-        item: None,
-        biting: None,
-    });
+    bot.add_entity(EntityInfo { health: Some(10.0), ..mob(5, "cow", 1.0) });
     let outcome = block_on(engine.run("useAll", vec![], LIMIT)).unwrap();
     assert!(outcome.success, "{:?}", outcome.error);
     assert!(outcome.result.as_str().unwrap().contains("99"), "{}", outcome.result);

@@ -23,6 +23,9 @@ async function useThings(bot) {
   await walkTo(cow);
   await bot.equip("bucket", "hand");
   await bot.useOn(cow);
+  // A loaded machine may take a moment to answer: poll, as for everything below.
+  const until = async (done) => { for (let tick = 0; tick < 60 && !done(); tick++) await bot.waitForTicks(1); };
+  await until(() => bot.inventory.count("milk_bucket") > 0);
   await bot.waitForTicks(5);
   seen.milk = [bot.inventory.count("milk_bucket"), bot.inventory.count("bucket")];
 
@@ -35,7 +38,7 @@ async function useThings(bot) {
     await walkTo(parent);
     await bot.activateEntity(parent);
   }
-  await bot.waitForTicks(10);
+  await until(() => cows().length > before);
   seen.cows = [before, cows().length, bot.inventory.count("wheat")];
 
   // activateEntity with shears: the sheep drops wool, which the bot picks up.
@@ -43,7 +46,7 @@ async function useThings(bot) {
   await walkTo(sheep);
   await bot.equip("shears", "hand");
   await bot.activateEntity(sheep);
-  for (let tick = 0; tick < 60 && wool() === 0; tick++) await bot.waitForTicks(1);
+  await until(() => wool() > 0);
   seen.wool = wool() > 0;
 
   // activateBlock with a hoe tills grass; seeds placed on it grow a crop block.
@@ -52,7 +55,7 @@ async function useThings(bot) {
     .find((block) => bot.blockAt(block.position.offset(0, 1, 0)).name === "air" && !block.position.equals(bot.entity.position.floored().offset(0, -1, 0)));
   await bot.equip("wooden_hoe", "hand");
   await bot.activateBlock(grass);
-  await bot.waitForTicks(5);
+  await until(() => bot.blockAt(grass.position).name === "farmland");
   await bot.equip("wheat_seeds", "hand");
   await bot.placeBlock(bot.blockAt(grass.position), new Vec3(0, 1, 0));
   seen.field = [bot.blockAt(grass.position).name, bot.blockAt(grass.position.offset(0, 1, 0)).name];
@@ -63,7 +66,7 @@ async function useThings(bot) {
   await bot.equip("bucket", "hand");
   await bot.lookAt(water.position.offset(0.5, 0.9, 0.5));
   await bot.activateItem();
-  await bot.waitForTicks(5);
+  await until(() => bot.inventory.count("water_bucket") > 0);
   seen.water = [bot.inventory.count("water_bucket"), bot.blockAt(water.position).name];
   const pond = bot.findBlock({ matching: mcData.blocksByName.water.id, maxDistance: 8 });
   await bot.lookAt(pond.position.offset(0.5, 0.9, 0.5));

@@ -74,21 +74,23 @@ export function inject(bot, ops, { Vec3 }) {
     if (bot.heldItem?.name !== "fishing_rod") throw new Error("cannot fish: the bot holds no fishing_rod");
     const own = () => bot.nearestEntity((entity) => entity.name === "fishing_bobber" &&
       entity.position.distanceTo(bot.entity.position) < FISHING_RANGE);
-    const before = bot.inventory.items().reduce((sum, item) => sum + item.count, 0);
+    const carried = () => bot.inventory.items().reduce((sum, item) => sum + item.count, 0);
+    const before = carried();
     await bot.activateItem();
-    let bobber = null;
+    let bobber = own();
     for (let tick = 0; tick < CAST_TICKS && !bobber; tick++) {
+      await bot.waitForTicks(1);
       bobber = own();
-      if (!bobber) await bot.waitForTicks(1);
     }
     if (!bobber) throw new Error("cannot fish: the cast bobber never appeared (is there water in front?)");
-    while (!own()?.biting) {
-      if (!own()) throw new Error("fishing stopped: the bobber is gone");
+    while (!bobber.biting) {
       await bot.waitForTicks(1);
+      bobber = own();
+      if (!bobber) throw new Error("fishing stopped: the bobber is gone");
     }
     await bot.activateItem();
     for (let tick = 0; tick < CATCH_TICKS; tick++) {
-      if (bot.inventory.items().reduce((sum, item) => sum + item.count, 0) > before) return;
+      if (carried() > before) return;
       await bot.waitForTicks(1);
     }
     throw new Error("reeled in, but no catch reached the inventory");

@@ -8,9 +8,8 @@
 // crossbows are not emulated.
 'use strict'
 
-const { Vec3 } = require('vec3')
+const { lookDirection, eyes } = require('../lib/look')
 
-const EYE_HEIGHT = 1.62
 const MIN_DRAW_TICKS = 3
 const FULL_DRAW_TICKS = 20
 const FLIGHT_TICKS = 100
@@ -65,7 +64,7 @@ module.exports.server = function (serv) {
 
   serv.drawBow = (player, hand, rotation) => {
     if (items.held(player, hand)?.name !== 'bow') return
-    player.drawing = { since: Date.now(), yaw: rotation?.x ?? player.yaw, pitch: rotation?.y ?? player.pitch }
+    player.drawing = { since: Date.now(), direction: lookDirection(player, rotation) }
   }
 
   serv.releaseBow = async (player) => {
@@ -74,11 +73,8 @@ module.exports.server = function (serv) {
     if (!drawing || items.held(player)?.name !== 'bow') return
     const ticks = (Date.now() - drawing.since) / 50
     if (ticks < MIN_DRAW_TICKS || !takeArrow(player)) return
-    const yaw = drawing.yaw * Math.PI / 180
-    const pitch = drawing.pitch * Math.PI / 180
     const speed = 3 * power(ticks)
-    const velocity = new Vec3(-Math.sin(yaw) * Math.cos(pitch), -Math.sin(pitch), Math.cos(yaw) * Math.cos(pitch)).scaled(speed)
-    const target = await fly(player, player.position.offset(0, EYE_HEIGHT, 0), velocity)
+    const target = await fly(player, eyes(player), drawing.direction.scaled(speed))
     if (target) serv.hurtLiving(target, Math.ceil(2 * speed))
   }
 }

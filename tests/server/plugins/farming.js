@@ -7,7 +7,7 @@
 // the cell in front of the first block the ray meets and gives the empty bucket back. Crops do not grow and farmland does not dry out.
 'use strict'
 
-const { Vec3 } = require('vec3')
+const { lookedAtBlock } = require('../lib/look')
 
 const TILLABLE = { grass_block: 'farmland', dirt: 'farmland', dirt_path: 'farmland', coarse_dirt: 'dirt' }
 const CROPS = {
@@ -19,8 +19,6 @@ const CROPS = {
   potato: 'potatoes'
 }
 const FILLED = { water: 'water_bucket', lava: 'lava_bucket' }
-const REACH = 5
-const EYE_HEIGHT = 1.62
 const UP = 1
 const DOWN = 0
 
@@ -50,31 +48,12 @@ module.exports.server = function (serv) {
     }
   })
 
-  /**
-   * The first block other than air along the player's look within reach, and the air cell the
-   * ray crossed just before it (where a poured fluid goes); null when the ray meets nothing.
-   */
-  serv.lookedAtBlock = async (player, yawDegrees, pitchDegrees) => {
-    const yaw = yawDegrees * Math.PI / 180
-    const pitch = pitchDegrees * Math.PI / 180
-    const direction = new Vec3(-Math.sin(yaw) * Math.cos(pitch), -Math.sin(pitch), Math.cos(yaw) * Math.cos(pitch))
-    const eyes = player.position.offset(0, EYE_HEIGHT, 0)
-    let before = eyes.floored()
-    for (let travelled = 0; travelled <= REACH; travelled += 0.05) {
-      const cell = eyes.plus(direction.scaled(travelled)).floored()
-      const block = await player.world.getBlock(cell)
-      if (block.type !== 0) return { block, before }
-      before = cell
-    }
-    return null
-  }
-
   /** Vanilla's bucket use: an empty one takes up the source looked at, a full one pours. */
   serv.useBucket = async (player, hand, rotation) => {
     const bucket = items.held(player, hand)?.name
     const poured = Object.keys(FILLED).find((fluid) => FILLED[fluid] === bucket)
     if (bucket !== 'bucket' && !poured) return
-    const hit = await serv.lookedAtBlock(player, rotation?.x ?? player.yaw, rotation?.y ?? player.pitch)
+    const hit = await lookedAtBlock(player, rotation)
     if (!hit) return
     if (poured) {
       serv.setBlock(player.world, hit.before, registry.blocksByName[poured].defaultState)

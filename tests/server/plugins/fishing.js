@@ -8,6 +8,7 @@
 'use strict'
 
 const { Vec3 } = require('vec3')
+const { lookedAtBlock } = require('../lib/look')
 
 const BITE_AFTER_MS = [2000, 6000]
 const BITE_LASTS_MS = 1200
@@ -60,7 +61,7 @@ module.exports.server = function (serv) {
   serv.useFishingRod = async (player, hand, rotation) => {
     if (items.held(player, hand)?.name !== 'fishing_rod') return
     if (player.bobber) return reelIn(player)
-    const hit = await serv.lookedAtBlock(player, rotation?.x ?? player.yaw, rotation?.y ?? player.pitch)
+    const hit = await lookedAtBlock(player, rotation)
     if (!hit) return
     const onWater = registry.blocks[hit.block.type].name === 'water'
     player.bobber = spawnBobber(player, hit.block.position.offset(0.5, onWater ? 0.9 : 1, 0.5), onWater)
