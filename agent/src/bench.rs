@@ -166,18 +166,28 @@ fn skill_graph() -> anyhow::Result<()> {
     Ok(())
 }
 
-/// Top-1 and top-5 accuracy of skill retrieval over the labelled subgoals.
+/// Top-1 and top-5 accuracy of skill retrieval over the labelled subgoals, for BM25 and for
+/// the sentence embeddings (when the model is installed).
 fn retrieval() -> anyhow::Result<()> {
     let (graph, _) = crate::inspect::load(&[std::path::PathBuf::from(crate::DEFAULT_SKILLS_DIR)])?;
     let labelled = crate::retrieval::labelled_subgoals();
-    let bm25 = crate::retrieval::Bm25::new(&graph);
-    let (top1, top5) = crate::retrieval::accuracy(&labelled, |query, k| bm25.search(query, k));
-    println!(
-        "skill retrieval, BM25 ({} labelled subgoals): top-1 {:.1}%, top-5 {:.1}%",
-        labelled.len(),
-        100.0 * top1,
-        100.0 * top5
-    );
+    let print = |retriever: &crate::retrieval::Retriever| {
+        let started = Instant::now();
+        let (top1, top5) = crate::retrieval::accuracy(&labelled, |query, k| retriever.search(query, k));
+        println!(
+            "skill retrieval, {} ({} labelled subgoals): top-1 {:.1}%, top-5 {:.1}% ({:.1} ms per query)",
+            retriever.name(),
+            labelled.len(),
+            100.0 * top1,
+            100.0 * top5,
+            started.elapsed().as_secs_f64() * 1e3 / labelled.len() as f64
+        );
+    };
+    print(&crate::retrieval::Retriever::bm25_only(&graph));
+    match crate::retrieval::Retriever::new(&graph, &crate::embedding::Embedder::default_dir()) {
+        (embeddings, None) => print(&embeddings),
+        (_, Some(note)) => println!("skill retrieval, embeddings: not measured: {note}"),
+    }
     Ok(())
 }
 

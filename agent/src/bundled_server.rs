@@ -69,12 +69,16 @@ impl BundledServer {
     }
 
     pub fn start_in(dir: &Path, world: World) -> Result<Self, ServerError> {
+        Self::start_on(dir, world, free_port().map_err(ServerError::NoPort)?)
+    }
+
+    /// The same on a given port (a server that comes back where it was).
+    pub fn start_on(dir: &Path, world: World, port: u16) -> Result<Self, ServerError> {
         let script = dir.join("start.js");
         if !script.is_file() {
             return Err(ServerError::Missing(dir.to_path_buf()));
         }
         install_packages(dir)?;
-        let port = free_port().map_err(ServerError::NoPort)?;
         let mut child = Command::new("node")
             .arg(&script)
             .args(["--port", &port.to_string()])

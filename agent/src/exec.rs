@@ -51,6 +51,8 @@ pub enum ExecError {
     Connection(#[from] protocol::ProtocolError),
     #[error("{0}")]
     Watch(String),
+    #[error("cannot write the trace: {0}")]
+    Trace(std::io::Error),
 }
 
 /// Parses one command-line skill argument: JSON when it is JSON (`3`, `true`, `"x"`, `[1]`),

@@ -80,6 +80,13 @@ pub struct LlmClient {
     config: LlmConfig,
 }
 
+/// A JSON answer read, with the model's words as they came (two when it was asked again).
+#[derive(Clone, Debug)]
+pub struct JsonAnswer<T> {
+    pub value: T,
+    pub answers: Vec<String>,
+}
+
 #[derive(Deserialize)]
 struct Completion {
     choices: Vec<Choice>,
@@ -146,19 +153,22 @@ impl LlmClient {
 
     /// The model's answer read as JSON of type `T`; when it does not parse, the model is told
     /// what was wrong and asked once more.
-    pub async fn chat_json<T: DeserializeOwned>(&self, messages: &[Message]) -> Result<T, LlmError> {
-        let answer = self.chat(messages).await?;
-        let error = match parse_json(&answer) {
-            Ok(value) => return Ok(value),
+    pub async fn chat_json<T: DeserializeOwned>(&self, messages: &[Message]) -> Result<JsonAnswer<T>, LlmError> {
+        let first = self.chat(messages).await?;
+        let error = match parse_json(&first) {
+            Ok(value) => return Ok(JsonAnswer { value, answers: vec![first] }),
             Err(err) => err,
         };
         let mut again = messages.to_vec();
-        again.push(Message::assistant(answer));
+        again.push(Message::assistant(first.clone()));
         again.push(Message::user(format!(
             "That answer could not be read as the JSON asked for ({error}). Answer again with only the JSON."
         )));
-        let answer = self.chat(&again).await?;
-        parse_json(&answer).map_err(|err| LlmError::NotJson { message: err.to_string(), answer })
+        let second = self.chat(&again).await?;
+        match parse_json(&second) {
+            Ok(value) => Ok(JsonAnswer { value, answers: vec![first, second] }),
+            Err(err) => Err(LlmError::NotJson { message: err.to_string(), answer: second }),
+        }
     }
 }
 
@@ -298,8 +308,9 @@ mod tests {
     #[test]
     fn an_answer_that_is_not_json_is_asked_for_once_more() {
         let url = scripted(vec![(200, completion("Sure! It went well.")), (200, completion("{\"success\": false, \"critique\": \"no diamond\"}"))]);
-        let verdict: Verdict = block_on(client(&url).chat_json(&[Message::user("judge")])).unwrap();
-        assert_eq!(verdict, Verdict { success: false, critique: "no diamond".into() });
+        let answer = block_on(client(&url).chat_json::<Verdict>(&[Message::user("judge")])).unwrap();
+        assert_eq!(answer.value, Verdict { success: false, critique: "no diamond".into() });
+        assert_eq!(answer.answers.len(), 2);
         let url = scripted(vec![(200, completion("no")), (200, completion("still no"))]);
         let error = block_on(client(&url).chat_json::<Verdict>(&[])).unwrap_err();
         assert!(matches!(&error, LlmError::NotJson { answer, .. } if answer == "still no"), "{error}");

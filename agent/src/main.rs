@@ -55,6 +55,51 @@ enum Command {
         #[arg(long, default_value_t = 600.0)]
         timeout: f64,
     },
+    /// Play towards a goal, or explore, as the agent: the planner chooses tasks, the actor a
+    /// skill for each, the critic judges; with no --llm-url the embedded planner maps the
+    /// goal's item to its skill through the graph. Prints a JSON summary.
+    Run {
+        /// What to achieve, in words ("obtain a diamond", "craft an iron sword").
+        #[arg(long, required_unless_present = "explore", conflicts_with = "explore")]
+        goal: Option<String>,
+        /// Explore with no goal: each task is the next novel thing to learn.
+        #[arg(long)]
+        explore: bool,
+        /// How the language model plans a goal: long-term (a whole plan) or dynamic (the
+        /// next task each time).
+        #[arg(long, value_enum, default_value = "long-term")]
+        mode: agent::prompts::Mode,
+        #[command(flatten)]
+        llm: LlmArgs,
+        /// Skills shortlisted for the actor.
+        #[arg(long, default_value_t = 5)]
+        top_k: usize,
+        #[arg(long, default_value_t = 30)]
+        max_iterations: usize,
+        /// Game ticks the run may take (20 a second).
+        #[arg(long)]
+        max_ticks: Option<u64>,
+        /// Seconds one task may run, prerequisites included.
+        #[arg(long, default_value_t = 900.0)]
+        task_timeout: f64,
+        /// Write a JSON line per iteration here.
+        #[arg(long)]
+        trace: Option<PathBuf>,
+        /// Reconnection attempts after the server goes away, before the run ends.
+        #[arg(long, default_value_t = 5)]
+        reconnect_tries: u32,
+        /// Seconds before the first reconnection attempt, doubled each time.
+        #[arg(long, default_value_t = 1.0)]
+        reconnect_backoff: f64,
+        /// The sentence-embedding model's folder (default: $ODYSSEY_EMBEDDING_MODEL, or the
+        /// one scripts/setup installs); BM25 ranks skills when it is absent.
+        #[arg(long)]
+        embedding_model: Option<PathBuf>,
+        #[command(flatten)]
+        connection: Connection,
+        #[command(flatten)]
+        skills: SkillDirs,
+    },
     /// List or inspect the skill library.
     Skills {
         #[command(subcommand)]
@@ -146,15 +191,51 @@ enum SkillsCommand {
         skills: SkillDirs,
     },
     /// The skills that best serve a subgoal in words ("get some wood"), ranked with scores
-    /// (BM25 over names and descriptions).
+    /// (sentence embeddings of the descriptions when the model is installed, BM25 otherwise).
     Search {
         query: String,
         /// How many to show.
         #[arg(long, default_value_t = 5)]
         top: usize,
+        /// Rank by BM25 even when the embedding model is installed.
+        #[arg(long)]
+        bm25: bool,
+        /// The embedding model's folder, as for `run`.
+        #[arg(long)]
+        embedding_model: Option<PathBuf>,
         #[command(flatten)]
         skills: SkillDirs,
     },
+}
+
+/// The language model, when there is one.
+#[derive(clap::Args)]
+struct LlmArgs {
+    /// An OpenAI-compatible endpoint up to and including /v1 (Ollama:
+    /// http://127.0.0.1:11434/v1); without it the embedded planner runs.
+    #[arg(long)]
+    llm_url: Option<String>,
+    #[arg(long, default_value = "qwen2.5:14b")]
+    model: String,
+    /// The environment variable holding the API key, if the endpoint wants one.
+    #[arg(long)]
+    api_key_env: Option<String>,
+    /// Seconds one answer may take.
+    #[arg(long, default_value_t = 120.0)]
+    llm_timeout: f64,
+    /// Tries after the first for an answer that timed out or failed with 5xx/429.
+    #[arg(long, default_value_t = 3)]
+    llm_retries: u32,
+}
+
+impl LlmArgs {
+    fn config(&self) -> Result<Option<agent::llm::LlmConfig>, agent::llm::LlmError> {
+        let Some(url) = &self.llm_url else { return Ok(None) };
+        let mut config = agent::llm::LlmConfig::new(url, &self.model, self.api_key_env.as_deref())?;
+        config.timeout = Duration::from_secs_f64(self.llm_timeout);
+        config.retries = self.llm_retries;
+        Ok(Some(config))
+    }
 }
 
 /// Where the bot plays.
@@ -247,8 +328,54 @@ fn main() -> ExitCode {
             print!("{}", agent::inspect::skills_list(graph));
             Ok(true)
         }),
-        Command::Skills { command: SkillsCommand::Search { query, top, skills } } => inspect(&skills, |graph, _| {
-            let ranked = agent::retrieval::Bm25::new(graph).search(&query, top);
+        Command::Run { goal, explore: _, mode, llm, top_k, max_iterations, max_ticks, task_timeout, trace, reconnect_tries, reconnect_backoff, embedding_model, connection, skills } => {
+            let llm = match llm.config() {
+                Ok(llm) => llm,
+                Err(err) => {
+                    eprintln!("odyssey run: {err}");
+                    return ExitCode::from(2);
+                }
+            };
+            let options = agent::run::RunOptions {
+                mode: if goal.is_none() { agent::prompts::Mode::Explore } else { mode },
+                goal,
+                llm,
+                top_k,
+                max_iterations,
+                max_ticks,
+                task_limit: Duration::from_secs_f64(task_timeout),
+                trace,
+                reconnect_tries,
+                reconnect_backoff: Duration::from_secs_f64(reconnect_backoff),
+                world: connection.world(),
+                server: connection.server,
+                username: connection.username,
+                skills_dirs: skills.dirs,
+                embedding_model: embedding_model.unwrap_or_else(agent::embedding::Embedder::default_dir),
+            };
+            match runtime.block_on(agent::run::run(options)) {
+                Ok(summary) => {
+                    println!("{}", serde_json::to_string_pretty(&summary).expect("the summary serialises"));
+                    if summary.goal_met || summary.goal.is_none() { ExitCode::SUCCESS } else { ExitCode::from(1) }
+                }
+                Err(err) => {
+                    eprintln!("odyssey run: {err}");
+                    ExitCode::from(2)
+                }
+            }
+        }
+        Command::Skills { command: SkillsCommand::Search { query, top, bm25, embedding_model, skills } } => inspect(&skills, |graph, _| {
+            let retriever = if bm25 {
+                agent::retrieval::Retriever::bm25_only(graph)
+            } else {
+                let (retriever, note) = agent::retrieval::Retriever::new(graph, &embedding_model.unwrap_or_else(agent::embedding::Embedder::default_dir));
+                if let Some(note) = note {
+                    eprintln!("{note}");
+                }
+                retriever
+            };
+            eprintln!("ranked by {}", retriever.name());
+            let ranked = retriever.search(&query, top);
             if ranked.is_empty() {
                 println!("no skill matches {query:?}");
             }

@@ -1,6 +1,7 @@
 //! Skill retrieval: which skills best serve a subgoal phrased in words ("get some wood"),
-//! ranked over each skill's name and description. This is the BM25 ranker, which needs no
-//! model; the actor shows the top k to the language model to choose from.
+//! ranked over each skill's name and description, by sentence embeddings when the model is
+//! installed and by BM25, which needs no model, otherwise. The actor shows the top k to the
+//! language model to choose from.
 
 use std::collections::HashMap;
 
@@ -96,6 +97,45 @@ impl Bm25 {
     }
 }
 
+/// The embedding index when its model loads, with BM25 behind it.
+pub struct Retriever {
+    bm25: Bm25,
+    embeddings: Option<crate::embedding::EmbeddingIndex>,
+}
+
+impl Retriever {
+    /// Embeddings from the model in `model_dir` when it loads; otherwise BM25 alone, with
+    /// the reason it stands in.
+    pub fn new(graph: &SkillGraph, model_dir: &std::path::Path) -> (Retriever, Option<String>) {
+        let embeddings = crate::embedding::Embedder::load(model_dir)
+            .and_then(|embedder| crate::embedding::EmbeddingIndex::new(embedder, graph));
+        let bm25 = Bm25::new(graph);
+        match embeddings {
+            Ok(index) => (Retriever { bm25, embeddings: Some(index) }, None),
+            Err(err) => (Retriever { bm25, embeddings: None }, Some(format!("{err}; ranking skills by BM25"))),
+        }
+    }
+
+    pub fn bm25_only(graph: &SkillGraph) -> Retriever {
+        Retriever { bm25: Bm25::new(graph), embeddings: None }
+    }
+
+    /// `embeddings (all-MiniLM-L6-v2)` or `BM25`.
+    pub fn name(&self) -> &'static str {
+        if self.embeddings.is_some() { "embeddings (all-MiniLM-L6-v2)" } else { "BM25" }
+    }
+
+    pub fn search(&self, query: &str, k: usize) -> Vec<Ranked> {
+        if let Some(index) = &self.embeddings {
+            match index.search(query, k) {
+                Ok(ranked) => return ranked,
+                Err(err) => tracing::warn!("{err}; ranking by BM25 instead"),
+            }
+        }
+        self.bm25.search(query, k)
+    }
+}
+
 /// A subgoal phrasing and the skill that should serve it.
 #[derive(Clone, Debug, serde::Deserialize)]
 pub struct Labelled {
@@ -121,7 +161,7 @@ pub fn accuracy(labelled: &[Labelled], search: impl Fn(&str, usize) -> Vec<Ranke
 }
 
 /// `craftIronPickaxe` as `craft Iron Pickaxe`.
-fn split_camel_case(name: &str) -> String {
+pub(crate) fn split_camel_case(name: &str) -> String {
     let mut out = String::new();
     for (i, c) in name.chars().enumerate() {
         if c.is_uppercase() && i > 0 {

@@ -58,6 +58,8 @@ pub struct Bot {
     pub(crate) events: Arc<crate::events::EventHub>,
     /// The container window the bot has open, if any (closed when dropped).
     pub(crate) open_window: Mutex<Option<azalea::container::ContainerHandle>>,
+    /// What each container the bot opened held when it was last open, by position.
+    pub(crate) seen_containers: Mutex<crate::containers::SeenContainers>,
     closed: std::sync::atomic::AtomicBool,
 }
 
@@ -108,6 +110,7 @@ impl Bot {
             link,
             events,
             open_window: Mutex::new(None),
+            seen_containers: Default::default(),
             closed: Default::default(),
         };
         bot.wait_for_nearby_chunks(opts.spawn_timeout.min(CHUNK_WAIT)).await;

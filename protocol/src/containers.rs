@@ -10,6 +10,13 @@ use crate::{BlockPos, Bot, ItemSlot, ProtocolError};
 /// Player slots every container window ends with (main inventory and hotbar).
 const PLAYER_SLOTS: usize = 36;
 
+/// The last contents seen of each container the bot opened, and which one is open now.
+#[derive(Default)]
+pub(crate) struct SeenContainers {
+    open_at: Option<BlockPos>,
+    contents: std::collections::BTreeMap<BlockPos, Vec<ItemSlot>>,
+}
+
 /// Which way items go.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "camelCase")]
@@ -33,6 +40,8 @@ impl Bot {
         let size = handle.slots().map(|slots| slots.len().saturating_sub(PLAYER_SLOTS)).unwrap_or_default();
         self.events.window_data.lock().expect("window data lock").clear();
         *self.open_window.lock().expect("window lock") = Some(handle);
+        self.seen_containers.lock().expect("seen containers lock").open_at = Some(pos);
+        self.remember_open_container();
         Ok(size)
     }
 
@@ -124,8 +133,24 @@ impl Bot {
         moved.ok_or_else(|| ProtocolError::Container(format!("the server did not move {wanted} {}", crate::inventory::item_name(id))))
     }
 
+    /// What each container the bot has opened held when it last saw it open (its contents
+    /// are known only from inside), by position.
+    pub fn seen_containers(&self) -> std::collections::BTreeMap<BlockPos, Vec<ItemSlot>> {
+        self.seen_containers.lock().expect("seen containers lock").contents.clone()
+    }
+
+    fn remember_open_container(&self) {
+        let Ok(items) = self.container_items() else { return };
+        let mut seen = self.seen_containers.lock().expect("seen containers lock");
+        if let Some(pos) = seen.open_at {
+            seen.contents.insert(pos, items);
+        }
+    }
+
     /// Closes the open container window, if any.
     pub fn close_window(&self) {
+        self.remember_open_container();
+        self.seen_containers.lock().expect("seen containers lock").open_at = None;
         if let Some(handle) = self.open_window.lock().expect("window lock").take() {
             handle.close();
         }

@@ -23,6 +23,29 @@ impl Bot {
         Ok(Vec3 { x: position.x, y: position.y, z: position.z })
     }
 
+    /// The distinct names of the loaded blocks other than air within `dx`, `dy` and `dz`
+    /// blocks of the bot's feet along each axis (a box, read under one lock).
+    pub fn block_names_around(&self, dx: i32, dy: i32, dz: i32) -> Result<std::collections::BTreeSet<String>, ProtocolError> {
+        let centre = BlockPos::from(self.position()?);
+        let world = self.shared_world()?;
+        let world = world.read();
+        let mut names = std::collections::BTreeSet::new();
+        for x in -dx..=dx {
+            for y in -dy..=dy {
+                for z in -dz..=dz {
+                    let pos = to_azalea(BlockPos::new(centre.x + x, centre.y + y, centre.z + z));
+                    if let Some(state) = world.get_block_state(pos) {
+                        let name = Box::<dyn BlockTrait>::from(state).id().to_string();
+                        if !matches!(name.as_str(), "air" | "cave_air" | "void_air") {
+                            names.insert(name);
+                        }
+                    }
+                }
+            }
+        }
+        Ok(names)
+    }
+
     /// The block at `pos`, or `None` where the chunk is not loaded.
     pub fn block_at(&self, pos: BlockPos) -> Result<Option<BlockInfo>, ProtocolError> {
         let state = self.shared_world()?.read().get_block_state(to_azalea(pos));

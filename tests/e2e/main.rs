@@ -1,6 +1,7 @@
 //! End-to-end tests: the real `odyssey` binary and engine against the bundled test server
 //! (flying-squid speaking Minecraft 26.1) on 127.0.0.1.
 
+mod agent_run;
 mod benchmark;
 mod bot_api;
 mod combat;

@@ -86,21 +86,31 @@ fn the_dot_export_renders_with_graphviz() {
     }
 }
 
+/// The embedded planner (no language model) maps the goal's item to mineDiamond through the
+/// graph, and the resolver runs its chain from an empty inventory.
 #[test]
-fn mine_diamond_from_an_empty_inventory_runs_the_chain_with_one_crafting_table() {
+fn the_embedded_planner_obtains_a_diamond_with_one_crafting_table() {
     let server = BundledServer::start_generated(5).unwrap();
-    let output = odyssey(&["exec", "mineDiamond", "--server", &server.address(), "--username", "miner", "--timeout", "900"]);
-    let report = exec_report(&output);
-    assert!(output.status.success(), "mineDiamond failed: {report:#}");
+    let dir = tempfile::tempdir().unwrap();
+    let trace = dir.path().join("trace.jsonl");
+    let trace_arg = trace.display().to_string();
+    let output = odyssey(&["run", "--goal", "obtain a diamond", "--server", &server.address(), "--username", "miner", "--trace", &trace_arg]);
+    let summary: serde_json::Value = serde_json::from_slice(&output.stdout).expect("a JSON summary");
+    assert!(output.status.success(), "{summary:#}\n{}", String::from_utf8_lossy(&output.stderr));
+    assert_eq!(summary["goal_met"], true);
+    assert_eq!(summary["completed"], serde_json::json!(["obtain 1 diamond"]));
+    assert_eq!(summary["final_inventory"]["diamond"], 1);
+    assert_eq!(summary["final_inventory"]["crafting_table"], 1, "one table made, carried from craft to craft");
+    let lines: Vec<serde_json::Value> = std::fs::read_to_string(&trace).unwrap().lines().map(|line| serde_json::from_str(line).unwrap()).collect();
+    let iteration = lines.iter().find(|line| line["event"] == "iteration").unwrap();
+    assert_eq!(iteration["choice"]["skill"], "mineDiamond");
+    assert_eq!(iteration["choice"]["chosen_by"], "planner");
+    let report = &iteration["run"];
     let ran: Vec<&str> = report["prerequisites"].as_array().unwrap().iter().map(|run| run["skill"].as_str().unwrap()).collect();
     assert_eq!(ran, MINE_DIAMOND_CHAIN[..12], "each prerequisite once, in order");
-    let count = |name: &str| count_of(&report["inventory_after"], name);
-    assert!(report["inventory_before"].as_array().unwrap().is_empty());
-    assert_eq!(count("diamond"), 1, "{report:#}");
-    // One table made, carried from craft to craft and back in the inventory at the end.
+    assert!(iteration["observation"]["inventory"].as_object().unwrap().is_empty());
     let tables_made = report["chat"].as_array().unwrap().iter().filter(|line| *line == "I crafted 1 crafting_table").count();
     assert_eq!(tables_made, 1, "{report:#}");
-    assert_eq!(count("crafting_table"), 1);
 }
 
 fn voyager_folder() -> String {

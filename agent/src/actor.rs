@@ -1,0 +1,82 @@
+//! The actor: which skill carries out a task. The retriever shortlists the k skills whose
+//! descriptions are closest to the task, and the language model picks one by name; without a
+//! model the best-ranked skill is taken.
+
+use graph::SkillGraph;
+use serde::Deserialize;
+
+use crate::llm::LlmClient;
+use crate::retrieval::Retriever;
+use crate::trace::{Exchange, ask};
+
+/// The skill to run and its arguments after `bot`.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct Choice {
+    pub skill: String,
+    pub args: Vec<serde_json::Value>,
+    /// `planner`, `model` or `retrieval`.
+    pub chosen_by: &'static str,
+    /// The shortlist, with scores.
+    pub candidates: Vec<crate::retrieval::Ranked>,
+}
+
+#[derive(Deserialize)]
+struct Answer {
+    #[serde(default)]
+    skill: String,
+    #[serde(default)]
+    args: Vec<serde_json::Value>,
+}
+
+pub struct Actor<'a> {
+    pub llm: Option<&'a LlmClient>,
+    pub graph: &'a SkillGraph,
+    pub retriever: &'a Retriever,
+    pub top_k: usize,
+}
+
+impl Actor<'_> {
+    /// The skill for `task`, or why none could be chosen.
+    pub async fn choose(
+        &self,
+        task: &crate::planner::Task,
+        last_skill: Option<&str>,
+        critique: Option<&str>,
+        exchanges: &mut Vec<Exchange>,
+    ) -> Result<Choice, String> {
+        if let Some(skill) = &task.skill {
+            return Ok(Choice { skill: skill.clone(), args: Vec::new(), chosen_by: "planner", candidates: Vec::new() });
+        }
+        let candidates = self.retriever.search(&task.text, self.top_k.max(1));
+        let Some(llm) = self.llm else {
+            let best = candidates.first().ok_or_else(|| format!("no skill matches the task {:?}", task.text))?;
+            return Ok(Choice { skill: best.skill.clone(), args: Vec::new(), chosen_by: "retrieval", candidates: candidates.clone() });
+        };
+        if candidates.is_empty() {
+            return Err(format!("no skill matches the task {:?}", task.text));
+        }
+        let described: Vec<_> = candidates
+            .iter()
+            .map(|ranked| {
+                let description = self.graph.skill(&ranked.skill).map(|skill| skill.meta.description.clone()).unwrap_or_default();
+                (ranked.clone(), description)
+            })
+            .collect();
+        let mut prompt = crate::prompts::actor(&task.text, &described, last_skill, critique);
+        let mut asked = 0;
+        loop {
+            asked += 1;
+            let answer: Answer = ask(llm, "actor", prompt.clone(), exchanges).await.map_err(|err| format!("the actor's answer: {err}"))?;
+            let skill = answer.skill.trim().to_string();
+            if self.graph.skill(&skill).is_some() {
+                return Ok(Choice { skill, args: answer.args, chosen_by: "model", candidates });
+            }
+            if asked == 2 {
+                let hint = graph::did_you_mean(&skill, self.graph.library.names());
+                return Err(format!("the model chose {skill:?}, which is not a skill{hint}"));
+            }
+            let raw = exchanges.last().and_then(|exchange| exchange.answers.last().cloned()).unwrap_or_default();
+            prompt.extend(crate::prompts::actor_correction(&raw, &skill, &described));
+        }
+    }
+}

@@ -1,0 +1,175 @@
+//! The planner: what to do next. With a language model it plans in one of three modes
+//! (a whole plan, the next task, the next novel task); without one, the goal's item is
+//! mapped to its skill through the graph (`goal.rs`).
+
+use std::collections::VecDeque;
+
+use graph::{Inventory, SkillGraph};
+use serde::Deserialize;
+
+use crate::goal::{Target, next_to_explore, provider};
+use crate::llm::LlmClient;
+use crate::observation::Observation;
+use crate::prompts::{History, Mode};
+use crate::trace::{Exchange, ask};
+
+/// How many times a skill may fail before the embedded planner gives up on it.
+const TRIES_PER_SKILL: usize = 3;
+/// Empty plans in a row before the run ends.
+const EMPTY_PLANS: usize = 2;
+
+/// Something to do; `skill` is set when the planner chose the skill itself.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct Task {
+    pub text: String,
+    pub skill: Option<String>,
+}
+
+#[derive(Debug, PartialEq)]
+pub enum Decision {
+    Do(Task),
+    /// Nothing to do this iteration (the model's answer was unusable); the run goes on.
+    Skip { reason: String },
+    GoalMet { reason: String },
+    /// The run cannot go on.
+    Stop { reason: String },
+}
+
+pub struct Planner {
+    mode: Mode,
+    goal: Option<String>,
+    /// The item the goal names, when it names one: its presence ends the run.
+    target: Option<Target>,
+    /// Long-term mode: the subgoals still to do.
+    queue: VecDeque<String>,
+    planned: bool,
+    empty_plans: usize,
+}
+
+#[derive(Deserialize)]
+struct PlanAnswer {
+    #[serde(default)]
+    plan: Vec<String>,
+}
+
+#[derive(Deserialize)]
+struct TaskAnswer {
+    #[serde(default)]
+    task: String,
+    #[serde(default)]
+    goal_met: bool,
+}
+
+impl Planner {
+    pub fn new(mode: Mode, goal: Option<String>) -> Planner {
+        let target = goal.as_deref().and_then(crate::goal::target);
+        Planner { mode, goal, target, queue: VecDeque::new(), planned: false, empty_plans: 0 }
+    }
+
+    pub fn target(&self) -> Option<&Target> {
+        self.target.as_ref()
+    }
+
+    /// The last task failed: a long-term plan is made again from the new state.
+    pub fn failed(&mut self) {
+        self.queue.clear();
+    }
+
+    pub async fn next(
+        &mut self,
+        llm: Option<&LlmClient>,
+        graph: &SkillGraph,
+        observation: &Observation,
+        past: &History<'_>,
+        exchanges: &mut Vec<Exchange>,
+    ) -> Decision {
+        if let Some(target) = &self.target
+            && observation.has(&target.item, target.count)
+        {
+            return Decision::GoalMet { reason: format!("the inventory holds {} {}", target.count, target.item) };
+        }
+        match llm {
+            Some(llm) => self.ask_model(llm, observation, past, exchanges).await,
+            None => self.embedded(graph, observation, past),
+        }
+    }
+
+    fn embedded(&self, graph: &SkillGraph, observation: &Observation, past: &History) -> Decision {
+        let inventory: Inventory = observation.inventory.iter().map(|(name, count)| (name.clone(), *count)).collect();
+        let Some(goal) = &self.goal else {
+            let tried: Vec<String> = past.completed.iter().chain(past.failed).cloned().collect();
+            return match next_to_explore(graph, &inventory, &tried) {
+                Some(skill) => Decision::Do(Task { text: skill.clone(), skill: Some(skill) }),
+                None => Decision::Stop { reason: "every skill that makes something new has been tried".into() },
+            };
+        };
+        let skill = match &self.target {
+            Some(target) => provider(graph, &target.item, &inventory).ok_or_else(|| format!("no skill yields {}", target.item)),
+            // No item named: the goal may name a skill's work ("hoe farmland").
+            None => crate::retrieval::Bm25::new(graph)
+                .search(goal, 1)
+                .pop()
+                .map(|hit| hit.skill)
+                .ok_or_else(|| format!("the goal {goal:?} names no item and matches no skill")),
+        };
+        match skill {
+            Ok(skill) if past.failed.iter().filter(|failed| **failed == skill).count() >= TRIES_PER_SKILL => {
+                Decision::Stop { reason: format!("{skill} failed {TRIES_PER_SKILL} times") }
+            }
+            Ok(skill) => {
+                let text = match &self.target {
+                    Some(target) => format!("obtain {} {}", target.count, target.item),
+                    None => goal.clone(),
+                };
+                Decision::Do(Task { text, skill: Some(skill) })
+            }
+            Err(reason) => Decision::Stop { reason },
+        }
+    }
+
+    async fn ask_model(&mut self, llm: &LlmClient, observation: &Observation, past: &History<'_>, exchanges: &mut Vec<Exchange>) -> Decision {
+        let prompt = crate::prompts::planner(self.mode, self.goal.as_deref(), observation, past);
+        match self.mode {
+            Mode::LongTerm => {
+                if self.queue.is_empty() {
+                    if self.planned && self.target.is_none() && past.critique.is_none() {
+                        return Decision::GoalMet { reason: "every subgoal of the plan is done".into() };
+                    }
+                    let plan = match ask::<PlanAnswer>(llm, "planner", prompt, exchanges).await {
+                        Ok(answer) => answer.plan,
+                        Err(err) => return Decision::Skip { reason: format!("the planner's answer: {err}") },
+                    };
+                    self.planned = true;
+                    self.queue = plan.into_iter().map(|task| task.trim().to_string()).filter(|task| !task.is_empty()).collect();
+                }
+                match self.queue.pop_front() {
+                    Some(text) => {
+                        self.empty_plans = 0;
+                        Decision::Do(Task { text, skill: None })
+                    }
+                    None => self.empty_plan(),
+                }
+            }
+            Mode::Dynamic | Mode::Explore => match ask::<TaskAnswer>(llm, "planner", prompt, exchanges).await {
+                Ok(answer) if answer.goal_met && self.mode == Mode::Dynamic => {
+                    Decision::GoalMet { reason: "the planner judged the goal met".into() }
+                }
+                Ok(answer) if answer.task.trim().is_empty() => self.empty_plan(),
+                Ok(answer) => {
+                    self.empty_plans = 0;
+                    Decision::Do(Task { text: answer.task.trim().to_string(), skill: None })
+                }
+                Err(err) => Decision::Skip { reason: format!("the planner's answer: {err}") },
+            },
+        }
+    }
+
+    fn empty_plan(&mut self) -> Decision {
+        self.empty_plans += 1;
+        if self.empty_plans >= EMPTY_PLANS {
+            Decision::Stop { reason: format!("the planner gave no task {EMPTY_PLANS} times in a row") }
+        } else {
+            Decision::Skip { reason: "the planner gave no task; asking again".into() }
+        }
+    }
+}

@@ -1,0 +1,341 @@
+//! `odyssey run`: the agent's loop. Each iteration observes, asks the planner for a task, the
+//! actor for a skill, runs it through the resolver, observes again and asks the critic,
+//! within an iteration and a game-tick budget. A lost connection is regained with backoff,
+//! and the run goes on; every step is written to the trace.
+
+use std::path::PathBuf;
+use std::sync::Arc;
+use std::time::{Duration, Instant};
+
+use engine::{Engine, SkillLibrary};
+use protocol::{Bot, ConnectOptions};
+use serde::Serialize;
+
+use crate::bundled_server::World;
+use crate::exec::ExecError;
+use crate::llm::{LlmClient, LlmConfig};
+use crate::observation::{InventoryDiff, Observation, Observer};
+use crate::planner::{Decision, Planner, Task};
+use crate::prompts::{CriticInput, History, Mode};
+use crate::retrieval::Retriever;
+use crate::trace::{Exchange, Trace};
+
+/// Iterations in a row without a task before the run ends.
+const IDLE_ITERATIONS: usize = 3;
+/// The longest wait between reconnection attempts.
+const MAX_BACKOFF: Duration = Duration::from_secs(30);
+
+#[derive(Clone, Debug)]
+pub struct RunOptions {
+    /// `None` explores.
+    pub goal: Option<String>,
+    pub mode: Mode,
+    /// `None` runs the embedded planner, with no language model.
+    pub llm: Option<LlmConfig>,
+    pub top_k: usize,
+    pub max_iterations: usize,
+    /// Game ticks the run may take (20 a second), when limited.
+    pub max_ticks: Option<u64>,
+    /// Seconds one task may run, prerequisites included.
+    pub task_limit: Duration,
+    pub trace: Option<PathBuf>,
+    pub reconnect_tries: u32,
+    /// Waited before the first reconnection attempt, doubled before each next one.
+    pub reconnect_backoff: Duration,
+    pub server: Option<String>,
+    pub world: World,
+    pub username: String,
+    pub skills_dirs: Vec<PathBuf>,
+    pub embedding_model: PathBuf,
+}
+
+/// What the run did, printed at its end and written last to the trace.
+#[derive(Clone, Debug, Serialize)]
+pub struct Summary {
+    pub goal: Option<String>,
+    pub mode: Mode,
+    pub model: String,
+    pub retriever: String,
+    pub server: String,
+    pub goal_met: bool,
+    /// Why the run ended.
+    pub ended: String,
+    pub iterations: usize,
+    pub completed: Vec<String>,
+    pub failed: Vec<String>,
+    pub reconnects: u32,
+    pub seconds: f64,
+    pub ticks: u64,
+    pub final_inventory: std::collections::BTreeMap<String, u32>,
+}
+
+#[derive(Serialize)]
+#[serde(tag = "event", rename_all = "snake_case")]
+enum Line<'a> {
+    Start { goal: Option<&'a str>, mode: Mode, model: &'a str, retriever: &'a str, retriever_note: Option<&'a str>, server: &'a str },
+    Iteration(Box<IterationRecord>),
+    Disconnected { iteration: usize, reason: String },
+    Reconnected { iteration: usize, tries: u32, seconds: f64 },
+    End(&'a Summary),
+}
+
+#[derive(Serialize)]
+struct IterationRecord {
+    iteration: usize,
+    observation: Observation,
+    exchanges: Vec<Exchange>,
+    task: Option<Task>,
+    /// Why nothing ran, when nothing did.
+    skipped: Option<String>,
+    choice: Option<crate::actor::Choice>,
+    run: Option<engine::ResolvedRun>,
+    inventory_diff: Option<InventoryDiff>,
+    verdict: Option<crate::critic::Verdict>,
+    timings: Timings,
+    ticks: u64,
+}
+
+#[derive(Default, Serialize)]
+struct Timings {
+    plan: f64,
+    act: f64,
+    run: f64,
+    critique: f64,
+}
+
+/// The bot and the engine driving it; made again after a lost connection.
+struct Session {
+    bot: Arc<Bot>,
+    engine: Engine,
+}
+
+impl Session {
+    async fn open(address: &str, username: &str, library: SkillLibrary, observer: &Observer) -> Result<Session, ExecError> {
+        let bot = Arc::new(Bot::connect(ConnectOptions::new(address, username)).await?);
+        let engine = Engine::start(bot.clone(), library)?;
+        observer.attach(&bot);
+        Ok(Session { bot, engine })
+    }
+}
+
+pub async fn run(options: RunOptions) -> Result<Summary, ExecError> {
+    let started = Instant::now();
+    let library = SkillLibrary::load(&options.skills_dirs)?;
+    let graph = library.graph.clone();
+    let (retriever, retriever_note) = match options.llm {
+        Some(_) => Retriever::new(&graph, &options.embedding_model),
+        None => (Retriever::bm25_only(&graph), None),
+    };
+    if let Some(note) = &retriever_note {
+        tracing::warn!("{note}");
+    }
+    let llm = options.llm.clone().map(LlmClient::new);
+    let model = llm.as_ref().map(|llm| llm.model().to_string()).unwrap_or_else(|| "none: the embedded planner".into());
+    let mut trace = Trace::create(options.trace.as_deref()).map_err(ExecError::Trace)?;
+    let (_bundled, address, bot) = crate::exec::connect(options.server.as_deref(), options.world, &options.username).await?;
+    let observer = Observer::default();
+    observer.attach(&bot);
+    let mut session = Session { engine: Engine::start(bot.clone(), library)?, bot };
+    trace.write(&Line::Start {
+        goal: options.goal.as_deref(),
+        mode: options.mode,
+        model: &model,
+        retriever: retriever.name(),
+        retriever_note: retriever_note.as_deref(),
+        server: &address,
+    });
+
+    let mut planner = Planner::new(options.mode, options.goal.clone());
+    let actor = crate::actor::Actor { llm: llm.as_ref(), graph: &graph, retriever: &retriever, top_k: options.top_k };
+    let (mut completed, mut failed) = (Vec::<String>::new(), Vec::<String>::new());
+    let (mut critique, mut last_skill): (Option<String>, Option<String>) = (None, None);
+    let (mut ticks, mut reconnects, mut idle, mut goal_met) = (0u64, 0u32, 0usize, false);
+    let mut iteration = 0;
+    let ended = loop {
+        if iteration >= options.max_iterations {
+            break format!("the budget of {} iterations is spent", options.max_iterations);
+        }
+        if let Some(limit) = options.max_ticks.filter(|limit| ticks >= *limit) {
+            break format!("the budget of {limit} game ticks is spent");
+        }
+        iteration += 1;
+        let before = match observe_or_reconnect(&mut session, &observer, &address, &options, iteration, &mut trace, &mut reconnects).await {
+            Ok(observation) => observation,
+            Err(reason) => break reason,
+        };
+        let mut record = IterationRecord {
+            iteration,
+            observation: before.clone(),
+            exchanges: Vec::new(),
+            task: None,
+            skipped: None,
+            choice: None,
+            run: None,
+            inventory_diff: None,
+            verdict: None,
+            timings: Timings::default(),
+            ticks: 0,
+        };
+        let past = History { completed: &completed, failed: &failed, critique: critique.as_deref() };
+        let clock = Instant::now();
+        let decision = planner.next(llm.as_ref(), &graph, &before, &past, &mut record.exchanges).await;
+        record.timings.plan = clock.elapsed().as_secs_f64();
+        let task = match decision {
+            Decision::Do(task) => task,
+            Decision::GoalMet { reason } => {
+                goal_met = true;
+                iteration -= 1;
+                break reason;
+            }
+            Decision::Stop { reason } => {
+                record.skipped = Some(reason.clone());
+                trace.write(&Line::Iteration(Box::new(record)));
+                break reason;
+            }
+            Decision::Skip { reason } => {
+                idle += 1;
+                record.skipped = Some(reason.clone());
+                eprintln!("iteration {iteration}: {reason}");
+                trace.write(&Line::Iteration(Box::new(record)));
+                if idle >= IDLE_ITERATIONS {
+                    break format!("no task for {IDLE_ITERATIONS} iterations in a row; the last time: {reason}");
+                }
+                continue;
+            }
+        };
+        idle = 0;
+        record.task = Some(task.clone());
+        let clock = Instant::now();
+        let choice = actor.choose(&task, last_skill.as_deref(), critique.as_deref(), &mut record.exchanges).await;
+        record.timings.act = clock.elapsed().as_secs_f64();
+        let choice = match choice {
+            Ok(choice) => choice,
+            Err(reason) => {
+                eprintln!("iteration {iteration}: {}: {reason}", task.text);
+                failed.push(task.text.clone());
+                critique = Some(reason.clone());
+                planner.failed();
+                record.skipped = Some(reason);
+                trace.write(&Line::Iteration(Box::new(record)));
+                continue;
+            }
+        };
+        let limit = match options.max_ticks {
+            Some(limit) => options.task_limit.min(Duration::from_millis(limit.saturating_sub(ticks) * 50)),
+            None => options.task_limit,
+        };
+        let clock = Instant::now();
+        let outcome = session.engine.run_resolved(&choice.skill, choice.args.clone(), limit).await?;
+        record.timings.run = clock.elapsed().as_secs_f64();
+        let after = match observer.observe(&session.bot) {
+            Ok(after) => after,
+            // The server went away during the skill: the next iteration reconnects.
+            Err(err) => {
+                let reason = format!("{}: {err}", choice.skill);
+                eprintln!("iteration {iteration}: {reason}");
+                failed.push(task.text.clone());
+                critique = Some(reason);
+                planner.failed();
+                record.choice = Some(choice);
+                record.run = Some(outcome);
+                trace.write(&Line::Iteration(Box::new(record)));
+                continue;
+            }
+        };
+        record.ticks = match (before.status.world_age, after.status.world_age) {
+            (Some(was), Some(is)) if is >= was => is - was,
+            _ => (record.timings.run * 20.0) as u64,
+        };
+        ticks += record.ticks;
+        let diff = InventoryDiff::between(&before.inventory, &after.inventory);
+        let report = match &outcome.outcome.error {
+            Some(error) => format!("failed: {}", error.message),
+            None => format!("returned {}; said: {}", outcome.outcome.result, outcome.outcome.chat.join(" | ")),
+        };
+        let input = CriticInput { task: &task.text, skill: &choice.skill, report: &report, before: &before, after: &after, diff: &diff };
+        let clock = Instant::now();
+        let error = outcome.outcome.error.as_ref().map(|error| error.message.clone());
+        let verdict = crate::critic::judge(llm.as_ref(), &graph, &input, outcome.outcome.success, error.as_deref(), &mut record.exchanges).await;
+        record.timings.critique = clock.elapsed().as_secs_f64();
+        let done = if verdict.success { "done" } else { "failed" };
+        eprintln!("iteration {iteration}: {} -> {} {done} ({:.1} s) {}", task.text, choice.skill, record.timings.run, diff.describe());
+        if verdict.success {
+            completed.push(task.text.clone());
+            critique = None;
+        } else {
+            failed.push(task.text.clone());
+            critique = Some(verdict.critique.clone());
+            planner.failed();
+        }
+        last_skill = Some(choice.skill.clone());
+        record.choice = Some(choice);
+        record.run = Some(outcome);
+        record.inventory_diff = Some(diff);
+        record.verdict = Some(verdict);
+        trace.write(&Line::Iteration(Box::new(record)));
+    };
+    let final_inventory = observer.observe(&session.bot).map(|observation| observation.inventory).unwrap_or_default();
+    let goal_met = goal_met
+        || planner.target().is_some_and(|target| final_inventory.get(&target.item).is_some_and(|count| *count >= target.count));
+    session.bot.disconnect();
+    let summary = Summary {
+        goal: options.goal.clone(),
+        mode: options.mode,
+        model,
+        retriever: retriever.name().into(),
+        server: address,
+        goal_met,
+        ended,
+        iterations: iteration,
+        completed,
+        failed,
+        reconnects,
+        seconds: started.elapsed().as_secs_f64(),
+        ticks,
+        final_inventory,
+    };
+    trace.write(&Line::End(&summary));
+    Ok(summary)
+}
+
+/// Observes the bot; when its connection is gone, connects again with backoff first.
+/// `Err` is why the run must end.
+async fn observe_or_reconnect(
+    session: &mut Session,
+    observer: &Observer,
+    address: &str,
+    options: &RunOptions,
+    iteration: usize,
+    trace: &mut Trace,
+    reconnects: &mut u32,
+) -> Result<Observation, String> {
+    match observer.observe(&session.bot) {
+        Ok(observation) => return Ok(observation),
+        Err(err) if session.bot.is_connected() => return Err(format!("cannot observe the bot: {err}")),
+        Err(err) => {
+            eprintln!("iteration {iteration}: the connection is lost ({err}); reconnecting");
+            trace.write(&Line::Disconnected { iteration, reason: err.to_string() });
+        }
+    }
+    let started = Instant::now();
+    let mut wait = options.reconnect_backoff;
+    let mut last_error = String::new();
+    for tries in 1..=options.reconnect_tries {
+        tokio::time::sleep(wait).await;
+        wait = (wait * 2).min(MAX_BACKOFF);
+        match Session::open(address, &options.username, session.engine.library(), observer).await {
+            Ok(fresh) => {
+                *session = fresh;
+                *reconnects += 1;
+                eprintln!("iteration {iteration}: reconnected after {tries} tries");
+                trace.write(&Line::Reconnected { iteration, tries, seconds: started.elapsed().as_secs_f64() });
+                return observer.observe(&session.bot).map_err(|err| format!("cannot observe the bot: {err}"));
+            }
+            Err(err) => {
+                tracing::warn!("reconnection {tries} of {}: {err}", options.reconnect_tries);
+                last_error = err.to_string();
+            }
+        }
+    }
+    Err(format!("the server at {address} went away and {} reconnection tries failed; the last: {last_error}", options.reconnect_tries))
+}
