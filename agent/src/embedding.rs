@@ -63,6 +63,12 @@ impl Embedder {
         Ok(Embedder { model, tokenizer, dir: dir.to_path_buf() })
     }
 
+    /// What tells this model's vectors from another's: its folder and the size of its weights.
+    fn identity(&self) -> String {
+        let size = std::fs::metadata(self.dir.join("model.safetensors")).map(|meta| meta.len()).unwrap_or_default();
+        format!("{} ({size} bytes)", self.dir.display())
+    }
+
     /// One unit-length vector per text: the mean of its token embeddings.
     pub fn embed(&self, texts: &[String]) -> Result<Vec<Vec<f32>>, EmbeddingError> {
         let mut vectors = Vec::with_capacity(texts.len());
@@ -96,6 +102,45 @@ impl Embedder {
     }
 }
 
+/// Where skill vectors are kept between runs: `$XDG_CACHE_HOME/odyssey` or `~/.cache/odyssey`.
+pub fn default_cache() -> Option<PathBuf> {
+    let base = std::env::var_os("XDG_CACHE_HOME").map(PathBuf::from).or_else(|| std::env::home_dir().map(|home| home.join(".cache")))?;
+    Some(base.join("odyssey").join("skill-vectors.json"))
+}
+
+/// Vectors by the text they embed, for one model.
+#[derive(Default, serde::Serialize, serde::Deserialize)]
+struct VectorCache {
+    model: String,
+    vectors: std::collections::HashMap<String, Vec<f32>>,
+}
+
+impl VectorCache {
+    /// What `path` holds for `model`; nothing when it is absent, unreadable or another model's.
+    fn read(path: &Path, model: &str) -> VectorCache {
+        std::fs::read_to_string(path)
+            .ok()
+            .and_then(|text| serde_json::from_str::<VectorCache>(&text).ok())
+            .filter(|cache| cache.model == model)
+            .unwrap_or_default()
+    }
+
+    /// Replaces the file whole (written aside, then renamed); a cache that cannot be written
+    /// only costs the next run the time to embed again.
+    fn write(&mut self, path: &Path, model: String) {
+        self.model = model;
+        let aside = path.with_extension("json.partial");
+        let written = path
+            .parent()
+            .map_or(Ok(()), std::fs::create_dir_all)
+            .and_then(|()| std::fs::write(&aside, serde_json::to_vec(self).expect("vectors serialise")))
+            .and_then(|()| std::fs::rename(&aside, path));
+        if let Err(err) = written {
+            tracing::warn!("cannot keep the skill vectors in {}: {err}", path.display());
+        }
+    }
+}
+
 /// What is embedded of a skill: its name in words, then its description.
 fn document(name: &str, description: &str) -> String {
     format!("{}: {description}", split_camel_case(name).to_lowercase())
@@ -109,8 +154,9 @@ pub struct EmbeddingIndex {
 }
 
 impl EmbeddingIndex {
-    /// Embeds every skill but the primitives, as the BM25 index holds them.
-    pub fn new(embedder: Embedder, graph: &SkillGraph) -> Result<EmbeddingIndex, EmbeddingError> {
+    /// Embeds every skill but the primitives, as the BM25 index holds them; vectors of texts
+    /// embedded before come from the cache (`cache`, when given).
+    pub fn new(embedder: Embedder, graph: &SkillGraph, cache: Option<&Path>) -> Result<EmbeddingIndex, EmbeddingError> {
         let (skills, texts): (Vec<String>, Vec<String>) = graph
             .library
             .skills
@@ -118,7 +164,17 @@ impl EmbeddingIndex {
             .filter(|skill| skill.category != "primitive")
             .map(|skill| (skill.name.clone(), document(&skill.name, &skill.meta.description)))
             .unzip();
-        let vectors = embedder.embed(&texts)?;
+        let model = embedder.identity();
+        let mut cached = cache.map(|path| VectorCache::read(path, &model)).unwrap_or_default();
+        let missing: Vec<String> = texts.iter().filter(|text| !cached.vectors.contains_key(*text)).cloned().collect();
+        if !missing.is_empty() {
+            cached.vectors.extend(missing.iter().cloned().zip(embedder.embed(&missing)?));
+            cached.vectors.retain(|text, _| texts.contains(text));
+            if let Some(path) = cache {
+                cached.write(path, model);
+            }
+        }
+        let vectors = texts.iter().map(|text| cached.vectors[text].clone()).collect();
         Ok(EmbeddingIndex { embedder, skills, vectors })
     }
 
@@ -147,7 +203,7 @@ mod tests {
     fn bundled() -> EmbeddingIndex {
         let (library, _) = graph::Library::load(&[PathBuf::from(crate::DEFAULT_SKILLS_DIR)]).unwrap();
         let embedder = Embedder::load(&Embedder::default_dir()).unwrap_or_else(|err| panic!("{err}"));
-        EmbeddingIndex::new(embedder, &graph::SkillGraph::build(library).0).unwrap()
+        EmbeddingIndex::new(embedder, &graph::SkillGraph::build(library).0, None).unwrap()
     }
 
     #[test]
@@ -168,6 +224,29 @@ mod tests {
         let (top1, top5) = crate::retrieval::accuracy(&labelled, |query, k| index.search(query, k).unwrap());
         println!("embeddings: top-1 {:.1}%, top-5 {:.1}%", 100.0 * top1, 100.0 * top5);
         assert!(top5 >= 0.8 && top1 >= 0.5, "top-1 {top1:.2}, top-5 {top5:.2}");
+    }
+
+    #[test]
+    fn cached_vectors_are_those_embedded_and_follow_edits() {
+        let (library, _) = graph::Library::load(&[PathBuf::from(crate::DEFAULT_SKILLS_DIR)]).unwrap();
+        let graph = graph::SkillGraph::build(library.clone()).0;
+        let dir = tempfile::tempdir().unwrap();
+        let cache = dir.path().join("vectors.json");
+        let load = || Embedder::load(&Embedder::default_dir()).unwrap();
+        let fresh = EmbeddingIndex::new(load(), &graph, Some(&cache)).unwrap();
+        let again = EmbeddingIndex::new(load(), &graph, Some(&cache)).unwrap();
+        let close = |a: &[f32], b: &[f32]| a.iter().zip(b).all(|(x, y)| (x - y).abs() < 1e-5);
+        assert!(fresh.vectors.iter().zip(&again.vectors).all(|(a, b)| close(a, b)));
+        // A changed description is embedded anew, and the text it replaced leaves the cache.
+        let mut library = library;
+        library.skills.get_mut("mineWoodLog").unwrap().meta.description = "Fells trees.".into();
+        let edited = graph::SkillGraph::build(library).0;
+        let after_edit = EmbeddingIndex::new(load(), &edited, Some(&cache)).unwrap();
+        let at = after_edit.skills.iter().position(|skill| skill == "mineWoodLog").unwrap();
+        assert!(close(&after_edit.vectors[at], &load().embed(&[document("mineWoodLog", "Fells trees.")]).unwrap()[0]));
+        let kept = VectorCache::read(&cache, &load().identity());
+        assert_eq!(kept.vectors.len(), after_edit.skills.len());
+        assert!(VectorCache::read(&cache, "another model").vectors.is_empty());
     }
 
     #[test]

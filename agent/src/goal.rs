@@ -73,9 +73,28 @@ pub fn provider(graph: &SkillGraph, item: &str, inventory: &Inventory) -> Option
         .map(|(_, name)| name.clone())
 }
 
+/// What the bot has seen: block names and creature names.
+#[derive(Default)]
+pub struct Seen<'a> {
+    pub blocks: Vec<&'a str>,
+    pub creatures: Vec<&'a str>,
+}
+
+impl Seen<'_> {
+    /// Whether the skill's work is in sight: a block it yields, or a creature its name names.
+    fn serves(&self, skill: &graph::Skill) -> bool {
+        let name = skill.name.to_lowercase();
+        skill.meta.yields.iter().any(|made| {
+            let pattern = graph::ItemPattern::One(made.item.clone());
+            self.blocks.iter().any(|block| pattern.matches(block))
+        }) || self.creatures.iter().any(|creature| name.contains(&creature.replace('_', "")))
+    }
+}
+
 /// The next skill to learn: of the skills not yet tried that yield something the bot lacks
-/// and can be planned from its inventory, the one with the fewest steps (then by name).
-pub fn next_to_explore(graph: &SkillGraph, inventory: &Inventory, tried: &[String]) -> Option<String> {
+/// and can be planned from its inventory, one whose work is in sight first, then the one
+/// with the fewest steps (then by name).
+pub fn next_to_explore(graph: &SkillGraph, inventory: &Inventory, tried: &[String], seen: &Seen) -> Option<String> {
     graph
         .library
         .skills
@@ -85,9 +104,12 @@ pub fn next_to_explore(graph: &SkillGraph, inventory: &Inventory, tried: &[Strin
             !skill.meta.yields.is_empty()
                 && skill.meta.yields.iter().all(|made| inventory.count(&graph::ItemPattern::One(made.item.clone())) == 0)
         })
-        .filter_map(|skill| Some((graph.plan(&skill.name, inventory, DEFAULT_MAX_DEPTH).ok()?.steps.len(), &skill.name)))
+        .filter_map(|skill| {
+            let steps = graph.plan(&skill.name, inventory, DEFAULT_MAX_DEPTH).ok()?.steps.len();
+            Some((!seen.serves(skill), steps, &skill.name))
+        })
         .min()
-        .map(|(_, name)| name.clone())
+        .map(|(_, _, name)| name.clone())
 }
 
 #[cfg(test)]
@@ -127,12 +149,19 @@ mod tests {
     #[test]
     fn exploring_starts_with_the_cheapest_new_skill_and_moves_on() {
         let graph = bundled();
-        let first = next_to_explore(&graph, &Inventory::default(), &[]).unwrap();
+        let nothing = Seen::default();
+        let first = next_to_explore(&graph, &Inventory::default(), &[], &nothing).unwrap();
         assert_eq!(graph.plan(&first, &Inventory::default(), DEFAULT_MAX_DEPTH).unwrap().steps.len(), 1, "{first}");
-        let second = next_to_explore(&graph, &Inventory::default(), std::slice::from_ref(&first)).unwrap();
+        let second = next_to_explore(&graph, &Inventory::default(), std::slice::from_ref(&first), &nothing).unwrap();
         assert_ne!(first, second);
         let logs: Inventory = [("oak_log", 4)].into_iter().collect();
-        let with_logs = next_to_explore(&graph, &logs, &[]).unwrap();
+        let with_logs = next_to_explore(&graph, &logs, &[], &nothing).unwrap();
         assert!(graph.skill(&with_logs).unwrap().meta.yields.iter().all(|made| made.item != "*_log"), "{with_logs}");
+        // What is in sight comes first.
+        let trees = Seen { blocks: vec!["grass_block", "birch_log"], creatures: vec![] };
+        assert_eq!(next_to_explore(&graph, &Inventory::default(), &[], &trees).as_deref(), Some("mineWoodLog"));
+        let cows = Seen { blocks: vec![], creatures: vec!["cow"] };
+        let for_cows = next_to_explore(&graph, &Inventory::default(), &[], &cows).unwrap();
+        assert!(for_cows.to_lowercase().contains("cow"), "{for_cows}");
     }
 }

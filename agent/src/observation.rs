@@ -303,6 +303,59 @@ mod tests {
         assert_eq!(buckets, ["sunrise", "sunrise", "day", "noon", "sunset", "night", "midnight", "sunrise", "sunrise"]);
     }
 
+    fn observation(voxels: &[&str]) -> Observation {
+        Observation {
+            status: Status {
+                name: "bot".into(),
+                health: 14.0,
+                food: 9,
+                saturation: 0.0,
+                oxygen: 300,
+                position: Vec3 { x: 1.0, y: -30.0, z: 2.0 },
+                velocity: Vec3::default(),
+                yaw: 0.0,
+                pitch: 0.0,
+                on_ground: true,
+                equipment: [None, Some("iron_chestplate".into()), None, None, Some("stone_pickaxe".into()), None],
+                is_in_water: false,
+                is_in_lava: false,
+                is_in_web: false,
+                biome: "plains".into(),
+                entities: BTreeMap::from([("zombie".to_string(), 9.4), ("bat".to_string(), 3.0)]),
+                time_of_day: "night".into(),
+                inventory_used: 2,
+                world_age: Some(100),
+            },
+            inventory: BTreeMap::from([("coal".to_string(), 3), ("stone_pickaxe".to_string(), 1)]),
+            voxels: voxels.iter().map(|name| name.to_string()).collect(),
+            block_records: BTreeSet::from(["oak_log".to_string()]),
+            nearby_chests: BTreeMap::from([("(1, -30, 4)".to_string(), ChestContents::Unknown("Unknown"))]),
+            chat: vec!["<alex> hi".into()],
+        }
+    }
+
+    #[test]
+    fn the_prompt_text_shows_each_field_and_calls_a_cave_underground() {
+        let text = observation(&["stone", "iron_ore"]).describe();
+        for line in [
+            "Surroundings: underground (biome plains), night",
+            "Blocks nearby: iron_ore, stone",
+            "Blocks seen earlier: oak_log",
+            "Creatures nearby (nearest first): bat (3 m), zombie (9 m)",
+            "Health: 14/20, food: 9/20",
+            "Equipment: head: nothing, chest: iron_chestplate, legs: nothing, feet: nothing, main hand: stone_pickaxe, off hand: nothing",
+            "Inventory (2/36 slots used): coal x3, stone_pickaxe x1",
+            "Chests: (1, -30, 4): not looked into yet",
+            "Chat: <alex> hi",
+        ] {
+            assert!(text.lines().any(|shown| shown == line), "no line {line:?} in:\n{text}");
+        }
+        assert_eq!(observation(&["grass_block", "stone"]).surroundings(), "plains");
+        let json = serde_json::to_value(observation(&[])).unwrap();
+        assert_eq!(json["nearbyChests"]["(1, -30, 4)"], "Unknown");
+        assert_eq!(json["status"]["equipment"][4], "stone_pickaxe");
+    }
+
     #[test]
     fn inventory_diffs_list_gains_and_losses_by_name() {
         let before = BTreeMap::from([("oak_log".to_string(), 3), ("dirt".to_string(), 1)]);

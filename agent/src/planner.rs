@@ -98,7 +98,11 @@ impl Planner {
         let inventory: Inventory = observation.inventory.iter().map(|(name, count)| (name.clone(), *count)).collect();
         let Some(goal) = &self.goal else {
             let tried: Vec<String> = past.completed.iter().chain(past.failed).cloned().collect();
-            return match next_to_explore(graph, &inventory, &tried) {
+            let seen = crate::goal::Seen {
+                blocks: observation.voxels.iter().chain(&observation.block_records).map(String::as_str).collect(),
+                creatures: observation.status.entities.keys().map(String::as_str).collect(),
+            };
+            return match next_to_explore(graph, &inventory, &tried, &seen) {
                 Some(skill) => Decision::Do(Task { text: skill.clone(), skill: Some(skill) }),
                 None => Decision::Stop { reason: "every skill that makes something new has been tried".into() },
             };

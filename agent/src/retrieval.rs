@@ -108,7 +108,7 @@ impl Retriever {
     /// the reason it stands in.
     pub fn new(graph: &SkillGraph, model_dir: &std::path::Path) -> (Retriever, Option<String>) {
         let embeddings = crate::embedding::Embedder::load(model_dir)
-            .and_then(|embedder| crate::embedding::EmbeddingIndex::new(embedder, graph));
+            .and_then(|embedder| crate::embedding::EmbeddingIndex::new(embedder, graph, crate::embedding::default_cache().as_deref()));
         let bm25 = Bm25::new(graph);
         match embeddings {
             Ok(index) => (Retriever { bm25, embeddings: Some(index) }, None),

@@ -269,3 +269,39 @@ fn a_run_survives_the_server_going_away_and_coming_back() {
     let after = ran.trace[lost + 2..].iter().find(|line| line["event"] == "iteration").unwrap();
     assert_eq!(after["verdict"]["success"], true, "{after:#}");
 }
+
+#[test]
+fn exploring_with_a_model_asks_for_novel_tasks_until_the_tick_budget_is_spent() {
+    let llm = ScriptedLlm::start(json!([
+        answer(&["There is no fixed goal"], json!({ "reasoning": "grass is near", "task": "dig 1 grass block" })),
+        dig_grass(),
+        success(),
+    ]));
+    let (_dir, trace) = trace_file();
+    let ran = run(&run_args(&llm.url, &trace, &["--explore", "--world", "flat", "--max-ticks", "60", "--max-iterations", "20"]));
+    assert!(ran.output.status.success(), "{:#}", ran.summary);
+    assert_eq!(ran.summary["mode"], "explore");
+    assert_eq!(ran.summary["ended"], "the budget of 60 game ticks is spent");
+    assert!(ran.summary["ticks"].as_u64().unwrap() >= 60);
+    let iterations = ran.iterations();
+    assert!(iterations.len() >= 2 && iterations.len() < 20, "{} iterations", iterations.len());
+    // Each iteration asks for the next task, with what was done so far.
+    assert!(iterations.iter().all(|iteration| roles(iteration)[0] == "planner"));
+    assert!(iterations[1]["exchanges"][0]["prompt"].to_string().contains("Done so far: dig 1 grass block"));
+}
+
+#[test]
+fn the_embedded_planner_explores_a_new_skill_each_iteration() {
+    let (_dir, trace) = trace_file();
+    let trace_arg = trace.display().to_string();
+    let output = crate::support::odyssey(&["run", "--explore", "--world", "generated", "--seed", "4", "--max-iterations", "2", "--trace", &trace_arg]);
+    let ran = finished(output, &trace);
+    assert!(ran.output.status.success(), "{:#}", ran.summary);
+    assert_eq!(ran.summary["model"], "none: the embedded planner");
+    let skills: Vec<&str> = ran.iterations().iter().map(|iteration| iteration["choice"]["skill"].as_str().unwrap()).collect();
+    assert_eq!(skills.len(), 2);
+    assert_ne!(skills[0], skills[1]);
+    // What it tried was in sight, so it was done.
+    assert_eq!(ran.summary["completed"].as_array().unwrap().len(), 2, "{:#}", ran.summary);
+    assert!(ran.iterations().iter().all(|iteration| iteration["choice"]["chosen_by"] == "planner" && iteration["exchanges"] == json!([])));
+}

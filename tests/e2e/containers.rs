@@ -6,7 +6,7 @@ use serde_json::json;
 
 use crate::support::run_skill;
 
-const USE_CHEST: &str = r#"
+pub const USE_CHEST: &str = r#"
 async function useChest(bot) {
   bot.chat(`/give ${bot.username} chest 1`);
   bot.chat(`/give ${bot.username} cobblestone 20`);

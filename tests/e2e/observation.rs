@@ -1,0 +1,40 @@
+//! What the agent observes, read from a real bot on the test server: status, inventory,
+//! nearby blocks, creatures, and a chest's contents once the bot has looked inside.
+
+use std::sync::Arc;
+use std::time::Duration;
+
+use agent::bundled_server::BundledServer;
+use agent::observation::{ChestContents, Observer};
+
+use crate::support::{connect, runtime, wait_until};
+
+#[test]
+fn an_observation_shows_the_chest_the_bot_filled_and_the_cow_beside_it() {
+    let server = BundledServer::start().unwrap();
+    let runtime = runtime();
+    let bot = Arc::new(connect(&runtime, &server.address(), "watcher"));
+    let skills = tempfile::tempdir().unwrap();
+    std::fs::write(skills.path().join("useChest.js"), crate::containers::USE_CHEST).unwrap();
+    let engine = engine::Engine::start(bot.clone(), engine::SkillLibrary::load_dir(skills.path()).unwrap()).unwrap();
+    let observer = Observer::default();
+    runtime.block_on(async { observer.attach(&bot) });
+    let outcome = runtime.block_on(engine.run("useChest", vec![], Duration::from_secs(60))).unwrap();
+    assert!(outcome.success, "{:?}", outcome.error);
+    bot.chat("/summon cow ~3 ~ ~3").unwrap();
+    wait_until("the cow is seen", Duration::from_secs(10), || bot.entities().unwrap().iter().any(|entity| entity.name == "cow"));
+
+    let observation = observer.observe(&bot).unwrap();
+    assert_eq!(observation.inventory.get("cobblestone"), Some(&12));
+    assert_eq!(observation.status.health, 20.0);
+    assert_eq!(observation.status.name, "watcher");
+    assert!(observation.voxels.contains("chest") && observation.voxels.contains("grass_block"), "{:?}", observation.voxels);
+    assert!(observation.status.entities["cow"] < 6.0, "{:?}", observation.status.entities);
+    let chests: Vec<&ChestContents> = observation.nearby_chests.values().collect();
+    assert_eq!(chests, [&ChestContents::Known([("cobblestone".to_string(), 8)].into())]);
+    let text = observation.describe();
+    assert!(text.contains("cobblestone x8") && text.contains("cow (") && text.contains("Inventory (1/36 slots used): cobblestone x12"), "{text}");
+    let json = serde_json::to_value(&observation).unwrap();
+    assert_eq!(json["status"]["equipment"].as_array().unwrap().len(), 6);
+    assert!(json["status"]["timeOfDay"].is_string() && json["nearbyChests"].is_object());
+}
