@@ -125,16 +125,19 @@ impl VectorCache {
             .unwrap_or_default()
     }
 
-    /// Replaces the file whole (written aside, then renamed); a cache that cannot be written
-    /// only costs the next run the time to embed again.
+    /// Replaces the file whole (written aside, then renamed, so that runs side by side never
+    /// read half a file); a cache that cannot be written only costs the next run the time to
+    /// embed again.
     fn write(&mut self, path: &Path, model: String) {
         self.model = model;
-        let aside = path.with_extension("json.partial");
-        let written = path
-            .parent()
-            .map_or(Ok(()), std::fs::create_dir_all)
-            .and_then(|()| std::fs::write(&aside, serde_json::to_vec(self).expect("vectors serialise")))
-            .and_then(|()| std::fs::rename(&aside, path));
+        let written = (|| {
+            let dir = path.parent().unwrap_or(Path::new("."));
+            std::fs::create_dir_all(dir)?;
+            let mut aside = tempfile::NamedTempFile::new_in(dir)?;
+            serde_json::to_writer(&mut aside, self)?;
+            aside.persist(path).map_err(|err| err.error)?;
+            Ok::<(), std::io::Error>(())
+        })();
         if let Err(err) = written {
             tracing::warn!("cannot keep the skill vectors in {}: {err}", path.display());
         }

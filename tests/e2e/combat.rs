@@ -112,3 +112,46 @@ fn a_bow_kills_a_skeleton_from_a_distance() {
     // Killed by arrows (shoot says so), the shooting stopped once, arrows were used.
     assert_eq!(outcome.result, json!([true, 1, true, false]), "{:?}", outcome.chat);
 }
+
+const ARENA_ROUND: &str = r#"
+async function arenaRound(bot) {
+  bot.chat(`/give ${bot.username} iron_sword 1`);
+  for (let tick = 0; tick < 60 && bot.inventory.count("iron_sword") < 1; tick++) await bot.waitForTicks(1);
+  const refused = await combatEnv(bot, 40, 20, 100).then(() => "built", (err) => err.message);
+  const arena = await combatEnv(bot, 5, 8, 20);
+  const c = new Vec3(arena.centre.x, 20, arena.centre.z);
+  const name = (dx, dy, dz) => bot.blockAt(c.offset(dx, dy, dz))?.name;
+  const blocks = { floor: name(0, 0, 0), wall: name(8, 2, -3), roof: name(2, 5, 2), inside: name(3, 2, -4), outside: name(9, 2, 0) };
+  const summoned = await summonMob(bot, 2, 3, "zombie");
+  const inArena = Object.values(bot.entities).filter((e) => e.name === "zombie" &&
+    Math.abs(e.position.x - c.x) <= 7 && Math.abs(e.position.z - c.z) <= 7).length;
+  const killed = [await killMob(bot, "zombie", 60), await killMob(bot, "zombie", 60)];
+  const before = bot.entity.position;
+  const cleared = await respawnAndClear(bot);
+  return { refused, blocks, summoned, inArena, killed, cleared, carried: bot.inventory.items().length,
+    moved: Math.round(bot.entity.position.xzDistanceTo(before)), mode: bot.game.gameMode };
+}"#;
+
+/// The long-term planning benchmark's set-up: an arena, mobs summoned into it, a clean reset.
+#[test]
+fn an_arena_round_builds_the_arena_summons_into_it_and_resets_the_bot() {
+    let skills = tempfile::tempdir().unwrap();
+    std::fs::write(skills.path().join("arenaRound.js"), ARENA_ROUND).unwrap();
+    let dirs = [std::path::PathBuf::from(agent::DEFAULT_SKILLS_DIR), skills.path().to_path_buf()];
+    let server = agent::bundled_server::BundledServer::start().unwrap();
+    let runtime = crate::support::runtime();
+    let bot = std::sync::Arc::new(crate::support::connect(&runtime, &server.address(), "gladiator"));
+    let engine = engine::Engine::start(bot, engine::SkillLibrary::load(&dirs).unwrap()).unwrap();
+    let outcome = runtime.block_on(engine.run("arenaRound", vec![], Duration::from_secs(180))).unwrap();
+    assert!(outcome.success, "{:?}\nserver log:\n{}", outcome.error, server.log());
+    let blocks = json!({ "floor": "sea_lantern", "wall": "sea_lantern", "roof": "sea_lantern", "inside": "air", "outside": "air" });
+    assert_eq!(outcome.result["refused"], "combatEnv: the arena would be 68921 blocks, more than 32768");
+    assert_eq!(outcome.result["blocks"], blocks);
+    assert_eq!(outcome.result["summoned"], 2);
+    assert_eq!(outcome.result["inArena"], 2);
+    assert_eq!(outcome.result["killed"], json!([true, true]));
+    assert_eq!(outcome.result["cleared"], true);
+    assert_eq!(outcome.result["carried"], 0);
+    assert!(outcome.result["moved"].as_u64().unwrap() >= 140, "{}", outcome.result);
+    assert_eq!(outcome.result["mode"], "survival");
+}

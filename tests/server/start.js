@@ -78,6 +78,7 @@ function main () {
       [path.join(__dirname, 'plugins', 'sleeping.js')]: {},
       [path.join(__dirname, 'plugins', 'smelting.js')]: {},
       [path.join(__dirname, 'plugins', 'windows.js')]: {},
+      [path.join(__dirname, 'plugins', 'commands.js')]: {},
       [path.join(__dirname, 'plugins', 'spawn.js')]: {}
     }
   })
