@@ -1,7 +1,8 @@
 //! The odyssey agent: the `odyssey` command line and what it drives.
 
 pub mod actor;
-pub mod bench;
+pub mod perf;
+pub mod benchmark;
 pub mod bundled_server;
 pub mod critic;
 pub mod embedding;
@@ -11,7 +12,6 @@ pub mod inspect;
 pub mod llm;
 pub mod observation;
 pub mod planner;
-pub mod programmatic;
 pub mod prompts;
 pub mod reload;
 pub mod retrieval;

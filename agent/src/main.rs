@@ -142,8 +142,8 @@ enum Command {
         #[command(flatten)]
         skills: SkillDirs,
     },
-    /// Print benchmark numbers: op round trips, engine and process start-up; `bench tasks`
-    /// runs the paper's programmatic tasks.
+    /// Print benchmark numbers: op round trips, engine and process start-up; `bench tasks`,
+    /// `bench farming` and `bench explore` run the paper's agent benchmark.
     Bench {
         /// How many `odyssey exec` processes to time against the bundled server (0 skips).
         #[arg(long, default_value_t = 3)]
@@ -156,31 +156,89 @@ enum Command {
 #[derive(Subcommand)]
 enum BenchSuite {
     /// The paper's five programmatic tasks (crafting table, wooden, stone and iron tool,
-    /// diamond), each from an empty inventory on fresh generated worlds: time and success rate
-    /// within 2, 5, 10 and 15 minutes, as Table 1 shows them.
+    /// diamond), each from an empty inventory on fresh generated worlds, through the agent:
+    /// time and success rate within 2, 5, 10 and 15 minutes, as Table 1 shows them.
     Tasks {
-        /// Runs per task; run i plays on seed FIRST_SEED + i.
-        #[arg(long, default_value_t = 5)]
-        runs: usize,
-        #[arg(long, default_value_t = 1)]
-        first_seed: i64,
         /// Only these tasks (crafting-table, wooden-tool, stone-tool, iron-tool, diamond); all by default.
         #[arg(long, value_delimiter = ',', value_parser = parse_task)]
-        tasks: Vec<agent::programmatic::Task>,
-        /// Minutes before a run counts as failed.
+        tasks: Vec<agent::benchmark::programmatic::Task>,
+        /// Minutes of game time before a run counts as failed.
         #[arg(long, default_value_t = 15.0)]
         limit_minutes: f64,
-        /// Also write the results as JSON here.
-        #[arg(long)]
-        json: Option<PathBuf>,
         #[command(flatten)]
-        skills: SkillDirs,
+        common: BenchArgs,
+    },
+    /// The dynamic-immediate planning tasks (collect seeds, hoe farmland, shear sheep, milk
+    /// cow, cook meat, obtain leather, make sugar, collect water): success, time and LLM calls.
+    Farming {
+        /// Only these tasks (collect-seeds, hoe-farmland, shear-sheep, milk-cow, cook-meat,
+        /// obtain-leather, make-sugar, collect-water); all by default.
+        #[arg(long, value_delimiter = ',', value_parser = parse_farming_task)]
+        tasks: Vec<agent::benchmark::farming::Task>,
+        /// Minutes of game time before a run counts as failed (the paper: 30).
+        #[arg(long, default_value_t = 30.0)]
+        limit_minutes: f64,
+        #[command(flatten)]
+        common: BenchArgs,
+    },
+    /// Autonomous exploration: distinct items, items crafted and distance after each
+    /// iteration, with an SVG plot of the curves.
+    Explore {
+        #[arg(long, default_value_t = 160)]
+        iterations: usize,
+        /// Minutes one task may run.
+        #[arg(long, default_value_t = 5.0)]
+        task_minutes: f64,
+        /// Draw the curves into this SVG file.
+        #[arg(long)]
+        plot: Option<PathBuf>,
+        #[command(flatten)]
+        common: BenchArgs,
     },
 }
 
-fn parse_task(name: &str) -> Result<agent::programmatic::Task, String> {
-    agent::programmatic::task_named(name)
+/// What every benchmark suite takes.
+#[derive(clap::Args)]
+struct BenchArgs {
+    /// Runs per task; run i plays on the generated world of seed FIRST_SEED + i.
+    #[arg(long, default_value_t = 5)]
+    runs: usize,
+    #[arg(long, default_value_t = 1)]
+    first_seed: i64,
+    /// A 26.1 server where the bot is op, instead of a bundled test server per run (each run
+    /// then starts with respawnAndClear).
+    #[arg(long)]
+    server: Option<String>,
+    /// Also write the results as JSON here.
+    #[arg(long)]
+    json: Option<PathBuf>,
+    #[command(flatten)]
+    llm: LlmArgs,
+    #[arg(long)]
+    embedding_model: Option<PathBuf>,
+    #[command(flatten)]
+    skills: SkillDirs,
+}
+
+impl BenchArgs {
+    fn setup(&self) -> Result<agent::benchmark::Setup, agent::llm::LlmError> {
+        Ok(agent::benchmark::Setup {
+            server: self.server.clone(),
+            llm: self.llm.config()?,
+            skills_dirs: self.skills.dirs.clone(),
+            embedding_model: self.embedding_model.clone().unwrap_or_else(agent::embedding::Embedder::default_dir),
+        })
+    }
+}
+
+fn parse_task(name: &str) -> Result<agent::benchmark::programmatic::Task, String> {
+    agent::benchmark::programmatic::task_named(name)
         .ok_or_else(|| format!("no task {name}: crafting-table, wooden-tool, stone-tool, iron-tool or diamond"))
+}
+
+fn parse_farming_task(name: &str) -> Result<agent::benchmark::farming::Task, String> {
+    let names: Vec<String> = agent::benchmark::farming::TASKS.iter().map(|task| task.name.replace(' ', "-")).collect();
+    agent::benchmark::farming::task_named(name).ok_or_else(|| format!("no task {name}: {}", names.join(", ")))
 }
 
 #[derive(Subcommand)]
@@ -352,6 +410,7 @@ fn main() -> ExitCode {
                 username: connection.username,
                 skills_dirs: skills.dirs,
                 embedding_model: embedding_model.unwrap_or_else(agent::embedding::Embedder::default_dir),
+                reset_first: false,
             };
             match runtime.block_on(agent::run::run(options)) {
                 Ok(summary) => {
@@ -408,36 +467,8 @@ fn main() -> ExitCode {
             }
             Ok(true)
         }),
-        Command::Bench { suite: Some(BenchSuite::Tasks { runs, first_seed, tasks, limit_minutes, json, skills }), .. } => {
-            let options = agent::programmatic::Options {
-                tasks: if tasks.is_empty() { agent::programmatic::TASKS.to_vec() } else { tasks },
-                runs: runs.max(1),
-                first_seed,
-                limit: Duration::from_secs_f64(limit_minutes * 60.0),
-                skills_dirs: skills.dirs,
-            };
-            let progress = |run: &agent::programmatic::TaskRun| {
-                let outcome = run.error.as_deref().unwrap_or("done");
-                eprintln!("{} (seed {}): {:.1} s, {outcome}", run.task, run.seed, run.seconds);
-            };
-            match runtime.block_on(agent::programmatic::run(&options, progress)) {
-                Ok(results) => {
-                    print!("{}", agent::programmatic::markdown(&results));
-                    match json.map(|path| std::fs::write(&path, serde_json::to_string_pretty(&results).expect("serializes")).map_err(|err| (path, err))) {
-                        Some(Err((path, err))) => {
-                            eprintln!("odyssey bench tasks: cannot write {}: {err}", path.display());
-                            ExitCode::from(2)
-                        }
-                        _ => ExitCode::SUCCESS,
-                    }
-                }
-                Err(err) => {
-                    eprintln!("odyssey bench tasks: {err:#}");
-                    ExitCode::from(2)
-                }
-            }
-        }
-        Command::Bench { process_runs, suite: None } => match runtime.block_on(agent::bench::run(process_runs)) {
+        Command::Bench { suite: Some(suite), .. } => runtime.block_on(bench_suite(suite)),
+        Command::Bench { process_runs, suite: None } => match runtime.block_on(agent::perf::run(process_runs)) {
             Ok(()) => ExitCode::SUCCESS,
             Err(err) => {
                 eprintln!("odyssey bench: {err:#}");
@@ -448,6 +479,78 @@ fn main() -> ExitCode {
     // `serve` leaves a read of stdin pending, which a normal runtime drop would wait for.
     runtime.shutdown_background();
     code
+}
+
+/// Runs a benchmark suite, prints its table and writes its files.
+async fn bench_suite(suite: BenchSuite) -> ExitCode {
+    use agent::benchmark::{exploration, farming, programmatic};
+    let outcome: anyhow::Result<()> = async {
+        match suite {
+            BenchSuite::Tasks { tasks, limit_minutes, common } => {
+                let options = programmatic::Options {
+                    tasks: if tasks.is_empty() { programmatic::TASKS.to_vec() } else { tasks },
+                    runs: common.runs.max(1),
+                    first_seed: common.first_seed,
+                    limit: Duration::from_secs_f64(limit_minutes * 60.0),
+                    setup: common.setup()?,
+                };
+                let progress = |run: &programmatic::TaskRun| {
+                    eprintln!("{} (seed {}): {:.1} s, {}", run.task, run.seed, run.seconds, run.error.as_deref().unwrap_or("done"));
+                };
+                let results = programmatic::run(&options, progress).await?;
+                print!("{}", programmatic::markdown(&results));
+                write_json(common.json.as_deref(), &results)
+            }
+            BenchSuite::Farming { tasks, limit_minutes, common } => {
+                let options = farming::Options {
+                    tasks: if tasks.is_empty() { farming::TASKS.to_vec() } else { tasks },
+                    runs: common.runs.max(1),
+                    first_seed: common.first_seed,
+                    limit: Duration::from_secs_f64(limit_minutes * 60.0),
+                    setup: common.setup()?,
+                };
+                let progress = |run: &farming::TaskRun| {
+                    let outcome = if run.success { "done" } else { "failed" };
+                    eprintln!("{} (seed {}): {:.1} s, {outcome}: {}", run.task, run.seed, run.seconds, run.ended);
+                };
+                let results = farming::run(&options, progress).await?;
+                print!("{}", farming::markdown(&results));
+                write_json(common.json.as_deref(), &results)
+            }
+            BenchSuite::Explore { iterations, task_minutes, plot, common } => {
+                let options = exploration::Options {
+                    runs: common.runs.max(1),
+                    first_seed: common.first_seed,
+                    iterations,
+                    task_limit: Duration::from_secs_f64(task_minutes * 60.0),
+                    setup: common.setup()?,
+                };
+                let report = |run: &exploration::Run| {
+                    let items = run.progress.last().map_or(0, |last| last.distinct_items);
+                    eprintln!("seed {}: {} iterations, {items} distinct items; {}", run.seed, run.progress.len(), run.ended);
+                };
+                let results = exploration::run(&options, report).await?;
+                print!("{}", exploration::markdown(&results));
+                if let Some(path) = &plot {
+                    exploration::plot(&results, path).map_err(|err| anyhow::anyhow!("cannot draw {}: {err:#}", path.display()))?;
+                }
+                write_json(common.json.as_deref(), &results)
+            }
+        }
+    }
+    .await;
+    match outcome {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(err) => {
+            eprintln!("odyssey bench: {err:#}");
+            ExitCode::from(2)
+        }
+    }
+}
+
+fn write_json(path: Option<&std::path::Path>, results: &impl serde::Serialize) -> anyhow::Result<()> {
+    let Some(path) = path else { return Ok(()) };
+    std::fs::write(path, serde_json::to_string_pretty(results)?).map_err(|err| anyhow::anyhow!("cannot write {}: {err}", path.display()))
 }
 
 /// Loads the library and hands it to `command`; exit 1 when it reports failure, 2 on errors.

@@ -16,8 +16,13 @@ const VOXEL_BOX: (i32, i32, i32) = (8, 2, 8);
 const ENTITY_RANGE: f64 = 32.0;
 /// How far chests are listed.
 const CHEST_RANGE: f64 = 16.0;
-/// How often the blocks around are added to the blocks seen recently (100 game ticks).
-const RECORD_EVERY: Duration = Duration::from_secs(5);
+/// How often the bot's position is sampled for the distance it travelled.
+const SAMPLE_EVERY: Duration = Duration::from_millis(250);
+/// Every how many samples the blocks around are added to the blocks seen recently (every
+/// 100 game ticks).
+const RECORD_EVERY_SAMPLES: u32 = 20;
+/// A longer step between two samples is a teleport, not travel.
+const LONGEST_STEP: f64 = 20.0;
 /// How many chat lines an observation carries.
 const CHAT_LINES: usize = 20;
 /// Blocks that mean the sky is near; without any of them the planner is told "underground".
@@ -87,6 +92,8 @@ pub struct Observer {
 struct Memory {
     seen_blocks: BTreeSet<String>,
     chat: Vec<String>,
+    /// Blocks walked, swum or fallen, summed over the position samples.
+    travelled: f64,
 }
 
 impl Observer {
@@ -94,11 +101,23 @@ impl Observer {
     pub fn attach(&self, bot: &Arc<Bot>) {
         let (memory, sampled) = (self.memory.clone(), bot.clone());
         tokio::spawn(async move {
+            let mut last: Option<Vec3> = None;
+            let mut samples = 0u32;
             while sampled.is_connected() {
-                if let Ok(names) = voxels(&sampled) {
+                if samples % RECORD_EVERY_SAMPLES == 0
+                    && let Ok(names) = voxels(&sampled)
+                {
                     memory.lock().expect("observer lock").seen_blocks.extend(names);
                 }
-                tokio::time::sleep(RECORD_EVERY).await;
+                if let Ok(position) = sampled.position() {
+                    let step = last.map_or(0.0, |last| position.distance_to(last));
+                    if step < LONGEST_STEP {
+                        memory.lock().expect("observer lock").travelled += step;
+                    }
+                    last = Some(position);
+                }
+                samples = samples.wrapping_add(1);
+                tokio::time::sleep(SAMPLE_EVERY).await;
             }
         });
         let (memory, mut chat) = (self.memory.clone(), bot.subscribe_chat());
@@ -120,6 +139,11 @@ impl Observer {
                 }
             }
         });
+    }
+
+    /// Blocks travelled since the observer started, over every connection.
+    pub fn travelled(&self) -> f64 {
+        self.memory.lock().expect("observer lock").travelled
     }
 
     /// Reads everything from the bot now.
@@ -294,16 +318,9 @@ impl InventoryDiff {
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn the_day_is_bucketed_as_voyager_does() {
-        let buckets: Vec<&str> = [0, 999, 1000, 6000, 12500, 13000, 18000, 22000, 24000 + 500].map(time_of_day).to_vec();
-        assert_eq!(buckets, ["sunrise", "sunrise", "day", "noon", "sunset", "night", "midnight", "sunrise", "sunrise"]);
-    }
-
-    fn observation(voxels: &[&str]) -> Observation {
+impl Observation {
+    /// A bot in a cave at night, with a pickaxe and some coal.
+    pub(crate) fn for_tests(voxels: &[&str]) -> Observation {
         Observation {
             status: Status {
                 name: "bot".into(),
@@ -332,6 +349,21 @@ mod tests {
             nearby_chests: BTreeMap::from([("(1, -30, 4)".to_string(), ChestContents::Unknown("Unknown"))]),
             chat: vec!["<alex> hi".into()],
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn observation(voxels: &[&str]) -> Observation {
+        Observation::for_tests(voxels)
+    }
+
+    #[test]
+    fn the_day_is_bucketed_as_voyager_does() {
+        let buckets: Vec<&str> = [0, 999, 1000, 6000, 12500, 13000, 18000, 22000, 24000 + 500].map(time_of_day).to_vec();
+        assert_eq!(buckets, ["sunrise", "sunrise", "day", "noon", "sunset", "night", "midnight", "sunrise", "sunrise"]);
     }
 
     #[test]

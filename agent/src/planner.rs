@@ -44,6 +44,9 @@ pub struct Planner {
     queue: VecDeque<String>,
     planned: bool,
     empty_plans: usize,
+    /// The embedded planner chose a skill for the goal's work rather than for its item: the
+    /// goal is met when that task is done.
+    by_task: bool,
 }
 
 #[derive(Deserialize)]
@@ -63,11 +66,17 @@ struct TaskAnswer {
 impl Planner {
     pub fn new(mode: Mode, goal: Option<String>) -> Planner {
         let target = goal.as_deref().and_then(crate::goal::target);
-        Planner { mode, goal, target, queue: VecDeque::new(), planned: false, empty_plans: 0 }
+        Planner { mode, goal, target, queue: VecDeque::new(), planned: false, empty_plans: 0, by_task: false }
     }
 
     pub fn target(&self) -> Option<&Target> {
         self.target.as_ref()
+    }
+
+    /// Why the goal is met now that `task` is done, when doing it was the goal.
+    pub fn done(&self, task: &Task) -> Option<String> {
+        let skill = task.skill.as_deref().filter(|_| self.by_task)?;
+        Some(format!("{skill} did the goal's work"))
     }
 
     /// The last task failed: a long-term plan is made again from the new state.
@@ -94,7 +103,7 @@ impl Planner {
         }
     }
 
-    fn embedded(&self, graph: &SkillGraph, observation: &Observation, past: &History) -> Decision {
+    fn embedded(&mut self, graph: &SkillGraph, observation: &Observation, past: &History) -> Decision {
         let inventory: Inventory = observation.inventory.iter().map(|(name, count)| (name.clone(), *count)).collect();
         let Some(goal) = &self.goal else {
             let tried: Vec<String> = past.completed.iter().chain(past.failed).cloned().collect();
@@ -107,24 +116,32 @@ impl Planner {
                 None => Decision::Stop { reason: "every skill that makes something new has been tried".into() },
             };
         };
-        let skill = match &self.target {
-            Some(target) => provider(graph, &target.item, &inventory).ok_or_else(|| format!("no skill yields {}", target.item)),
-            // No item named: the goal may name a skill's work ("hoe farmland").
+        // No item named, or none a skill yields: the goal may name a skill's work ("hoe
+        // farmland", "shear a sheep").
+        let skill = match self.target.as_ref().and_then(|target| provider(graph, &target.item, &inventory)) {
+            Some(skill) => Ok(skill),
             None => crate::retrieval::Bm25::new(graph)
                 .search(goal, 1)
                 .pop()
                 .map(|hit| hit.skill)
-                .ok_or_else(|| format!("the goal {goal:?} names no item and matches no skill")),
+                .ok_or_else(|| format!("the goal {goal:?} names no item a skill yields and matches no skill")),
         };
         match skill {
             Ok(skill) if past.failed.iter().filter(|failed| **failed == skill).count() >= TRIES_PER_SKILL => {
                 Decision::Stop { reason: format!("{skill} failed {TRIES_PER_SKILL} times") }
             }
             Ok(skill) => {
+                let yields_target = self.target.as_ref().is_some_and(|target| {
+                    graph.skill(&skill).is_some_and(|found| {
+                        found.meta.yields.iter().any(|made| graph::ItemPattern::One(made.item.clone()).matches(&target.item))
+                    })
+                });
                 let text = match &self.target {
-                    Some(target) => format!("obtain {} {}", target.count, target.item),
-                    None => goal.clone(),
+                    Some(target) if yields_target => format!("obtain {} {}", target.count, target.item),
+                    _ => goal.clone(),
                 };
+                // The goal is then met when the skill does its work.
+                self.by_task = !yields_target;
                 Decision::Do(Task { text, skill: Some(skill) })
             }
             Err(reason) => Decision::Stop { reason },

@@ -47,6 +47,8 @@ pub struct RunOptions {
     pub username: String,
     pub skills_dirs: Vec<PathBuf>,
     pub embedding_model: PathBuf,
+    /// Run `respawnAndClear` before the first iteration: a clean start on a shared server.
+    pub reset_first: bool,
 }
 
 /// What the run did, printed at its end and written last to the trace.
@@ -64,9 +66,30 @@ pub struct Summary {
     pub completed: Vec<String>,
     pub failed: Vec<String>,
     pub reconnects: u32,
+    /// Questions asked of the language model (each re-ask counts).
+    pub llm_calls: usize,
     pub seconds: f64,
+    /// Of `seconds`, those before the first iteration (server start, connection, reset).
+    pub startup_seconds: f64,
     pub ticks: u64,
     pub final_inventory: std::collections::BTreeMap<String, u32>,
+    /// The blocks around the bot at the end.
+    pub final_nearby_blocks: std::collections::BTreeSet<String>,
+    /// What the bot had gathered after each iteration, for exploration curves.
+    pub progress: Vec<Progress>,
+}
+
+/// Totals after one iteration, counted from the run's start.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, serde::Deserialize)]
+pub struct Progress {
+    pub iteration: usize,
+    /// Distinct items the inventory has held.
+    pub distinct_items: usize,
+    /// Distinct items the skills crafted ("I crafted N X" in their chat).
+    pub crafted_items: usize,
+    /// Blocks travelled.
+    pub distance: f64,
+    pub seconds: f64,
 }
 
 #[derive(Serialize)]
@@ -145,11 +168,20 @@ pub async fn run(options: RunOptions) -> Result<Summary, ExecError> {
         server: &address,
     });
 
+    if options.reset_first {
+        let reset = session.engine.run("respawnAndClear", Vec::new(), Duration::from_secs(60)).await?;
+        if let Some(error) = reset.error {
+            tracing::warn!("respawnAndClear before the run: {}", error.message);
+        }
+    }
+    let startup_seconds = started.elapsed().as_secs_f64();
     let mut planner = Planner::new(options.mode, options.goal.clone());
     let actor = crate::actor::Actor { llm: llm.as_ref(), graph: &graph, retriever: &retriever, top_k: options.top_k };
     let (mut completed, mut failed) = (Vec::<String>::new(), Vec::<String>::new());
     let (mut critique, mut last_skill): (Option<String>, Option<String>) = (None, None);
-    let (mut ticks, mut reconnects, mut idle, mut goal_met) = (0u64, 0u32, 0usize, false);
+    let (mut ticks, mut reconnects, mut idle, mut goal_met, mut llm_calls) = (0u64, 0u32, 0usize, false, 0usize);
+    let (mut held_ever, mut crafted) = (std::collections::BTreeSet::<String>::new(), std::collections::BTreeSet::<String>::new());
+    let mut progress = Vec::new();
     let mut iteration = 0;
     let ended = loop {
         if iteration >= options.max_iterations {
@@ -189,14 +221,14 @@ pub async fn run(options: RunOptions) -> Result<Summary, ExecError> {
             }
             Decision::Stop { reason } => {
                 record.skipped = Some(reason.clone());
-                trace.write(&Line::Iteration(Box::new(record)));
+                emit(&mut trace, &mut llm_calls, record);
                 break reason;
             }
             Decision::Skip { reason } => {
                 idle += 1;
                 record.skipped = Some(reason.clone());
                 eprintln!("iteration {iteration}: {reason}");
-                trace.write(&Line::Iteration(Box::new(record)));
+                emit(&mut trace, &mut llm_calls, record);
                 if idle >= IDLE_ITERATIONS {
                     break format!("no task for {IDLE_ITERATIONS} iterations in a row; the last time: {reason}");
                 }
@@ -216,7 +248,7 @@ pub async fn run(options: RunOptions) -> Result<Summary, ExecError> {
                 critique = Some(reason.clone());
                 planner.failed();
                 record.skipped = Some(reason);
-                trace.write(&Line::Iteration(Box::new(record)));
+                emit(&mut trace, &mut llm_calls, record);
                 continue;
             }
         };
@@ -238,7 +270,7 @@ pub async fn run(options: RunOptions) -> Result<Summary, ExecError> {
                 planner.failed();
                 record.choice = Some(choice);
                 record.run = Some(outcome);
-                trace.write(&Line::Iteration(Box::new(record)));
+                emit(&mut trace, &mut llm_calls, record);
                 continue;
             }
         };
@@ -268,13 +300,30 @@ pub async fn run(options: RunOptions) -> Result<Summary, ExecError> {
             planner.failed();
         }
         last_skill = Some(choice.skill.clone());
+        held_ever.extend(after.inventory.keys().cloned());
+        crafted.extend(outcome.outcome.chat.iter().filter_map(|line| crafted_item(line)));
+        progress.push(Progress {
+            iteration,
+            distinct_items: held_ever.len(),
+            crafted_items: crafted.len(),
+            distance: observer.travelled(),
+            seconds: started.elapsed().as_secs_f64(),
+        });
+        let done = if verdict.success { planner.done(&task) } else { None };
         record.choice = Some(choice);
         record.run = Some(outcome);
         record.inventory_diff = Some(diff);
         record.verdict = Some(verdict);
-        trace.write(&Line::Iteration(Box::new(record)));
+        emit(&mut trace, &mut llm_calls, record);
+        if let Some(reason) = done {
+            goal_met = true;
+            break reason;
+        }
     };
-    let final_inventory = observer.observe(&session.bot).map(|observation| observation.inventory).unwrap_or_default();
+    let (final_inventory, final_nearby_blocks) = match observer.observe(&session.bot) {
+        Ok(last) => (last.inventory, last.voxels),
+        Err(_) => Default::default(),
+    };
     let goal_met = goal_met
         || planner.target().is_some_and(|target| final_inventory.get(&target.item).is_some_and(|count| *count >= target.count));
     session.bot.disconnect();
@@ -290,12 +339,30 @@ pub async fn run(options: RunOptions) -> Result<Summary, ExecError> {
         completed,
         failed,
         reconnects,
+        llm_calls,
         seconds: started.elapsed().as_secs_f64(),
+        startup_seconds,
         ticks,
         final_inventory,
+        final_nearby_blocks,
+        progress,
     };
     trace.write(&Line::End(&summary));
     Ok(summary)
+}
+
+/// Writes an iteration to the trace, counting the questions it asked the model.
+fn emit(trace: &mut Trace, llm_calls: &mut usize, record: IterationRecord) {
+    *llm_calls += record.exchanges.iter().map(|exchange| exchange.answers.len().max(1)).sum::<usize>();
+    trace.write(&Line::Iteration(Box::new(record)));
+}
+
+/// The item of a skill's "I crafted 3 stick" line.
+fn crafted_item(line: &str) -> Option<String> {
+    let rest = line.strip_prefix("I crafted ")?;
+    let (count, item) = rest.split_once(' ')?;
+    count.parse::<u32>().ok()?;
+    Some(item.trim().to_string())
 }
 
 /// Observes the bot; when its connection is gone, connects again with backoff first.

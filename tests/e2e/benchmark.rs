@@ -1,24 +1,66 @@
-//! `odyssey bench tasks` as a user runs it: the results file it writes parses back into the
-//! same results, naming what they ran on.
+//! `odyssey bench tasks|farming|explore` as a user runs them: the agent's embedded planner on
+//! fresh generated worlds; each results file parses back and names what it ran on.
 
-use agent::programmatic::Results;
+use agent::benchmark::{Provenance, exploration, farming, programmatic};
 
 use crate::support::odyssey;
 
+/// Runs `odyssey bench ARGS --json FILE` and reads the file back.
+fn bench<T: serde::de::DeserializeOwned>(args: &[&str]) -> (T, String) {
+    let dir = tempfile::tempdir().unwrap();
+    let json = dir.path().join("results.json");
+    let mut all = vec!["bench"];
+    all.extend(args);
+    all.extend(["--json", json.to_str().unwrap()]);
+    let output = odyssey(&all);
+    let table = String::from_utf8_lossy(&output.stdout).to_string();
+    assert!(output.status.success(), "{table}\n{}", String::from_utf8_lossy(&output.stderr));
+    (serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap(), table)
+}
+
+fn assert_named(provenance: &Provenance, seeds: &[i64]) {
+    assert_eq!(provenance.seeds, seeds);
+    assert!(!provenance.commit.is_empty() && provenance.server.contains("26.1"));
+    assert_eq!(provenance.model, "none: the embedded planner");
+}
+
 #[test]
 fn the_programmatic_benchmark_writes_results_that_parse_back() {
-    let dir = tempfile::tempdir().unwrap();
-    let json = dir.path().join("tasks.json");
-    let output = odyssey(&["bench", "tasks", "--runs", "1", "--first-seed", "3", "--tasks", "crafting-table", "--json", json.to_str().unwrap()]);
-    let table = String::from_utf8_lossy(&output.stdout);
-    assert!(output.status.success(), "{table}\n{}", String::from_utf8_lossy(&output.stderr));
-    let results: Results = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
-    assert_eq!(results.seeds, [3]);
+    let (results, table): (programmatic::Results, _) = bench(&["tasks", "--runs", "1", "--first-seed", "3", "--tasks", "crafting-table"]);
+    assert_named(&results.provenance, &[3]);
     assert_eq!(results.runs.len(), 1);
     assert!(results.runs[0].success, "{:?}", results.runs[0]);
-    assert!(!results.commit.is_empty() && !results.model.is_empty() && results.server.contains("26.1"));
+    assert_eq!(results.runs[0].llm_calls, 0);
     let row = &results.summary[0];
     assert_eq!((row.task.as_str(), row.runs, row.successes), ("crafting table", 1, 1));
     assert!(table.starts_with("| Task | Time (min) | 2min | 5min | 10min | 15min |"), "{table}");
     assert!(table.contains("| crafting table | "), "{table}");
+}
+
+#[test]
+fn the_farming_benchmark_runs_its_tasks_and_names_what_the_server_leaves_out() {
+    let (results, table): (farming::Results, _) = bench(&["farming", "--runs", "1", "--first-seed", "2", "--tasks", "collect-seeds,make-sugar,hoe-farmland"]);
+    assert_named(&results.provenance, &[2]);
+    let done: Vec<(&str, bool)> = results.runs.iter().map(|run| (run.task.as_str(), run.success)).collect();
+    assert_eq!(done, [("collect seeds", true), ("make sugar", true), ("hoe farmland", true)], "{:#?}", results.runs);
+    assert!(results.provenance.not_emulated.iter().any(|gap| gap.contains("animals neither wander")));
+    assert!(table.starts_with("| Task | Success | Time (min) | LLM calls |"), "{table}");
+    assert!(table.contains("| make sugar | 100.0% |") && table.contains("not emulated by this server: "), "{table}");
+}
+
+#[test]
+fn the_exploration_benchmark_draws_its_curves() {
+    let dir = tempfile::tempdir().unwrap();
+    let svg = dir.path().join("curves.svg");
+    let (results, table): (exploration::Results, _) =
+        bench(&["explore", "--runs", "1", "--first-seed", "4", "--iterations", "3", "--plot", svg.to_str().unwrap()]);
+    assert_named(&results.provenance, &[4]);
+    let progress = &results.runs[0].progress;
+    assert_eq!(progress.len(), 3, "{:#?}", results.runs[0]);
+    assert!(progress.windows(2).all(|pair| pair[1].distinct_items >= pair[0].distinct_items && pair[1].distance >= pair[0].distance));
+    assert!(progress[2].distinct_items >= 2, "{progress:?}");
+    assert!(results.provenance.not_emulated.iter().any(|gap| gap.contains("advancements")));
+    assert!(table.starts_with("| Iteration | Distinct items | Items crafted | Distance (blocks) |"), "{table}");
+    let drawn = std::fs::read_to_string(&svg).unwrap();
+    assert!(drawn.starts_with("<svg") && drawn.contains("seed 4: distinct items"));
 }

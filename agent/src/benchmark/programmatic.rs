@@ -1,31 +1,31 @@
 //! `odyssey bench tasks`: the paper's five programmatic tasks (Table 1), each run N times from
-//! an empty inventory on fresh generated worlds, with the time to success and the success rate
-//! within 2, 5, 10 and 15 minutes, printed in the paper's layout and written as JSON.
+//! an empty inventory on fresh worlds through the agent (the embedded planner, or a language
+//! model), with the time to success and the success rate within 2, 5, 10 and 15 minutes,
+//! printed in the paper's layout and written as JSON.
 
 use std::collections::BTreeMap;
-use std::path::PathBuf;
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
 use serde::{Deserialize, Serialize};
 
-use crate::bundled_server::World;
-use crate::exec::{ExecRequest, exec};
+use super::{Provenance, Setup};
+use crate::prompts::Mode;
 
-/// One task: the skill that does it and the item that proves it done.
+/// One task: the goal the agent is given and the item that proves it done.
 #[derive(Clone, Copy, Debug)]
 pub struct Task {
     pub name: &'static str,
-    pub skill: &'static str,
+    pub goal: &'static str,
     pub item: &'static str,
 }
 
 /// Table 1's tasks, in its order.
 pub const TASKS: [Task; 5] = [
-    Task { name: "crafting table", skill: "craftCraftingTable", item: "crafting_table" },
-    Task { name: "wooden tool", skill: "craftWoodenPickaxe", item: "wooden_pickaxe" },
-    Task { name: "stone tool", skill: "craftStonePickaxe", item: "stone_pickaxe" },
-    Task { name: "iron tool", skill: "craftIronPickaxe", item: "iron_pickaxe" },
-    Task { name: "diamond", skill: "mineDiamond", item: "diamond" },
+    Task { name: "crafting table", goal: "craft a crafting table", item: "crafting_table" },
+    Task { name: "wooden tool", goal: "craft a wooden pickaxe", item: "wooden_pickaxe" },
+    Task { name: "stone tool", goal: "craft a stone pickaxe", item: "stone_pickaxe" },
+    Task { name: "iron tool", goal: "craft an iron pickaxe", item: "iron_pickaxe" },
+    Task { name: "diamond", goal: "obtain a diamond", item: "diamond" },
 ];
 
 /// The success-rate columns, in minutes.
@@ -39,17 +39,19 @@ pub struct Options {
     pub first_seed: i64,
     /// A run still going after this fails.
     pub limit: Duration,
-    pub skills_dirs: Vec<PathBuf>,
+    pub setup: Setup,
 }
 
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
 pub struct TaskRun {
     pub task: String,
-    pub skill: String,
+    pub goal: String,
     pub seed: i64,
     pub success: bool,
-    /// From the first prerequisite to the end of the skill.
+    /// From the first observation to the end of the run.
     pub seconds: f64,
+    pub iterations: usize,
+    pub llm_calls: usize,
     pub error: Option<String>,
 }
 
@@ -68,22 +70,18 @@ pub struct TaskSummary {
 /// What a benchmark run produced, with what it ran on.
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
 pub struct Results {
-    pub benchmark: String,
-    pub commit: String,
-    pub server: String,
-    /// The planner: the skill library's resolver here, no language model.
-    pub model: String,
-    pub seeds: Vec<i64>,
+    #[serde(flatten)]
+    pub provenance: Provenance,
     pub limit_minutes: f64,
     pub runs: Vec<TaskRun>,
     pub summary: Vec<TaskSummary>,
 }
 
 pub fn task_named(name: &str) -> Option<Task> {
-    TASKS.iter().copied().find(|task| task.name.replace(' ', "-") == name || task.skill == name)
+    TASKS.iter().copied().find(|task| task.name.replace(' ', "-") == name)
 }
 
-/// Runs every task `runs` times, one at a time, each on a bundled server of its own.
+/// Runs every task `runs` times, one at a time, each on a world of its own.
 pub async fn run(options: &Options, mut progress: impl FnMut(&TaskRun)) -> anyhow::Result<Results> {
     let seeds: Vec<i64> = (0..options.runs as i64).map(|i| options.first_seed + i).collect();
     let mut runs = Vec::new();
@@ -96,11 +94,7 @@ pub async fn run(options: &Options, mut progress: impl FnMut(&TaskRun)) -> anyho
     }
     let summary = options.tasks.iter().map(|task| summarize(task.name, &runs)).collect();
     Ok(Results {
-        benchmark: "programmatic tasks (Odyssey, Table 1)".into(),
-        commit: commit(),
-        server: format!("bundled test server (flying-squid, Minecraft 26.1), generated world, seeds {}..={}", seeds[0], seeds[seeds.len() - 1]),
-        model: "none: the skill graph's resolver".into(),
-        seeds,
+        provenance: options.setup.provenance("programmatic tasks (Odyssey, Table 1)", seeds, &[]),
         limit_minutes: options.limit.as_secs_f64() / 60.0,
         runs,
         summary,
@@ -108,37 +102,29 @@ pub async fn run(options: &Options, mut progress: impl FnMut(&TaskRun)) -> anyho
 }
 
 async fn run_once(task: &Task, seed: i64, options: &Options) -> anyhow::Result<TaskRun> {
-    let request = ExecRequest {
-        skill: task.skill.into(),
-        args: Vec::new(),
-        server: None,
-        world: World::Generated { seed },
-        username: "benchmark".into(),
-        skills_dirs: options.skills_dirs.clone(),
-        time_limit: options.limit,
-        prerequisites: true,
-    };
-    let started = Instant::now();
-    let report = exec(request).await?;
-    let seconds = started.elapsed().as_secs_f64() - report.startup_seconds;
-    let made = report.inventory_after.iter().any(|slot| slot.name == task.item);
-    let error = match (&report.run.outcome.error, made) {
-        (Some(error), _) => Some(error.message.clone()),
-        (None, false) => Some(format!("ended without a {}", task.item)),
-        (None, true) => None,
-    };
-    Ok(TaskRun { task: task.name.into(), skill: task.skill.into(), seed, success: error.is_none(), seconds, error })
+    // Enough iterations for a plan to be made again after a failure or two; the time limit
+    // is what ends a run that does not get there.
+    let run_options = options.setup.run_options(Some(task.goal), Mode::LongTerm, seed, 12, options.limit);
+    let summary = crate::run::run(run_options).await?;
+    let made = summary.final_inventory.get(task.item).is_some_and(|count| *count > 0);
+    let error = (!made).then(|| format!("ended without a {}: {}", task.item, summary.ended));
+    Ok(TaskRun {
+        task: task.name.into(),
+        goal: task.goal.into(),
+        seed,
+        success: made && summary.seconds - summary.startup_seconds <= options.limit.as_secs_f64(),
+        seconds: summary.seconds - summary.startup_seconds,
+        iterations: summary.iterations,
+        llm_calls: summary.llm_calls,
+        error,
+    })
 }
 
 /// Mean and sample standard deviation of the successful runs' minutes, and the success rates.
 pub fn summarize(task: &str, runs: &[TaskRun]) -> TaskSummary {
     let mine: Vec<&TaskRun> = runs.iter().filter(|run| run.task == task).collect();
     let minutes: Vec<f64> = mine.iter().filter(|run| run.success).map(|run| run.seconds / 60.0).collect();
-    let mean = (!minutes.is_empty()).then(|| minutes.iter().sum::<f64>() / minutes.len() as f64);
-    let std = mean.map(|mean| {
-        let n = minutes.len();
-        if n < 2 { 0.0 } else { (minutes.iter().map(|m| (m - mean).powi(2)).sum::<f64>() / (n - 1) as f64).sqrt() }
-    });
+    let (mean, std) = super::mean_std(&minutes);
     let success_within = CHECKPOINTS
         .iter()
         .map(|&limit| {
@@ -153,34 +139,13 @@ pub fn summarize(task: &str, runs: &[TaskRun]) -> TaskSummary {
 pub fn markdown(results: &Results) -> String {
     let mut out = String::from("| Task | Time (min) | 2min | 5min | 10min | 15min |\n|---|---|---|---|---|---|\n");
     for row in &results.summary {
-        let time = match (row.mean_minutes, row.std_minutes) {
-            (Some(mean), Some(std)) => format!("{mean:.2} ± {std:.2}"),
-            _ => "-".into(),
-        };
+        let time = super::format_mean_std(row.mean_minutes, row.std_minutes);
         let rates: Vec<String> = CHECKPOINTS.iter().map(|m| format!("{:.1}%", 100.0 * row.success_within[m])).collect();
         out.push_str(&format!("| {} | {time} | {} |\n", row.task, rates.join(" | ")));
     }
-    out.push_str(&format!(
-        "\n{} run(s) per task, seeds {:?}, limit {} min; {}; {}; commit {}\n",
-        results.seeds.len(),
-        results.seeds,
-        results.limit_minutes,
-        results.model,
-        results.server,
-        results.commit
-    ));
+    out.push_str(&format!("limit {} min\n", results.limit_minutes));
+    out.push_str(&super::footnote(&results.provenance, results.provenance.seeds.len()));
     out
-}
-
-/// The commit of the source tree the binary was built from, when git can tell.
-fn commit() -> String {
-    std::process::Command::new("git")
-        .args(["-C", env!("CARGO_MANIFEST_DIR"), "rev-parse", "--short", "HEAD"])
-        .output()
-        .ok()
-        .filter(|output| output.status.success())
-        .map(|output| String::from_utf8_lossy(&output.stdout).trim().to_string())
-        .unwrap_or_else(|| "unknown".into())
 }
 
 #[cfg(test)]
@@ -188,7 +153,7 @@ mod tests {
     use super::*;
 
     fn run(task: &str, success: bool, minutes: f64) -> TaskRun {
-        TaskRun { task: task.into(), skill: String::new(), seed: 0, success, seconds: minutes * 60.0, error: None }
+        TaskRun { task: task.into(), goal: String::new(), seed: 0, success, seconds: minutes * 60.0, iterations: 1, llm_calls: 0, error: None }
     }
 
     #[test]

@@ -1,0 +1,158 @@
+//! `odyssey bench explore`: autonomous exploration from an empty inventory, N iterations per
+//! run: after each iteration, the distinct items the bot has held, the distinct items it has
+//! crafted and the distance it has travelled; as JSON, a Markdown table and an SVG plot of
+//! the curves.
+
+use std::path::Path;
+use std::time::Duration;
+
+use plotters::prelude::*;
+use serde::{Deserialize, Serialize};
+
+use super::{Provenance, Setup};
+use crate::prompts::Mode;
+use crate::run::Progress;
+
+/// What exploration cannot show here.
+const NOT_EMULATED: [&str; 2] = [
+    "recipes and advancements unlocked are not counted: the test server sends neither",
+    "no mob AI or natural spawning: exploring is never dangerous",
+];
+
+#[derive(Clone, Debug)]
+pub struct Options {
+    pub runs: usize,
+    pub first_seed: i64,
+    pub iterations: usize,
+    /// Game time one task may take.
+    pub task_limit: Duration,
+    pub setup: Setup,
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct Run {
+    pub seed: i64,
+    pub progress: Vec<Progress>,
+    pub completed: Vec<String>,
+    pub failed: Vec<String>,
+    pub ended: String,
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct Results {
+    #[serde(flatten)]
+    pub provenance: Provenance,
+    pub iterations: usize,
+    pub runs: Vec<Run>,
+}
+
+pub async fn run(options: &Options, mut report: impl FnMut(&Run)) -> anyhow::Result<Results> {
+    let seeds: Vec<i64> = (0..options.runs as i64).map(|i| options.first_seed + i).collect();
+    let mut runs = Vec::new();
+    for &seed in &seeds {
+        let mut run_options = options.setup.run_options(None, Mode::Explore, seed, options.iterations, options.task_limit);
+        // The budget is the iterations; each task has its own time limit.
+        run_options.max_ticks = None;
+        let summary = crate::run::run(run_options).await?;
+        let run = Run { seed, progress: summary.progress, completed: summary.completed, failed: summary.failed, ended: summary.ended };
+        report(&run);
+        runs.push(run);
+    }
+    Ok(Results {
+        provenance: options.setup.provenance("autonomous exploration (Odyssey)", seeds, &NOT_EMULATED),
+        iterations: options.iterations,
+        runs,
+    })
+}
+
+/// The mean over runs of each curve at each iteration that every run reached.
+fn means(results: &Results) -> Vec<(usize, f64, f64, f64)> {
+    let reached = results.runs.iter().map(|run| run.progress.len()).min().unwrap_or(0);
+    (0..reached)
+        .map(|i| {
+            let n = results.runs.len() as f64;
+            let sum = |value: fn(&Progress) -> f64| results.runs.iter().map(|run| value(&run.progress[i])).sum::<f64>() / n;
+            (i + 1, sum(|p| p.distinct_items as f64), sum(|p| p.crafted_items as f64), sum(|p| p.distance))
+        })
+        .collect()
+}
+
+/// Per iteration (that ran a skill in every run), the means over runs.
+pub fn markdown(results: &Results) -> String {
+    let mut out = String::from("| Iteration | Distinct items | Items crafted | Distance (blocks) |\n|---|---|---|---|\n");
+    for (iteration, items, crafted, distance) in means(results) {
+        out.push_str(&format!("| {iteration} | {items:.1} | {crafted:.1} | {distance:.0} |\n"));
+    }
+    for run in &results.runs {
+        out.push_str(&format!("\nseed {}: done {}; failed {}; ended: {}", run.seed, run.completed.join(", "), run.failed.join(", "), run.ended));
+    }
+    out.push('\n');
+    out.push_str(&super::footnote(&results.provenance, 1));
+    out
+}
+
+/// Distinct items and items crafted against iterations, one line of each per run.
+pub fn plot(results: &Results, path: &Path) -> anyhow::Result<()> {
+    let longest = results.runs.iter().map(|run| run.progress.len()).max().unwrap_or(0).max(1);
+    let highest = results.runs.iter().flat_map(|run| run.progress.iter().map(|p| p.distinct_items)).max().unwrap_or(0).max(1);
+    let root = SVGBackend::new(path, (800, 500)).into_drawing_area();
+    root.fill(&WHITE)?;
+    let caption = format!("Exploration: {} ({})", results.provenance.model, results.provenance.commit);
+    let mut chart = ChartBuilder::on(&root)
+        .caption(caption, ("sans-serif", 20))
+        .margin(15)
+        .x_label_area_size(40)
+        .y_label_area_size(50)
+        .build_cartesian_2d(0..longest, 0..highest + 1)?;
+    chart.configure_mesh().x_desc("iteration").y_desc("items").draw()?;
+    for (index, run) in results.runs.iter().enumerate() {
+        let colour = Palette99::pick(index).to_rgba();
+        let curve = |value: fn(&Progress) -> usize| {
+            std::iter::once((0, 0)).chain(run.progress.iter().map(move |p| (p.iteration, value(p)))).collect::<Vec<_>>()
+        };
+        chart
+            .draw_series(LineSeries::new(curve(|p| p.distinct_items), colour.stroke_width(2)))?
+            .label(format!("seed {}: distinct items", run.seed))
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(2)));
+        chart
+            .draw_series(LineSeries::new(curve(|p| p.crafted_items), colour.stroke_width(1)))?
+            .label(format!("seed {}: items crafted", run.seed))
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(1)));
+    }
+    chart.configure_series_labels().background_style(WHITE.mix(0.8)).border_style(BLACK).draw()?;
+    root.present()?;
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn results() -> Results {
+        let progress = |items: &[usize]| {
+            items.iter().enumerate().map(|(i, &n)| Progress { iteration: i + 1, distinct_items: n, crafted_items: n / 2, distance: 10.0 * (i + 1) as f64, seconds: 0.0 }).collect()
+        };
+        let run = |seed, items: &[usize]| Run { seed, progress: progress(items), completed: vec![], failed: vec![], ended: "budget".into() };
+        Results {
+            provenance: Provenance { benchmark: "b".into(), commit: "c".into(), server: "s".into(), model: "m".into(), seeds: vec![1, 2], not_emulated: vec![] },
+            iterations: 3,
+            runs: vec![run(1, &[1, 3, 4]), run(2, &[2, 5])],
+        }
+    }
+
+    #[test]
+    fn the_table_averages_the_iterations_every_run_reached() {
+        let table = markdown(&results());
+        assert!(table.contains("| 1 | 1.5 | 0.5 | 10 |\n| 2 | 4.0 | 1.5 | 20 |\n\n"), "{table}");
+    }
+
+    #[test]
+    fn the_plot_is_an_svg_with_a_curve_per_run() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("curves.svg");
+        plot(&results(), &path).unwrap();
+        let svg = std::fs::read_to_string(&path).unwrap();
+        assert!(svg.starts_with("<svg") && svg.contains("seed 2: distinct items"), "{}", &svg[..200.min(svg.len())]);
+        assert!(svg.matches("<polyline").count() >= 4, "{svg}");
+    }
+}

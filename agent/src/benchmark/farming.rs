@@ -1,0 +1,174 @@
+//! `odyssey bench farming`: the paper's dynamic-immediate planning tasks (collect seeds, hoe
+//! farmland, shear a sheep, milk a cow, cook meat, obtain leather, make sugar, collect water),
+//! each from an empty inventory on fresh worlds through the agent, the planner choosing the
+//! next task from the state each time: success, time and language-model calls per task.
+
+use std::time::Duration;
+
+use serde::{Deserialize, Serialize};
+
+use super::{Provenance, Setup};
+use crate::prompts::Mode;
+
+/// What proves a task done at the end of its run.
+#[derive(Clone, Copy, Debug)]
+pub enum Proof {
+    /// Any of these items in the inventory.
+    Holds(&'static [&'static str]),
+    /// This block among the nearby blocks, and the agent judged the goal met.
+    Near(&'static str),
+}
+
+#[derive(Clone, Copy, Debug)]
+pub struct Task {
+    pub name: &'static str,
+    pub goal: &'static str,
+    pub proof: Proof,
+}
+
+pub const TASKS: [Task; 8] = [
+    Task { name: "collect seeds", goal: "collect wheat seeds", proof: Proof::Holds(&["wheat_seeds"]) },
+    Task { name: "hoe farmland", goal: "hoe farmland", proof: Proof::Near("farmland") },
+    Task { name: "shear sheep", goal: "shear a sheep", proof: Proof::Holds(&["white_wool"]) },
+    Task { name: "milk cow", goal: "milk a cow", proof: Proof::Holds(&["milk_bucket"]) },
+    Task { name: "cook meat", goal: "cook meat", proof: Proof::Holds(&["cooked_beef", "cooked_mutton", "cooked_porkchop", "cooked_chicken"]) },
+    Task { name: "obtain leather", goal: "obtain leather", proof: Proof::Holds(&["leather"]) },
+    Task { name: "make sugar", goal: "make sugar", proof: Proof::Holds(&["sugar"]) },
+    Task { name: "collect water", goal: "collect water", proof: Proof::Holds(&["water_bucket"]) },
+];
+
+/// What the test server leaves out of these tasks' world.
+const NOT_EMULATED: [&str; 2] = [
+    "animals neither wander nor follow food, and do not flee when hit",
+    "crops do not grow and farmland does not dry out (the tasks need neither)",
+];
+
+/// The paper stops a dynamic-immediate run after 36000 ticks (30 minutes).
+pub const DEFAULT_LIMIT: Duration = Duration::from_secs(30 * 60);
+
+pub fn task_named(name: &str) -> Option<Task> {
+    TASKS.iter().copied().find(|task| task.name.replace(' ', "-") == name)
+}
+
+#[derive(Clone, Debug)]
+pub struct Options {
+    pub tasks: Vec<Task>,
+    pub runs: usize,
+    pub first_seed: i64,
+    pub limit: Duration,
+    pub setup: Setup,
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct TaskRun {
+    pub task: String,
+    pub seed: i64,
+    pub success: bool,
+    pub seconds: f64,
+    pub iterations: usize,
+    pub llm_calls: usize,
+    pub ended: String,
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct TaskSummary {
+    pub task: String,
+    pub runs: usize,
+    pub successes: usize,
+    /// Over the successful runs.
+    pub mean_minutes: Option<f64>,
+    pub std_minutes: Option<f64>,
+    pub mean_llm_calls: f64,
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct Results {
+    #[serde(flatten)]
+    pub provenance: Provenance,
+    pub limit_minutes: f64,
+    pub runs: Vec<TaskRun>,
+    pub summary: Vec<TaskSummary>,
+}
+
+pub async fn run(options: &Options, mut progress: impl FnMut(&TaskRun)) -> anyhow::Result<Results> {
+    let seeds: Vec<i64> = (0..options.runs as i64).map(|i| options.first_seed + i).collect();
+    let mut runs = Vec::new();
+    for task in &options.tasks {
+        for &seed in &seeds {
+            let run_options = options.setup.run_options(Some(task.goal), Mode::Dynamic, seed, 24, options.limit);
+            let summary = crate::run::run(run_options).await?;
+            let proven = match task.proof {
+                Proof::Holds(items) => items.iter().any(|item| summary.final_inventory.get(*item).is_some_and(|count| *count > 0)),
+                Proof::Near(block) => summary.goal_met && summary.final_nearby_blocks.contains(block),
+            };
+            let seconds = summary.seconds - summary.startup_seconds;
+            let run = TaskRun {
+                task: task.name.into(),
+                seed,
+                success: proven && seconds <= options.limit.as_secs_f64(),
+                seconds,
+                iterations: summary.iterations,
+                llm_calls: summary.llm_calls,
+                ended: summary.ended,
+            };
+            progress(&run);
+            runs.push(run);
+        }
+    }
+    let summary = options.tasks.iter().map(|task| summarize(task.name, &runs)).collect();
+    Ok(Results {
+        provenance: options.setup.provenance("dynamic-immediate planning: farming tasks (Odyssey)", seeds, &NOT_EMULATED),
+        limit_minutes: options.limit.as_secs_f64() / 60.0,
+        runs,
+        summary,
+    })
+}
+
+pub fn summarize(task: &str, runs: &[TaskRun]) -> TaskSummary {
+    let mine: Vec<&TaskRun> = runs.iter().filter(|run| run.task == task).collect();
+    let minutes: Vec<f64> = mine.iter().filter(|run| run.success).map(|run| run.seconds / 60.0).collect();
+    let (mean_minutes, std_minutes) = super::mean_std(&minutes);
+    let calls: Vec<f64> = mine.iter().map(|run| run.llm_calls as f64).collect();
+    TaskSummary {
+        task: task.into(),
+        runs: mine.len(),
+        successes: minutes.len(),
+        mean_minutes,
+        std_minutes,
+        mean_llm_calls: super::mean_std(&calls).0.unwrap_or(0.0),
+    }
+}
+
+/// Task, success rate, time of the successes, language-model calls.
+pub fn markdown(results: &Results) -> String {
+    let mut out = String::from("| Task | Success | Time (min) | LLM calls |\n|---|---|---|---|\n");
+    for row in &results.summary {
+        let rate = if row.runs == 0 { 0.0 } else { 100.0 * row.successes as f64 / row.runs as f64 };
+        let time = super::format_mean_std(row.mean_minutes, row.std_minutes);
+        out.push_str(&format!("| {} | {rate:.1}% | {time} | {:.1} |\n", row.task, row.mean_llm_calls));
+    }
+    out.push_str(&format!("limit {} min\n", results.limit_minutes));
+    out.push_str(&super::footnote(&results.provenance, results.provenance.seeds.len()));
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_goal_is_planned_to_a_skill_of_the_library() {
+        let (library, _) = graph::Library::load(&[std::path::PathBuf::from(crate::DEFAULT_SKILLS_DIR)]).unwrap();
+        let graph = graph::SkillGraph::build(library).0;
+        let mut empty = crate::observation::Observation::for_tests(&["grass_block"]);
+        empty.inventory.clear();
+        for task in TASKS {
+            let mut planner = crate::planner::Planner::new(Mode::Dynamic, Some(task.goal.into()));
+            let past = crate::prompts::History { completed: &[], failed: &[], critique: None };
+            let rt = tokio::runtime::Builder::new_current_thread().build().unwrap();
+            let decision = rt.block_on(planner.next(None, &graph, &empty, &past, &mut Vec::new()));
+            let crate::planner::Decision::Do(planned) = decision else { panic!("{}: {decision:?}", task.name) };
+            assert!(graph.skill(planned.skill.as_deref().unwrap()).is_some(), "{}", task.name);
+        }
+    }
+}

@@ -1,0 +1,125 @@
+//! The paper's capability benchmark, run through the agent (`odyssey run`'s loop) on fresh
+//! worlds: the programmatic tasks of Table 1, the dynamic-immediate farming tasks, and
+//! autonomous exploration. Each result names the model, the server, the seeds and the commit,
+//! and what the server could not emulate.
+
+pub mod exploration;
+pub mod farming;
+pub mod programmatic;
+
+use std::path::PathBuf;
+use std::time::Duration;
+
+use serde::{Deserialize, Serialize};
+
+use crate::bundled_server::World;
+use crate::llm::LlmConfig;
+use crate::prompts::Mode;
+use crate::run::RunOptions;
+
+/// What a result ran on.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct Provenance {
+    pub benchmark: String,
+    pub commit: String,
+    pub server: String,
+    /// The language model, or the embedded planner.
+    pub model: String,
+    pub seeds: Vec<i64>,
+    /// Mechanics the tasks involve that the server does not emulate.
+    pub not_emulated: Vec<String>,
+}
+
+/// Where and with what the runs play.
+#[derive(Clone, Debug)]
+pub struct Setup {
+    /// `None`: each run gets a bundled test server on the generated world of its seed.
+    pub server: Option<String>,
+    pub llm: Option<LlmConfig>,
+    pub skills_dirs: Vec<PathBuf>,
+    pub embedding_model: PathBuf,
+}
+
+impl Setup {
+    pub fn provenance(&self, benchmark: &str, seeds: Vec<i64>, not_emulated: &[&str]) -> Provenance {
+        let server = match &self.server {
+            Some(address) => format!("{address} (seeds unused: the server's own world)"),
+            None => format!("bundled test server (flying-squid, Minecraft 26.1), generated worlds of seeds {seeds:?}"),
+        };
+        Provenance {
+            benchmark: benchmark.into(),
+            commit: commit(),
+            server,
+            model: self.llm.as_ref().map(|llm| format!("{} at {}", llm.model, llm.base_url)).unwrap_or_else(|| "none: the embedded planner".into()),
+            seeds,
+            // A real server emulates everything.
+            not_emulated: if self.server.is_none() { not_emulated.iter().map(|gap| gap.to_string()).collect() } else { Vec::new() },
+        }
+    }
+
+    /// One agent run toward `goal` (exploring when `None`) on the world of `seed`, within
+    /// `limit` of game time (20 ticks a second).
+    pub fn run_options(&self, goal: Option<&str>, mode: Mode, seed: i64, max_iterations: usize, limit: Duration) -> RunOptions {
+        RunOptions {
+            goal: goal.map(str::to_string),
+            mode: if goal.is_none() { Mode::Explore } else { mode },
+            llm: self.llm.clone(),
+            top_k: 5,
+            max_iterations,
+            max_ticks: Some((limit.as_secs_f64() * 20.0) as u64),
+            task_limit: limit,
+            trace: None,
+            reconnect_tries: 3,
+            reconnect_backoff: Duration::from_secs(1),
+            // A shared server keeps the last run's inventory and surroundings.
+            reset_first: self.server.is_some(),
+            server: self.server.clone(),
+            world: World::Generated { seed },
+            username: "benchmark".into(),
+            skills_dirs: self.skills_dirs.clone(),
+            embedding_model: self.embedding_model.clone(),
+        }
+    }
+}
+
+/// Mean and sample standard deviation; `None` for no values.
+pub fn mean_std(values: &[f64]) -> (Option<f64>, Option<f64>) {
+    if values.is_empty() {
+        return (None, None);
+    }
+    let mean = values.iter().sum::<f64>() / values.len() as f64;
+    let n = values.len();
+    let std = if n < 2 { 0.0 } else { (values.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (n - 1) as f64).sqrt() };
+    (Some(mean), Some(std))
+}
+
+/// `mean ± std`, or `-`.
+pub fn format_mean_std(mean: Option<f64>, std: Option<f64>) -> String {
+    match (mean, std) {
+        (Some(mean), Some(std)) => format!("{mean:.2} ± {std:.2}"),
+        _ => "-".into(),
+    }
+}
+
+/// The line under each table: what it ran on.
+pub fn footnote(provenance: &Provenance, runs_per_task: usize) -> String {
+    let mut out = format!(
+        "\n{runs_per_task} run(s) per task, seeds {:?}; {}; {}; commit {}\n",
+        provenance.seeds, provenance.model, provenance.server, provenance.commit
+    );
+    for gap in &provenance.not_emulated {
+        out.push_str(&format!("not emulated by this server: {gap}\n"));
+    }
+    out
+}
+
+/// The commit of the source tree the binary was built from, when git can tell.
+fn commit() -> String {
+    std::process::Command::new("git")
+        .args(["-C", env!("CARGO_MANIFEST_DIR"), "rev-parse", "--short", "HEAD"])
+        .output()
+        .ok()
+        .filter(|output| output.status.success())
+        .map(|output| String::from_utf8_lossy(&output.stdout).trim().to_string())
+        .unwrap_or_else(|| "unknown".into())
+}
