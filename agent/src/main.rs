@@ -181,6 +181,22 @@ enum BenchSuite {
         #[command(flatten)]
         common: BenchArgs,
     },
+    /// The long-term planning tasks: prepare, then fight summoned monsters in an arena
+    /// (1 zombie, 1 skeleton, 1 spider, ..., 3 zombie): success, health left, time, LLM calls.
+    Combat {
+        /// Only these tasks (1-zombie, 1-skeleton, 1-spider, 1-zombified_piglin,
+        /// 1-zombie+1-skeleton, 1-zombie+1-spider, 1-zombie+1-skeleton+1-spider, 3-zombie).
+        #[arg(long, value_delimiter = ',', value_parser = parse_combat_task)]
+        tasks: Vec<agent::benchmark::combat::Task>,
+        /// Rounds per run: 1 is single-round; more plan again after a lost round (the paper: 3).
+        #[arg(long, default_value_t = 1)]
+        rounds: usize,
+        /// Minutes of game time the preparation may take (the paper: 20, 24000 ticks).
+        #[arg(long, default_value_t = 20.0)]
+        limit_minutes: f64,
+        #[command(flatten)]
+        common: BenchArgs,
+    },
     /// Autonomous exploration: distinct items, items crafted and distance after each
     /// iteration, with an SVG plot of the curves.
     Explore {
@@ -221,6 +237,17 @@ struct BenchArgs {
 }
 
 impl BenchArgs {
+    /// The suite's options: the tasks asked for, or all of them.
+    fn options<T: Clone>(&self, tasks: Vec<T>, all: &[T], limit_minutes: f64) -> Result<agent::benchmark::Options<T>, agent::llm::LlmError> {
+        Ok(agent::benchmark::Options {
+            tasks: if tasks.is_empty() { all.to_vec() } else { tasks },
+            runs: self.runs.max(1),
+            first_seed: self.first_seed,
+            limit: Duration::from_secs_f64(limit_minutes * 60.0),
+            setup: self.setup()?,
+        })
+    }
+
     fn setup(&self) -> Result<agent::benchmark::Setup, agent::llm::LlmError> {
         Ok(agent::benchmark::Setup {
             server: self.server.clone(),
@@ -234,6 +261,11 @@ impl BenchArgs {
 fn parse_task(name: &str) -> Result<agent::benchmark::programmatic::Task, String> {
     agent::benchmark::programmatic::task_named(name)
         .ok_or_else(|| format!("no task {name}: crafting-table, wooden-tool, stone-tool, iron-tool or diamond"))
+}
+
+fn parse_combat_task(name: &str) -> Result<agent::benchmark::combat::Task, String> {
+    let names: Vec<String> = agent::benchmark::combat::TASKS.iter().map(|task| task.name.replace(", ", "+").replace(' ', "-")).collect();
+    agent::benchmark::combat::task_named(name).ok_or_else(|| format!("no task {name}: {}", names.join(", ")))
 }
 
 fn parse_farming_task(name: &str) -> Result<agent::benchmark::farming::Task, String> {
@@ -411,6 +443,7 @@ fn main() -> ExitCode {
                 skills_dirs: skills.dirs,
                 embedding_model: embedding_model.unwrap_or_else(agent::embedding::Embedder::default_dir),
                 reset_first: false,
+                finale: Vec::new(),
             };
             match runtime.block_on(agent::run::run(options)) {
                 Ok(summary) => {
@@ -483,17 +516,11 @@ fn main() -> ExitCode {
 
 /// Runs a benchmark suite, prints its table and writes its files.
 async fn bench_suite(suite: BenchSuite) -> ExitCode {
-    use agent::benchmark::{exploration, farming, programmatic};
+    use agent::benchmark::{combat, exploration, farming, programmatic};
     let outcome: anyhow::Result<()> = async {
         match suite {
             BenchSuite::Tasks { tasks, limit_minutes, common } => {
-                let options = programmatic::Options {
-                    tasks: if tasks.is_empty() { programmatic::TASKS.to_vec() } else { tasks },
-                    runs: common.runs.max(1),
-                    first_seed: common.first_seed,
-                    limit: Duration::from_secs_f64(limit_minutes * 60.0),
-                    setup: common.setup()?,
-                };
+                let options = common.options(tasks, &programmatic::TASKS, limit_minutes)?;
                 let progress = |run: &programmatic::TaskRun| {
                     eprintln!("{} (seed {}): {:.1} s, {}", run.task, run.seed, run.seconds, run.error.as_deref().unwrap_or("done"));
                 };
@@ -502,19 +529,23 @@ async fn bench_suite(suite: BenchSuite) -> ExitCode {
                 write_json(common.json.as_deref(), &results)
             }
             BenchSuite::Farming { tasks, limit_minutes, common } => {
-                let options = farming::Options {
-                    tasks: if tasks.is_empty() { farming::TASKS.to_vec() } else { tasks },
-                    runs: common.runs.max(1),
-                    first_seed: common.first_seed,
-                    limit: Duration::from_secs_f64(limit_minutes * 60.0),
-                    setup: common.setup()?,
-                };
+                let options = common.options(tasks, &farming::TASKS, limit_minutes)?;
                 let progress = |run: &farming::TaskRun| {
                     let outcome = if run.success { "done" } else { "failed" };
                     eprintln!("{} (seed {}): {:.1} s, {outcome}: {}", run.task, run.seed, run.seconds, run.ended);
                 };
                 let results = farming::run(&options, progress).await?;
                 print!("{}", farming::markdown(&results));
+                write_json(common.json.as_deref(), &results)
+            }
+            BenchSuite::Combat { tasks, rounds, limit_minutes, common } => {
+                let options = combat::Options { suite: common.options(tasks, &combat::TASKS, limit_minutes)?, rounds };
+                let progress = |run: &combat::TaskRun| {
+                    let outcome = if run.success { "won" } else { "lost" };
+                    eprintln!("{} (seed {}): {outcome} in {} round(s)", run.task, run.seed, run.rounds.len());
+                };
+                let results = combat::run(&options, progress).await?;
+                print!("{}", combat::markdown(&results));
                 write_json(common.json.as_deref(), &results)
             }
             BenchSuite::Explore { iterations, task_minutes, plot, common } => {

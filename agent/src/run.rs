@@ -49,6 +49,10 @@ pub struct RunOptions {
     pub embedding_model: PathBuf,
     /// Run `respawnAndClear` before the first iteration: a clean start on a shared server.
     pub reset_first: bool,
+    /// Skills run in order once the loop has ended, whatever its outcome (a benchmark's
+    /// test of what the run prepared: an arena, monsters, the fight); the first failure
+    /// ends it.
+    pub finale: Vec<(String, Vec<serde_json::Value>)>,
 }
 
 /// What the run did, printed at its end and written last to the trace.
@@ -75,6 +79,9 @@ pub struct Summary {
     pub final_inventory: std::collections::BTreeMap<String, u32>,
     /// The blocks around the bot at the end.
     pub final_nearby_blocks: std::collections::BTreeSet<String>,
+    pub final_health: f32,
+    /// The finale's runs, in order.
+    pub finale: Vec<engine::RunOutcome>,
     /// What the bot had gathered after each iteration, for exploration curves.
     pub progress: Vec<Progress>,
 }
@@ -320,8 +327,17 @@ pub async fn run(options: RunOptions) -> Result<Summary, ExecError> {
             break reason;
         }
     };
-    let (final_inventory, final_nearby_blocks) = match observer.observe(&session.bot) {
-        Ok(last) => (last.inventory, last.voxels),
+    let mut finale = Vec::new();
+    for (skill, args) in &options.finale {
+        let outcome = session.engine.run(skill, args.clone(), options.task_limit).await?;
+        let failed = !outcome.success;
+        finale.push(outcome);
+        if failed {
+            break;
+        }
+    }
+    let (final_inventory, final_nearby_blocks, final_health) = match observer.observe(&session.bot) {
+        Ok(last) => (last.inventory, last.voxels, last.status.health),
         Err(_) => Default::default(),
     };
     let goal_met = goal_met
@@ -345,6 +361,8 @@ pub async fn run(options: RunOptions) -> Result<Summary, ExecError> {
         ticks,
         final_inventory,
         final_nearby_blocks,
+        final_health,
+        finale,
         progress,
     };
     trace.write(&Line::End(&summary));

@@ -1,7 +1,7 @@
-//! `odyssey bench tasks|farming|explore` as a user runs them: the agent's embedded planner on
+//! `odyssey bench tasks|farming|combat|explore` as a user runs them: the agent's embedded planner on
 //! fresh generated worlds; each results file parses back and names what it ran on.
 
-use agent::benchmark::{Provenance, exploration, farming, programmatic};
+use agent::benchmark::{Provenance, combat, exploration, farming, programmatic};
 
 use crate::support::odyssey;
 
@@ -63,4 +63,20 @@ fn the_exploration_benchmark_draws_its_curves() {
     assert!(table.starts_with("| Iteration | Distinct items | Items crafted | Distance (blocks) |"), "{table}");
     let drawn = std::fs::read_to_string(&svg).unwrap();
     assert!(drawn.starts_with("<svg") && drawn.contains("seed 4: distinct items"));
+}
+
+#[test]
+fn the_combat_benchmark_prepares_builds_the_arena_and_fights() {
+    let (results, table): (combat::Results, _) = bench(&["combat", "--runs", "1", "--first-seed", "6", "--tasks", "1-zombie+1-skeleton", "--rounds", "3"]);
+    assert_named(&results.provenance, &[6]);
+    let run = &results.runs[0];
+    assert!(run.success, "{run:#?}");
+    // Won in the first round: no second one.
+    assert_eq!(run.rounds.len(), 1);
+    let round = &run.rounds[0];
+    assert_eq!(round.kills, [("zombie".to_string(), true), ("skeleton".to_string(), true)]);
+    assert!(round.equipment.contains(&"stone_sword".to_string()), "{round:?}");
+    assert!(results.provenance.not_emulated.iter().any(|gap| gap.contains("no mob AI")));
+    assert!(table.starts_with("| Task | Success | Health left | Time (min) | LLM calls | Rounds |"), "{table}");
+    assert!(table.contains("| 1 zombie, 1 skeleton | 100.0% | 20.0 |"), "{table}");
 }

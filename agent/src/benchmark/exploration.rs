@@ -47,7 +47,7 @@ pub struct Results {
 }
 
 pub async fn run(options: &Options, mut report: impl FnMut(&Run)) -> anyhow::Result<Results> {
-    let seeds: Vec<i64> = (0..options.runs as i64).map(|i| options.first_seed + i).collect();
+    let seeds = super::seeds(options.runs, options.first_seed);
     let mut runs = Vec::new();
     for &seed in &seeds {
         let mut run_options = options.setup.run_options(None, Mode::Explore, seed, options.iterations, options.task_limit);

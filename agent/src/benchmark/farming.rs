@@ -3,11 +3,9 @@
 //! each from an empty inventory on fresh worlds through the agent, the planner choosing the
 //! next task from the state each time: success, time and language-model calls per task.
 
-use std::time::Duration;
-
 use serde::{Deserialize, Serialize};
 
-use super::{Provenance, Setup};
+use super::Provenance;
 use crate::prompts::Mode;
 
 /// What proves a task done at the end of its run.
@@ -43,21 +41,11 @@ const NOT_EMULATED: [&str; 2] = [
     "crops do not grow and farmland does not dry out (the tasks need neither)",
 ];
 
-/// The paper stops a dynamic-immediate run after 36000 ticks (30 minutes).
-pub const DEFAULT_LIMIT: Duration = Duration::from_secs(30 * 60);
-
 pub fn task_named(name: &str) -> Option<Task> {
     TASKS.iter().copied().find(|task| task.name.replace(' ', "-") == name)
 }
 
-#[derive(Clone, Debug)]
-pub struct Options {
-    pub tasks: Vec<Task>,
-    pub runs: usize,
-    pub first_seed: i64,
-    pub limit: Duration,
-    pub setup: Setup,
-}
+pub type Options = super::Options<Task>;
 
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
 pub struct TaskRun {
@@ -91,7 +79,7 @@ pub struct Results {
 }
 
 pub async fn run(options: &Options, mut progress: impl FnMut(&TaskRun)) -> anyhow::Result<Results> {
-    let seeds: Vec<i64> = (0..options.runs as i64).map(|i| options.first_seed + i).collect();
+    let seeds = options.seeds();
     let mut runs = Vec::new();
     for task in &options.tasks {
         for &seed in &seeds {

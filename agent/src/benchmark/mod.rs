@@ -3,6 +3,7 @@
 //! autonomous exploration. Each result names the model, the server, the seeds and the commit,
 //! and what the server could not emulate.
 
+pub mod combat;
 pub mod exploration;
 pub mod farming;
 pub mod programmatic;
@@ -28,6 +29,29 @@ pub struct Provenance {
     pub seeds: Vec<i64>,
     /// Mechanics the tasks involve that the server does not emulate.
     pub not_emulated: Vec<String>,
+}
+
+/// Which tasks, how often, within what, where.
+#[derive(Clone, Debug)]
+pub struct Options<T> {
+    pub tasks: Vec<T>,
+    pub runs: usize,
+    /// Run `i` of every task plays on the generated world of seed `first_seed + i`.
+    pub first_seed: i64,
+    /// Game time one run may take; a run still going after it fails.
+    pub limit: Duration,
+    pub setup: Setup,
+}
+
+impl<T> Options<T> {
+    pub fn seeds(&self) -> Vec<i64> {
+        seeds(self.runs, self.first_seed)
+    }
+}
+
+/// `runs` seeds from `first`.
+pub fn seeds(runs: usize, first: i64) -> Vec<i64> {
+    (0..runs.max(1) as i64).map(|i| first + i).collect()
 }
 
 /// Where and with what the runs play.
@@ -73,6 +97,7 @@ impl Setup {
             reconnect_backoff: Duration::from_secs(1),
             // A shared server keeps the last run's inventory and surroundings.
             reset_first: self.server.is_some(),
+            finale: Vec::new(),
             server: self.server.clone(),
             world: World::Generated { seed },
             username: "benchmark".into(),

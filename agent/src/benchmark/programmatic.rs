@@ -4,11 +4,10 @@
 //! printed in the paper's layout and written as JSON.
 
 use std::collections::BTreeMap;
-use std::time::Duration;
 
 use serde::{Deserialize, Serialize};
 
-use super::{Provenance, Setup};
+use super::Provenance;
 use crate::prompts::Mode;
 
 /// One task: the goal the agent is given and the item that proves it done.
@@ -31,16 +30,7 @@ pub const TASKS: [Task; 5] = [
 /// The success-rate columns, in minutes.
 pub const CHECKPOINTS: [u32; 4] = [2, 5, 10, 15];
 
-#[derive(Clone, Debug)]
-pub struct Options {
-    pub tasks: Vec<Task>,
-    pub runs: usize,
-    /// Run `i` of every task plays on the generated world of seed `first_seed + i`.
-    pub first_seed: i64,
-    /// A run still going after this fails.
-    pub limit: Duration,
-    pub setup: Setup,
-}
+pub type Options = super::Options<Task>;
 
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
 pub struct TaskRun {
@@ -83,7 +73,7 @@ pub fn task_named(name: &str) -> Option<Task> {
 
 /// Runs every task `runs` times, one at a time, each on a world of its own.
 pub async fn run(options: &Options, mut progress: impl FnMut(&TaskRun)) -> anyhow::Result<Results> {
-    let seeds: Vec<i64> = (0..options.runs as i64).map(|i| options.first_seed + i).collect();
+    let seeds = options.seeds();
     let mut runs = Vec::new();
     for task in &options.tasks {
         for &seed in &seeds {

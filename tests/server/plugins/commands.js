@@ -29,7 +29,9 @@ module.exports.server = function (serv) {
       if (!["hollow", "replace"].includes(mode)) throw new UserError(`Unknown mode '${mode}'`);
       return { from: corner(0), to: corner(3), block, mode };
     },
-    action ({ from, to, block, mode }, ctx) {
+    // One block after the other: flying-squid's setBlock is async, and thousands of them at
+    // once race on the same chunk sections and lose writes.
+    async action ({ from, to, block, mode }, ctx) {
       const min = new Vec3(Math.min(from.x, to.x), Math.min(from.y, to.y), Math.min(from.z, to.z));
       const max = new Vec3(Math.max(from.x, to.x), Math.max(from.y, to.y), Math.max(from.z, to.z));
       const volume = (max.x - min.x + 1) * (max.y - min.y + 1) * (max.z - min.z + 1);
@@ -41,7 +43,9 @@ module.exports.server = function (serv) {
           for (let z = min.z; z <= max.z; z++) {
             const shell = [x === min.x || x === max.x, y === min.y || y === max.y, z === min.z || z === max.z].some(Boolean);
             const state = mode === "hollow" && !shell ? air : block.defaultState;
-            serv.setBlock(world, new Vec3(x, y, z), state);
+            const position = new Vec3(x, y, z);
+            if (state === air && (await world.getBlockStateId(position)) === air) continue;
+            await serv.setBlock(world, position, state);
           }
         }
       }

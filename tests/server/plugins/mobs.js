@@ -27,7 +27,9 @@ const DEATH_TICKS = 20
 module.exports.server = function (serv) {
   const { registry } = serv
 
-  serv.spawnLiving = (info, world, position) => {
+  // `still`: no gravity. flying-squid's collision misses blocks placed after the world was
+  // generated, so a mob summoned onto them would fall through; with no mob AI it stays put.
+  serv.spawnLiving = (info, world, position, { still = false } = {}) => {
     const mob = serv.initEntity('mob', info.id, world, position)
     Object.assign(mob, {
       uuid: randomUUID(),
@@ -36,7 +38,7 @@ module.exports.server = function (serv) {
       pitch: 0,
       yaw: 0,
       headPitch: 0,
-      gravity: new Vec3(0, -20, 0),
+      gravity: new Vec3(0, still ? 0 : -20, 0),
       terminalvelocity: new Vec3(27, 27, 27),
       friction: new Vec3(15, 0, 15),
       size: new Vec3(info.width ?? 0.6, info.height ?? 1.8, info.width ?? 0.6),
@@ -98,7 +100,7 @@ module.exports.server = function (serv) {
       action ({ name, position }, ctx) {
         const info = registry.entitiesByName[name]
         if (!info || !LIVING.has(info.type)) return `Cannot summon ${name}: no living entity has that name`
-        serv.spawnLiving(info, ctx.player?.world ?? serv.overworld, position)
+        serv.spawnLiving(info, ctx.player?.world ?? serv.overworld, position, { still: true })
       }
     })
   })

@@ -85,6 +85,13 @@ module.exports.player = function (player, serv) {
     await changeBlock(position, blockType, blockData)
     player.sendBlock(position, await player.world.getBlockStateId(position))
   }
+  // flying-squid sends the login position again once the client first sends a look or an
+  // on-ground-only packet, against falls through a world still loading. A 26.1 client may send
+  // neither for a long time (azalea looks only when a skill does), and then the bot, by now
+  // somewhere else, is pulled back to where it logged in. The client has its chunks when it
+  // spawns: send the position again at once. ('asap': after flying-squid's own player
+  // plugins, which load after this one and define waitPlayerLogin.)
+  player.once('asap', () => { player.waitPlayerLogin = () => Promise.resolve() })
   // The entities around a joining player go out with its first chunks, and a client still
   // settling into the world (azalea, on a loaded machine) can lose them all; flying-squid never
   // sends them again. Send them once more when the client has had a second to settle.
