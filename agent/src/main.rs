@@ -305,6 +305,7 @@ struct LlmArgs {
     /// http://127.0.0.1:11434/v1); without it the embedded planner runs.
     #[arg(long)]
     llm_url: Option<String>,
+    /// The model's name at the endpoint.
     #[arg(long, default_value = "qwen2.5:14b")]
     model: String,
     /// The environment variable holding the API key, if the endpoint wants one.
