@@ -118,34 +118,25 @@ impl Planner {
         };
         // No item named, or none a skill yields: the goal may name a skill's work ("hoe
         // farmland", "shear a sheep").
-        let skill = match self.target.as_ref().and_then(|target| provider(graph, &target.item, &inventory)) {
-            Some(skill) => Ok(skill),
-            None => crate::retrieval::Bm25::new(graph)
-                .search(goal, 1)
-                .pop()
-                .map(|hit| hit.skill)
-                .ok_or_else(|| format!("the goal {goal:?} names no item a skill yields and matches no skill")),
+        let provided = self.target.as_ref().and_then(|target| provider(graph, &target.item, &inventory));
+        let Some(skill) = provided.or_else(|| crate::retrieval::Bm25::new(graph).search(goal, 1).pop().map(|hit| hit.skill)) else {
+            return Decision::Stop { reason: format!("the goal {goal:?} names no item a skill yields and matches no skill") };
         };
-        match skill {
-            Ok(skill) if past.failed.iter().filter(|failed| **failed == skill).count() >= TRIES_PER_SKILL => {
-                Decision::Stop { reason: format!("{skill} failed {TRIES_PER_SKILL} times") }
-            }
-            Ok(skill) => {
-                let yields_target = self.target.as_ref().is_some_and(|target| {
-                    graph.skill(&skill).is_some_and(|found| {
-                        found.meta.yields.iter().any(|made| graph::ItemPattern::One(made.item.clone()).matches(&target.item))
-                    })
-                });
-                let text = match &self.target {
-                    Some(target) if yields_target => format!("obtain {} {}", target.count, target.item),
-                    _ => goal.clone(),
-                };
-                // The goal is then met when the skill does its work.
-                self.by_task = !yields_target;
-                Decision::Do(Task { text, skill: Some(skill) })
-            }
-            Err(reason) => Decision::Stop { reason },
+        let yields_target = self.target.as_ref().is_some_and(|target| {
+            graph.skill(&skill).is_some_and(|found| {
+                found.meta.yields.iter().any(|made| graph::ItemPattern::One(made.item.clone()).matches(&target.item))
+            })
+        });
+        let text = match &self.target {
+            Some(target) if yields_target => format!("obtain {} {}", target.count, target.item),
+            _ => goal.clone(),
+        };
+        if past.failed.iter().filter(|failed| **failed == text).count() >= TRIES_PER_SKILL {
+            return Decision::Stop { reason: format!("{skill} failed {TRIES_PER_SKILL} times at {text:?}") };
         }
+        // The goal is then met when the skill does its work.
+        self.by_task = !yields_target;
+        Decision::Do(Task { text, skill: Some(skill) })
     }
 
     async fn ask_model(&mut self, llm: &LlmClient, observation: &Observation, past: &History<'_>, exchanges: &mut Vec<Exchange>) -> Decision {
@@ -192,5 +183,31 @@ impl Planner {
         } else {
             Decision::Skip { reason: "the planner gave no task; asking again".into() }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn embedded_next(goal: &str, failed: &[String]) -> Decision {
+        let (library, _) = graph::Library::load(&[std::path::PathBuf::from(crate::DEFAULT_SKILLS_DIR)]).unwrap();
+        let graph = SkillGraph::build(library).0;
+        let mut observation = Observation::for_tests(&["grass_block"]);
+        observation.inventory.clear();
+        let past = History { completed: &[], failed, critique: None };
+        let mut planner = Planner::new(Mode::LongTerm, Some(goal.into()));
+        tokio::runtime::Builder::new_current_thread().build().unwrap().block_on(planner.next(None, &graph, &observation, &past, &mut Vec::new()))
+    }
+
+    #[test]
+    fn the_embedded_planner_names_the_item_or_the_work_and_gives_up_after_three_failures() {
+        let obtain = Task { text: "obtain 1 diamond".into(), skill: Some("mineDiamond".into()) };
+        assert_eq!(embedded_next("obtain a diamond", &[]), Decision::Do(obtain));
+        let water = Task { text: "collect water".into(), skill: Some("collectWaterWithBucket".into()) };
+        assert_eq!(embedded_next("collect water", &vec!["collect water".to_string(); 2]), Decision::Do(water));
+        let Decision::Stop { reason } = embedded_next("collect water", &vec!["collect water".to_string(); 3]) else { panic!("went on") };
+        assert_eq!(reason, "collectWaterWithBucket failed 3 times at \"collect water\"");
+        assert!(matches!(embedded_next("xyzzy plugh", &[]), Decision::Stop { .. }));
     }
 }

@@ -216,7 +216,7 @@ pub fn markdown(results: &Results) -> String {
         out.push_str(&format!("| {} | {rate:.1}% | {health} | {time} | {:.1} | {:.1} |\n", row.task, row.mean_llm_calls, row.mean_rounds));
     }
     out.push_str(&format!("at most {} round(s) per run\n", results.rounds));
-    out.push_str(&super::footnote(&results.provenance, results.provenance.seeds.len()));
+    out.push_str(&super::footnote(&results.provenance));
     out
 }
 

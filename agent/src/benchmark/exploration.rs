@@ -87,7 +87,7 @@ pub fn markdown(results: &Results) -> String {
         out.push_str(&format!("\nseed {}: done {}; failed {}; ended: {}", run.seed, run.completed.join(", "), run.failed.join(", "), run.ended));
     }
     out.push('\n');
-    out.push_str(&super::footnote(&results.provenance, 1));
+    out.push_str(&super::footnote(&results.provenance));
     out
 }
 

@@ -136,7 +136,7 @@ pub fn markdown(results: &Results) -> String {
         out.push_str(&format!("| {} | {rate:.1}% | {time} | {:.1} |\n", row.task, row.mean_llm_calls));
     }
     out.push_str(&format!("limit {} min\n", results.limit_minutes));
-    out.push_str(&super::footnote(&results.provenance, results.provenance.seeds.len()));
+    out.push_str(&super::footnote(&results.provenance));
     out
 }
 

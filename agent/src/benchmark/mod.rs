@@ -127,10 +127,14 @@ pub fn format_mean_std(mean: Option<f64>, std: Option<f64>) -> String {
 }
 
 /// The line under each table: what it ran on.
-pub fn footnote(provenance: &Provenance, runs_per_task: usize) -> String {
+pub fn footnote(provenance: &Provenance) -> String {
     let mut out = format!(
-        "\n{runs_per_task} run(s) per task, seeds {:?}; {}; {}; commit {}\n",
-        provenance.seeds, provenance.model, provenance.server, provenance.commit
+        "\n{} run(s) of each, on seeds {:?}; {}; {}; commit {}\n",
+        provenance.seeds.len(),
+        provenance.seeds,
+        provenance.model,
+        provenance.server,
+        provenance.commit
     );
     for gap in &provenance.not_emulated {
         out.push_str(&format!("not emulated by this server: {gap}\n"));

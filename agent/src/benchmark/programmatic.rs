@@ -134,7 +134,7 @@ pub fn markdown(results: &Results) -> String {
         out.push_str(&format!("| {} | {time} | {} |\n", row.task, rates.join(" | ")));
     }
     out.push_str(&format!("limit {} min\n", results.limit_minutes));
-    out.push_str(&super::footnote(&results.provenance, results.provenance.seeds.len()));
+    out.push_str(&super::footnote(&results.provenance));
     out
 }
 
