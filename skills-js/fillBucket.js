@@ -12,8 +12,14 @@ async function fillBucket(bot, fluid) {
   const tried = new Set();
   const isSource = (block) => block.name === fluid && block.getProperties().level === 0;
   const openAbove = (position) => ["air", "cave_air"].includes(bot.blockAt(position.offset(0, 1, 0))?.name);
-  const find = () => bot.findBlocks({ matching: isSource, maxDistance: 32, count: 64 })
-    .find((position) => openAbove(position) && !tried.has(position.toString())) ?? null;
+  // A solid shore cell beside the source with room to stand: from there the bot looks down
+  // into the source, and no shore plant (sugar cane, flowers) is in the way of the look.
+  const shore = (source) => [[1, 0], [-1, 0], [0, 1], [0, -1]]
+    .map(([dx, dz]) => source.offset(dx, 0, dz))
+    .find((cell) => bot.blockAt(cell)?.boundingBox === "block" && openAbove(cell) && openAbove(cell.offset(0, 1, 0))) ?? null;
+  const candidates = () => bot.findBlocks({ matching: isSource, maxDistance: 32, count: 64 })
+    .filter((position) => openAbove(position) && !tried.has(position.toString()));
+  const find = () => candidates().find(shore) ?? candidates()[0] ?? null;
   const directions = [new Vec3(1, 0, 0), new Vec3(0, 0, 1), new Vec3(-1, 0, 0), new Vec3(0, 0, -1)];
   for (let attempt = 0; attempt < 3; attempt++) {
     const bucket = bot.inventory.findInventoryItem("bucket");
@@ -30,8 +36,11 @@ async function fillBucket(bot, fluid) {
       return false;
     }
     tried.add(source.toString());
-    // Stand on the shore within reach; the pathfinder does not step into the fluid to get there.
-    await bot.pathfinder.goto(new GoalNear(source.x, source.y + 1, source.z, 3)).catch(() => {});
+    // On the shore beside it when there is such a cell, else within reach (the pathfinder
+    // does not step into the fluid).
+    const spot = shore(source);
+    const goal = spot ? new GoalBlock(spot.x, spot.y + 1, spot.z) : new GoalNear(source.x, source.y + 1, source.z, 3);
+    await bot.pathfinder.goto(goal).catch(() => {});
     await bot.equip(bucket, "hand");
     await bot.lookAt(source.offset(0.5, 0.85, 0.5));
     await bot.activateItem();

@@ -11,7 +11,11 @@ const SEED: &str = "5";
 /// Runs `skill` with `odyssey exec` on a fresh generated world and returns its report; a
 /// failed run fails the test with the report. `extra` is a folder of wrapper skills.
 fn run(skill: &str, extra: Option<&Path>) -> serde_json::Value {
-    let mut args = vec!["exec", skill, "--world", "generated", "--seed", SEED, "--timeout", "600", "--username", "librarian"];
+    run_on(SEED, skill, extra)
+}
+
+fn run_on(seed: &str, skill: &str, extra: Option<&Path>) -> serde_json::Value {
+    let mut args = vec!["exec", skill, "--world", "generated", "--seed", seed, "--timeout", "600", "--username", "librarian"];
     let extra_dir;
     if let Some(dir) = extra {
         extra_dir = dir.display().to_string();
@@ -34,9 +38,13 @@ fn from_empty(skill: &str, item: &str, at_least: u64) -> serde_json::Value {
 
 /// Runs `body` (JavaScript, `bot` in scope) as a wrapper skill, e.g. to be given items first.
 fn wrapped(name: &str, body: &str) -> serde_json::Value {
+    wrapped_on(SEED, name, body)
+}
+
+fn wrapped_on(seed: &str, name: &str, body: &str) -> serde_json::Value {
     let dir = tempfile::tempdir().unwrap();
     std::fs::write(dir.path().join(format!("{name}.js")), format!("async function {name}(bot) {{\n{body}\n}}\n")).unwrap();
-    run(name, Some(dir.path()))
+    run_on(seed, name, Some(dir.path()))
 }
 
 /// A wrapper body that gives the bot items with `/give`, then runs `skill`.
@@ -118,6 +126,15 @@ fn collect_wheat_seeds_from_empty() {
 fn collect_milk_with_a_bucket() {
     let report = wrapped("milkCow", &given(&[("bucket", 1)], "collectMilkWithBucket"));
     assert_eq!(count_of(&report["inventory_after"], "milk_bucket"), 1, "{report:#}");
+}
+
+/// On the world of seed 1 the nearest source lies behind sugar cane, which stops the bucket's
+/// look from where the pathfinder first gets within reach: the bot must step onto the shore
+/// beside the source.
+#[test]
+fn collect_water_with_a_bucket() {
+    let report = wrapped_on("1", "fetchWater", &given(&[("bucket", 1)], "collectWaterWithBucket"));
+    assert_eq!(count_of(&report["inventory_after"], "water_bucket"), 1, "{report:#}");
 }
 
 #[test]
