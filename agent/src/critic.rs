@@ -38,11 +38,7 @@ pub fn evidence(graph: &SkillGraph, skill: &str, succeeded: bool, after: &crate:
     if yields.is_empty() {
         return None;
     }
-    let holds = |pattern: &str| {
-        let pattern = graph::ItemPattern::One(pattern.to_string());
-        after.inventory.keys().any(|name| pattern.matches(name))
-    };
-    Some(yields.iter().any(|made| holds(&made.item)))
+    Some(yields.iter().any(|made| after.inventory.keys().any(|name| made.matches(name))))
 }
 
 pub async fn judge(

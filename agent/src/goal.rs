@@ -61,14 +61,25 @@ fn singulars(phrase: &str) -> Vec<String> {
     forms
 }
 
+/// Whether `skill` declares that it yields `item`.
+pub fn yields(skill: &graph::Skill, item: &str) -> bool {
+    skill.meta.yields.iter().any(|made| made.matches(item))
+}
+
+/// How many steps `skill` takes from `inventory`, its prerequisites included; `None` when it
+/// cannot be planned.
+fn steps(graph: &SkillGraph, skill: &str, inventory: &Inventory) -> Option<usize> {
+    Some(graph.plan(skill, inventory, DEFAULT_MAX_DEPTH).ok()?.steps.len())
+}
+
 /// The skill that yields `item` and needs the fewest steps from `inventory`, if any can.
 pub fn provider(graph: &SkillGraph, item: &str, inventory: &Inventory) -> Option<String> {
     graph
         .library
         .skills
         .values()
-        .filter(|skill| skill.meta.yields.iter().any(|made| graph::ItemPattern::One(made.item.clone()).matches(item)))
-        .filter_map(|skill| Some((graph.plan(&skill.name, inventory, DEFAULT_MAX_DEPTH).ok()?.steps.len(), &skill.name)))
+        .filter(|skill| yields(skill, item))
+        .filter_map(|skill| Some((steps(graph, &skill.name, inventory)?, &skill.name)))
         .min()
         .map(|(_, name)| name.clone())
 }
@@ -84,10 +95,7 @@ impl Seen<'_> {
     /// Whether the skill's work is in sight: a block it yields, or a creature its name names.
     fn serves(&self, skill: &graph::Skill) -> bool {
         let name = skill.name.to_lowercase();
-        skill.meta.yields.iter().any(|made| {
-            let pattern = graph::ItemPattern::One(made.item.clone());
-            self.blocks.iter().any(|block| pattern.matches(block))
-        }) || self.creatures.iter().any(|creature| name.contains(&creature.replace('_', "")))
+        self.blocks.iter().any(|block| yields(skill, block)) || self.creatures.iter().any(|creature| name.contains(&creature.replace('_', "")))
     }
 }
 
@@ -105,8 +113,7 @@ pub fn next_to_explore(graph: &SkillGraph, inventory: &Inventory, tried: &[Strin
                 && skill.meta.yields.iter().all(|made| inventory.count(&graph::ItemPattern::One(made.item.clone())) == 0)
         })
         .filter_map(|skill| {
-            let steps = graph.plan(&skill.name, inventory, DEFAULT_MAX_DEPTH).ok()?.steps.len();
-            Some((!seen.serves(skill), steps, &skill.name))
+            Some((!seen.serves(skill), steps(graph, &skill.name, inventory)?, &skill.name))
         })
         .min()
         .map(|(_, _, name)| name.clone())

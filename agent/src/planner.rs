@@ -123,9 +123,7 @@ impl Planner {
             return Decision::Stop { reason: format!("the goal {goal:?} names no item a skill yields and matches no skill") };
         };
         let yields_target = self.target.as_ref().is_some_and(|target| {
-            graph.skill(&skill).is_some_and(|found| {
-                found.meta.yields.iter().any(|made| graph::ItemPattern::One(made.item.clone()).matches(&target.item))
-            })
+            graph.skill(&skill).is_some_and(|found| crate::goal::yields(found, &target.item))
         });
         let text = match &self.target {
             Some(target) if yields_target => format!("obtain {} {}", target.count, target.item),

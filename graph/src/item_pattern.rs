@@ -33,7 +33,7 @@ impl fmt::Display for ItemPattern {
 }
 
 /// `*` stands for any run of characters; everything else is literal.
-fn glob_matches(glob: &str, text: &str) -> bool {
+pub(crate) fn glob_matches(glob: &str, text: &str) -> bool {
     let mut parts = glob.split('*');
     let first = parts.next().unwrap_or_default();
     let Some(mut rest) = text.strip_prefix(first) else { return false };

@@ -57,6 +57,13 @@ pub struct Yield {
     pub count: u32,
 }
 
+impl Yield {
+    /// Whether `item` is what this yields; the yield may be a glob (`*_log`).
+    pub fn matches(&self, item: &str) -> bool {
+        crate::item_pattern::glob_matches(&self.item, item)
+    }
+}
+
 fn one() -> u32 {
     1
 }
