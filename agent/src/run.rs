@@ -86,6 +86,13 @@ pub struct Summary {
     pub progress: Vec<Progress>,
 }
 
+impl Summary {
+    /// Seconds from the first iteration to the end: the time the benchmarks measure.
+    pub fn play_seconds(&self) -> f64 {
+        self.seconds - self.startup_seconds
+    }
+}
+
 /// Totals after one iteration, counted from the run's start.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, serde::Deserialize)]
 pub struct Progress {

@@ -155,7 +155,7 @@ async fn round(options: &Options, task: &Task, seed: i64, number: usize, last: O
         round: number,
         success: won,
         health: summary.final_health,
-        seconds: summary.seconds - summary.startup_seconds,
+        seconds: summary.play_seconds(),
         llm_calls: summary.llm_calls,
         kills,
         equipment: summary.final_inventory.keys().filter(|item| is_equipment(item)).cloned().collect(),
@@ -163,21 +163,9 @@ async fn round(options: &Options, task: &Task, seed: i64, number: usize, last: O
     })
 }
 
-pub async fn run(options: &Options, mut progress: impl FnMut(&TaskRun)) -> anyhow::Result<Results> {
+pub async fn run(options: &Options, progress: impl FnMut(&TaskRun)) -> anyhow::Result<Results> {
     let seeds = options.suite.seeds();
-    let mut runs = Vec::new();
-    for task in &options.suite.tasks {
-        for &seed in &seeds {
-            let mut rounds: Vec<Round> = Vec::new();
-            while rounds.len() < options.rounds.max(1) && !rounds.last().is_some_and(|round| round.success) {
-                let next = round(options, task, seed, rounds.len() + 1, rounds.last()).await?;
-                rounds.push(next);
-            }
-            let run = TaskRun { task: task.name.into(), seed, success: rounds.last().is_some_and(|round| round.success), rounds };
-            progress(&run);
-            runs.push(run);
-        }
-    }
+    let runs = super::each_run(&options.suite.tasks, &seeds, |task, seed| rounds(options, task, seed), progress).await?;
     let summary = options.suite.tasks.iter().map(|task| summarize(task.name, &runs)).collect();
     Ok(Results {
         provenance: options.suite.setup.provenance("long-term planning: combat tasks (Odyssey)", seeds, &NOT_EMULATED),
@@ -187,18 +175,28 @@ pub async fn run(options: &Options, mut progress: impl FnMut(&TaskRun)) -> anyho
     })
 }
 
+/// Rounds until one is won or the rounds allowed are spent.
+async fn rounds(options: &Options, task: Task, seed: i64) -> anyhow::Result<TaskRun> {
+    let mut rounds: Vec<Round> = Vec::new();
+    while rounds.len() < options.rounds.max(1) && !rounds.last().is_some_and(|round| round.success) {
+        let next = round(options, &task, seed, rounds.len() + 1, rounds.last()).await?;
+        rounds.push(next);
+    }
+    Ok(TaskRun { task: task.name.into(), seed, success: rounds.last().is_some_and(|round| round.success), rounds })
+}
+
 pub fn summarize(task: &str, runs: &[TaskRun]) -> TaskSummary {
     let mine: Vec<&TaskRun> = runs.iter().filter(|run| run.task == task).collect();
     let won: Vec<&TaskRun> = mine.iter().copied().filter(|run| run.success).collect();
     let minutes: Vec<f64> = won.iter().map(|run| run.rounds.iter().map(|round| round.seconds).sum::<f64>() / 60.0).collect();
     let (mean_minutes, std_minutes) = super::mean_std(&minutes);
     let health: Vec<f64> = won.iter().filter_map(|run| run.rounds.last()).map(|round| f64::from(round.health)).collect();
-    let per_run = |value: fn(&TaskRun) -> f64| super::mean_std(&mine.iter().map(|run| value(run)).collect::<Vec<_>>()).0.unwrap_or(0.0);
+    let per_run = |value: fn(&TaskRun) -> f64| super::mean(&mine.iter().map(|run| value(run)).collect::<Vec<_>>()).unwrap_or(0.0);
     TaskSummary {
         task: task.into(),
         runs: mine.len(),
         successes: won.len(),
-        mean_health: super::mean_std(&health).0,
+        mean_health: super::mean(&health),
         mean_minutes,
         std_minutes,
         mean_llm_calls: per_run(|run| run.rounds.iter().map(|round| round.llm_calls).sum::<usize>() as f64),
@@ -210,7 +208,7 @@ pub fn summarize(task: &str, runs: &[TaskRun]) -> TaskSummary {
 pub fn markdown(results: &Results) -> String {
     let mut out = String::from("| Task | Success | Health left | Time (min) | LLM calls | Rounds |\n|---|---|---|---|---|---|\n");
     for row in &results.summary {
-        let rate = if row.runs == 0 { 0.0 } else { 100.0 * row.successes as f64 / row.runs as f64 };
+        let rate = super::success_rate(row.successes, row.runs);
         let health = row.mean_health.map_or("-".into(), |health| format!("{health:.1}"));
         let time = super::format_mean_std(row.mean_minutes, row.std_minutes);
         out.push_str(&format!("| {} | {rate:.1}% | {health} | {time} | {:.1} | {:.1} |\n", row.task, row.mean_llm_calls, row.mean_rounds));

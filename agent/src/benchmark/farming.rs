@@ -78,37 +78,34 @@ pub struct Results {
     pub summary: Vec<TaskSummary>,
 }
 
-pub async fn run(options: &Options, mut progress: impl FnMut(&TaskRun)) -> anyhow::Result<Results> {
+pub async fn run(options: &Options, progress: impl FnMut(&TaskRun)) -> anyhow::Result<Results> {
     let seeds = options.seeds();
-    let mut runs = Vec::new();
-    for task in &options.tasks {
-        for &seed in &seeds {
-            let run_options = options.setup.run_options(Some(task.goal), Mode::Dynamic, seed, 24, options.limit);
-            let summary = crate::run::run(run_options).await?;
-            let proven = match task.proof {
-                Proof::Holds(items) => items.iter().any(|item| summary.final_inventory.get(*item).is_some_and(|count| *count > 0)),
-                Proof::Near(block) => summary.goal_met && summary.final_nearby_blocks.contains(block),
-            };
-            let seconds = summary.seconds - summary.startup_seconds;
-            let run = TaskRun {
-                task: task.name.into(),
-                seed,
-                success: proven && seconds <= options.limit.as_secs_f64(),
-                seconds,
-                iterations: summary.iterations,
-                llm_calls: summary.llm_calls,
-                ended: summary.ended,
-            };
-            progress(&run);
-            runs.push(run);
-        }
-    }
+    let runs = super::each_run(&options.tasks, &seeds, |task, seed| run_once(task, seed, options), progress).await?;
     let summary = options.tasks.iter().map(|task| summarize(task.name, &runs)).collect();
     Ok(Results {
         provenance: options.setup.provenance("dynamic-immediate planning: farming tasks (Odyssey)", seeds, &NOT_EMULATED),
         limit_minutes: options.limit.as_secs_f64() / 60.0,
         runs,
         summary,
+    })
+}
+
+async fn run_once(task: Task, seed: i64, options: &Options) -> anyhow::Result<TaskRun> {
+    let run_options = options.setup.run_options(Some(task.goal), Mode::Dynamic, seed, 24, options.limit);
+    let summary = crate::run::run(run_options).await?;
+    let proven = match task.proof {
+        Proof::Holds(items) => items.iter().any(|item| summary.final_inventory.get(*item).is_some_and(|count| *count > 0)),
+        Proof::Near(block) => summary.goal_met && summary.final_nearby_blocks.contains(block),
+    };
+    let seconds = summary.play_seconds();
+    Ok(TaskRun {
+        task: task.name.into(),
+        seed,
+        success: proven && seconds <= options.limit.as_secs_f64(),
+        seconds,
+        iterations: summary.iterations,
+        llm_calls: summary.llm_calls,
+        ended: summary.ended,
     })
 }
 
@@ -123,7 +120,7 @@ pub fn summarize(task: &str, runs: &[TaskRun]) -> TaskSummary {
         successes: minutes.len(),
         mean_minutes,
         std_minutes,
-        mean_llm_calls: super::mean_std(&calls).0.unwrap_or(0.0),
+        mean_llm_calls: super::mean(&calls).unwrap_or(0.0),
     }
 }
 
@@ -131,7 +128,7 @@ pub fn summarize(task: &str, runs: &[TaskRun]) -> TaskSummary {
 pub fn markdown(results: &Results) -> String {
     let mut out = String::from("| Task | Success | Time (min) | LLM calls |\n|---|---|---|---|\n");
     for row in &results.summary {
-        let rate = if row.runs == 0 { 0.0 } else { 100.0 * row.successes as f64 / row.runs as f64 };
+        let rate = super::success_rate(row.successes, row.runs);
         let time = super::format_mean_std(row.mean_minutes, row.std_minutes);
         out.push_str(&format!("| {} | {rate:.1}% | {time} | {:.1} |\n", row.task, row.mean_llm_calls));
     }

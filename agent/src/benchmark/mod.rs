@@ -107,6 +107,38 @@ impl Setup {
     }
 }
 
+/// Runs `one` for every task on every seed, one run at a time, telling `progress` of each as
+/// it ends.
+pub async fn each_run<T: Copy, R, F>(
+    tasks: &[T],
+    seeds: &[i64],
+    mut one: impl FnMut(T, i64) -> F,
+    mut progress: impl FnMut(&R),
+) -> anyhow::Result<Vec<R>>
+where
+    F: std::future::Future<Output = anyhow::Result<R>>,
+{
+    let mut runs = Vec::new();
+    for &task in tasks {
+        for &seed in seeds {
+            let run = one(task, seed).await?;
+            progress(&run);
+            runs.push(run);
+        }
+    }
+    Ok(runs)
+}
+
+/// The share of `runs` that succeeded, in percent (0 without runs).
+pub fn success_rate(successes: usize, runs: usize) -> f64 {
+    if runs == 0 { 0.0 } else { 100.0 * successes as f64 / runs as f64 }
+}
+
+/// The mean; `None` for no values.
+pub fn mean(values: &[f64]) -> Option<f64> {
+    mean_std(values).0
+}
+
 /// Mean and sample standard deviation; `None` for no values.
 pub fn mean_std(values: &[f64]) -> (Option<f64>, Option<f64>) {
     if values.is_empty() {

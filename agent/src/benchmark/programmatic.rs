@@ -72,16 +72,9 @@ pub fn task_named(name: &str) -> Option<Task> {
 }
 
 /// Runs every task `runs` times, one at a time, each on a world of its own.
-pub async fn run(options: &Options, mut progress: impl FnMut(&TaskRun)) -> anyhow::Result<Results> {
+pub async fn run(options: &Options, progress: impl FnMut(&TaskRun)) -> anyhow::Result<Results> {
     let seeds = options.seeds();
-    let mut runs = Vec::new();
-    for task in &options.tasks {
-        for &seed in &seeds {
-            let run = run_once(task, seed, options).await?;
-            progress(&run);
-            runs.push(run);
-        }
-    }
+    let runs = super::each_run(&options.tasks, &seeds, |task, seed| run_once(task, seed, options), progress).await?;
     let summary = options.tasks.iter().map(|task| summarize(task.name, &runs)).collect();
     Ok(Results {
         provenance: options.setup.provenance("programmatic tasks (Odyssey, Table 1)", seeds, &[]),
@@ -91,7 +84,7 @@ pub async fn run(options: &Options, mut progress: impl FnMut(&TaskRun)) -> anyho
     })
 }
 
-async fn run_once(task: &Task, seed: i64, options: &Options) -> anyhow::Result<TaskRun> {
+async fn run_once(task: Task, seed: i64, options: &Options) -> anyhow::Result<TaskRun> {
     // Enough iterations for a plan to be made again after a failure or two; the time limit
     // is what ends a run that does not get there.
     let run_options = options.setup.run_options(Some(task.goal), Mode::LongTerm, seed, 12, options.limit);
@@ -102,8 +95,8 @@ async fn run_once(task: &Task, seed: i64, options: &Options) -> anyhow::Result<T
         task: task.name.into(),
         goal: task.goal.into(),
         seed,
-        success: made && summary.seconds - summary.startup_seconds <= options.limit.as_secs_f64(),
-        seconds: summary.seconds - summary.startup_seconds,
+        success: made && summary.play_seconds() <= options.limit.as_secs_f64(),
+        seconds: summary.play_seconds(),
         iterations: summary.iterations,
         llm_calls: summary.llm_calls,
         error,
