@@ -152,11 +152,9 @@ impl Observer {
         let slots = bot.inventory()?;
         let feet = BlockPos::from(state.position);
         let feet_block = bot.block_at(feet)?.map(|block| block.name).unwrap_or_default();
+        let time = bot.time();
         let held = |slot: u16| slots.iter().find(|item| item.slot == slot).map(|item| item.name.clone());
-        let mut inventory = BTreeMap::new();
-        for slot in &slots {
-            *inventory.entry(slot.name.clone()).or_default() += slot.count;
-        }
+        let inventory = counts_by_name(&slots);
         let voxels = voxels(bot)?;
         let block_records = {
             let mut memory = self.memory.lock().expect("observer lock");
@@ -189,9 +187,9 @@ impl Observer {
             is_in_web: feet_block == "cobweb",
             biome: bot.biome_at(feet)?.map(|biome| biome.name).unwrap_or_else(|| "None".into()),
             entities,
-            time_of_day: bot.time().map(|time| time_of_day(time.time_of_day)).unwrap_or("day").into(),
+            time_of_day: time.map(|time| time_of_day(time.time_of_day)).unwrap_or("day").into(),
             inventory_used: slots.iter().filter(|slot| (9..=44).contains(&slot.slot)).count(),
-            world_age: bot.time().map(|time| time.age),
+            world_age: time.map(|time| time.age),
         };
         Ok(Observation {
             status,
@@ -216,15 +214,17 @@ fn chests(bot: &Bot) -> Result<BTreeMap<String, ChestContents>, protocol::Protoc
         .into_iter()
         .map(|pos| {
             let contents = match seen.get(&pos) {
-                Some(items) => ChestContents::Known(items.iter().fold(BTreeMap::new(), |mut counts, item| {
-                    *counts.entry(item.name.clone()).or_default() += item.count;
-                    counts
-                })),
+                Some(items) => ChestContents::Known(counts_by_name(items)),
                 None => ChestContents::Unknown("Unknown"),
             };
             (pos.to_string(), contents)
         })
         .collect())
+}
+
+/// Item counts by name, summed over the slots that hold each.
+fn counts_by_name(slots: &[protocol::ItemSlot]) -> BTreeMap<String, u32> {
+    slots.iter().map(|slot| (slot.name.clone(), slot.count)).collect::<graph::Inventory>().0
 }
 
 /// Voyager's buckets of the day's ticks.

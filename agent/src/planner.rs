@@ -11,6 +11,7 @@ use crate::goal::{Target, next_to_explore, provider};
 use crate::llm::LlmClient;
 use crate::observation::Observation;
 use crate::prompts::{History, Mode};
+use crate::retrieval::Retriever;
 use crate::trace::{Exchange, ask};
 
 /// How many times a skill may fail before the embedded planner gives up on it.
@@ -84,10 +85,13 @@ impl Planner {
         self.queue.clear();
     }
 
+    /// Without a model, a goal that names no item a skill yields is matched to a skill by
+    /// `retriever`.
     pub async fn next(
         &mut self,
         llm: Option<&LlmClient>,
         graph: &SkillGraph,
+        retriever: &Retriever,
         observation: &Observation,
         past: &History<'_>,
         exchanges: &mut Vec<Exchange>,
@@ -99,12 +103,12 @@ impl Planner {
         }
         match llm {
             Some(llm) => self.ask_model(llm, observation, past, exchanges).await,
-            None => self.embedded(graph, observation, past),
+            None => self.embedded(graph, retriever, observation, past),
         }
     }
 
-    fn embedded(&mut self, graph: &SkillGraph, observation: &Observation, past: &History) -> Decision {
-        let inventory: Inventory = observation.inventory.iter().map(|(name, count)| (name.clone(), *count)).collect();
+    fn embedded(&mut self, graph: &SkillGraph, retriever: &Retriever, observation: &Observation, past: &History) -> Decision {
+        let inventory = Inventory(observation.inventory.clone());
         let Some(goal) = &self.goal else {
             let tried: Vec<String> = past.completed.iter().chain(past.failed).cloned().collect();
             let seen = crate::goal::Seen {
@@ -119,7 +123,7 @@ impl Planner {
         // No item named, or none a skill yields: the goal may name a skill's work ("hoe
         // farmland", "shear a sheep").
         let provided = self.target.as_ref().and_then(|target| provider(graph, &target.item, &inventory));
-        let Some(skill) = provided.or_else(|| crate::retrieval::Bm25::new(graph).search(goal, 1).pop().map(|hit| hit.skill)) else {
+        let Some(skill) = provided.or_else(|| retriever.search(goal, 1).pop().map(|hit| hit.skill)) else {
             return Decision::Stop { reason: format!("the goal {goal:?} names no item a skill yields and matches no skill") };
         };
         let yields_target = self.target.as_ref().is_some_and(|target| {
@@ -195,7 +199,7 @@ mod tests {
         observation.inventory.clear();
         let past = History { completed: &[], failed, critique: None };
         let mut planner = Planner::new(Mode::LongTerm, Some(goal.into()));
-        tokio::runtime::Builder::new_current_thread().build().unwrap().block_on(planner.next(None, &graph, &observation, &past, &mut Vec::new()))
+        tokio::runtime::Builder::new_current_thread().build().unwrap().block_on(planner.next(None, &graph, &Retriever::bm25_only(&graph), &observation, &past, &mut Vec::new()))
     }
 
     #[test]

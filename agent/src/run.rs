@@ -140,6 +140,32 @@ struct Timings {
     critique: f64,
 }
 
+/// The tasks done and failed so far, and what went wrong with the last one.
+#[derive(Default)]
+struct Tasks {
+    completed: Vec<String>,
+    failed: Vec<String>,
+    critique: Option<String>,
+}
+
+impl Tasks {
+    fn history(&self) -> History<'_> {
+        History { completed: &self.completed, failed: &self.failed, critique: self.critique.as_deref() }
+    }
+
+    fn done(&mut self, task: &Task) {
+        self.completed.push(task.text.clone());
+        self.critique = None;
+    }
+
+    /// Also tells the planner, which plans a long-term goal again.
+    fn failed(&mut self, task: &Task, why: String, planner: &mut Planner) {
+        self.failed.push(task.text.clone());
+        self.critique = Some(why);
+        planner.failed();
+    }
+}
+
 /// The bot and the engine driving it; made again after a lost connection.
 struct Session {
     bot: Arc<Bot>,
@@ -147,11 +173,15 @@ struct Session {
 }
 
 impl Session {
-    async fn open(address: &str, username: &str, library: SkillLibrary, observer: &Observer) -> Result<Session, ExecError> {
-        let bot = Arc::new(Bot::connect(ConnectOptions::new(address, username)).await?);
+    /// The engine on `bot`, with the observer watching it.
+    fn new(bot: Arc<Bot>, library: SkillLibrary, observer: &Observer) -> Result<Session, ExecError> {
         let engine = Engine::start(bot.clone(), library)?;
         observer.attach(&bot);
         Ok(Session { bot, engine })
+    }
+
+    async fn open(address: &str, username: &str, library: SkillLibrary, observer: &Observer) -> Result<Session, ExecError> {
+        Session::new(Arc::new(Bot::connect(ConnectOptions::new(address, username)).await?), library, observer)
     }
 }
 
@@ -171,8 +201,7 @@ pub async fn run(options: RunOptions) -> Result<Summary, ExecError> {
     let mut trace = Trace::create(options.trace.as_deref()).map_err(ExecError::Trace)?;
     let (_bundled, address, bot) = crate::exec::connect(options.server.as_deref(), options.world, &options.username).await?;
     let observer = Observer::default();
-    observer.attach(&bot);
-    let mut session = Session { engine: Engine::start(bot.clone(), library)?, bot };
+    let mut session = Session::new(bot, library, &observer)?;
     trace.write(&Line::Start {
         goal: options.goal.as_deref(),
         mode: options.mode,
@@ -191,8 +220,8 @@ pub async fn run(options: RunOptions) -> Result<Summary, ExecError> {
     let startup_seconds = started.elapsed().as_secs_f64();
     let mut planner = Planner::new(options.mode, options.goal.clone());
     let actor = crate::actor::Actor { llm: llm.as_ref(), graph: &graph, retriever: &retriever, top_k: options.top_k };
-    let (mut completed, mut failed) = (Vec::<String>::new(), Vec::<String>::new());
-    let (mut critique, mut last_skill): (Option<String>, Option<String>) = (None, None);
+    let mut tasks = Tasks::default();
+    let mut last_skill: Option<String> = None;
     let (mut ticks, mut reconnects, mut idle, mut goal_met, mut llm_calls) = (0u64, 0u32, 0usize, false, 0usize);
     let (mut held_ever, mut crafted) = (std::collections::BTreeSet::<String>::new(), std::collections::BTreeSet::<String>::new());
     let mut progress = Vec::new();
@@ -222,9 +251,9 @@ pub async fn run(options: RunOptions) -> Result<Summary, ExecError> {
             timings: Timings::default(),
             ticks: 0,
         };
-        let past = History { completed: &completed, failed: &failed, critique: critique.as_deref() };
+        let past = tasks.history();
         let clock = Instant::now();
-        let decision = planner.next(llm.as_ref(), &graph, &before, &past, &mut record.exchanges).await;
+        let decision = planner.next(llm.as_ref(), &graph, &retriever, &before, &past, &mut record.exchanges).await;
         record.timings.plan = clock.elapsed().as_secs_f64();
         let task = match decision {
             Decision::Do(task) => task,
@@ -252,15 +281,13 @@ pub async fn run(options: RunOptions) -> Result<Summary, ExecError> {
         idle = 0;
         record.task = Some(task.clone());
         let clock = Instant::now();
-        let choice = actor.choose(&task, last_skill.as_deref(), critique.as_deref(), &mut record.exchanges).await;
+        let choice = actor.choose(&task, last_skill.as_deref(), tasks.critique.as_deref(), &mut record.exchanges).await;
         record.timings.act = clock.elapsed().as_secs_f64();
         let choice = match choice {
             Ok(choice) => choice,
             Err(reason) => {
                 eprintln!("iteration {iteration}: {}: {reason}", task.text);
-                failed.push(task.text.clone());
-                critique = Some(reason.clone());
-                planner.failed();
+                tasks.failed(&task, reason.clone(), &mut planner);
                 record.skipped = Some(reason);
                 emit(&mut trace, &mut llm_calls, record);
                 continue;
@@ -279,9 +306,7 @@ pub async fn run(options: RunOptions) -> Result<Summary, ExecError> {
             Err(err) => {
                 let reason = format!("{}: {err}", choice.skill);
                 eprintln!("iteration {iteration}: {reason}");
-                failed.push(task.text.clone());
-                critique = Some(reason);
-                planner.failed();
+                tasks.failed(&task, reason, &mut planner);
                 record.choice = Some(choice);
                 record.run = Some(outcome);
                 emit(&mut trace, &mut llm_calls, record);
@@ -306,12 +331,9 @@ pub async fn run(options: RunOptions) -> Result<Summary, ExecError> {
         let done = if verdict.success { "done" } else { "failed" };
         eprintln!("iteration {iteration}: {} -> {} {done} ({:.1} s) {}", task.text, choice.skill, record.timings.run, diff.describe());
         if verdict.success {
-            completed.push(task.text.clone());
-            critique = None;
+            tasks.done(&task);
         } else {
-            failed.push(task.text.clone());
-            critique = Some(verdict.critique.clone());
-            planner.failed();
+            tasks.failed(&task, verdict.critique.clone(), &mut planner);
         }
         last_skill = Some(choice.skill.clone());
         held_ever.extend(after.inventory.keys().cloned());
@@ -359,8 +381,8 @@ pub async fn run(options: RunOptions) -> Result<Summary, ExecError> {
         goal_met,
         ended,
         iterations: iteration,
-        completed,
-        failed,
+        completed: tasks.completed,
+        failed: tasks.failed,
         reconnects,
         llm_calls,
         seconds: started.elapsed().as_secs_f64(),

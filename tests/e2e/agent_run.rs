@@ -10,7 +10,7 @@ use std::time::Duration;
 use agent::bundled_server::{BundledServer, World};
 use serde_json::{Value, json};
 
-use crate::support::wait_until;
+use crate::support::{json_lines as lines, wait_until};
 
 /// The scripted endpoint, stopped on drop.
 struct ScriptedLlm {
@@ -51,14 +51,6 @@ impl Drop for ScriptedLlm {
         let _ = self.child.kill();
         let _ = self.child.wait();
     }
-}
-
-fn lines(path: &Path) -> Vec<Value> {
-    std::fs::read_to_string(path)
-        .unwrap_or_default()
-        .lines()
-        .map(|line| serde_json::from_str(line).unwrap_or_else(|err| panic!("not JSON ({err}): {line}")))
-        .collect()
 }
 
 /// A rule answering requests that contain every one of `when` with `reply` as JSON.

@@ -101,7 +101,7 @@ fn the_embedded_planner_obtains_a_diamond_with_one_crafting_table() {
     assert_eq!(summary["completed"], serde_json::json!(["obtain 1 diamond"]));
     assert_eq!(summary["final_inventory"]["diamond"], 1);
     assert_eq!(summary["final_inventory"]["crafting_table"], 1, "one table made, carried from craft to craft");
-    let lines: Vec<serde_json::Value> = std::fs::read_to_string(&trace).unwrap().lines().map(|line| serde_json::from_str(line).unwrap()).collect();
+    let lines = crate::support::json_lines(&trace);
     let iteration = lines.iter().find(|line| line["event"] == "iteration").unwrap();
     assert_eq!(iteration["choice"]["skill"], "mineDiamond");
     assert_eq!(iteration["choice"]["chosen_by"], "planner");

@@ -48,6 +48,15 @@ pub fn count_of(inventory: &serde_json::Value, pattern: &str) -> u64 {
         .sum()
 }
 
+/// The JSON values of a file written one per line (a trace); none while it does not exist.
+pub fn json_lines(path: &std::path::Path) -> Vec<serde_json::Value> {
+    std::fs::read_to_string(path)
+        .unwrap_or_default()
+        .lines()
+        .map(|line| serde_json::from_str(line).unwrap_or_else(|err| panic!("not JSON ({err}): {line}")))
+        .collect()
+}
+
 /// Polls `condition` until it holds, failing the test with `what` after `limit`.
 pub fn wait_until(what: &str, limit: Duration, mut condition: impl FnMut() -> bool) {
     let started = Instant::now();

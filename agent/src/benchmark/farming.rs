@@ -145,13 +145,14 @@ mod tests {
     fn every_goal_is_planned_to_a_skill_of_the_library() {
         let (library, _) = graph::Library::load(&[std::path::PathBuf::from(crate::DEFAULT_SKILLS_DIR)]).unwrap();
         let graph = graph::SkillGraph::build(library).0;
+        let retriever = crate::retrieval::Retriever::bm25_only(&graph);
         let mut empty = crate::observation::Observation::for_tests(&["grass_block"]);
         empty.inventory.clear();
         for task in TASKS {
             let mut planner = crate::planner::Planner::new(Mode::Dynamic, Some(task.goal.into()));
             let past = crate::prompts::History { completed: &[], failed: &[], critique: None };
             let rt = tokio::runtime::Builder::new_current_thread().build().unwrap();
-            let decision = rt.block_on(planner.next(None, &graph, &empty, &past, &mut Vec::new()));
+            let decision = rt.block_on(planner.next(None, &graph, &retriever, &empty, &past, &mut Vec::new()));
             let crate::planner::Decision::Do(planned) = decision else { panic!("{}: {decision:?}", task.name) };
             assert!(graph.skill(planned.skill.as_deref().unwrap()).is_some(), "{}", task.name);
         }
