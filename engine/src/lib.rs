@@ -7,6 +7,7 @@ compile_error!("choose one JavaScript backend: QuickJS (default) or V8 (--no-def
 compile_error!("a JavaScript backend is needed: the `quickjs` (default) or `v8` feature");
 
 mod backend;
+mod events;
 pub mod fake_backend;
 mod js_modules;
 mod ops;
@@ -16,6 +17,7 @@ mod runtime;
 mod skills;
 
 pub use backend::BotBackend;
+pub use events::EngineEvent;
 pub use outcome::{RunOutcome, SkillError, SkillErrorKind};
 pub use runtime::{Engine, EngineError};
 pub use resolve::ResolvedRun;

@@ -31,6 +31,8 @@ pub enum SkillErrorKind {
     NeverSettles,
     /// Its prerequisites could not be planned, or one of them failed.
     Prerequisite,
+    /// It was stopped on request ([`crate::Engine::stop`]).
+    Stopped,
 }
 
 /// Why a skill failed, and where in the skill's own file.

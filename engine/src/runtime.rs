@@ -4,7 +4,6 @@ use std::borrow::Cow;
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 use std::sync::Arc;
-use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
 
 use deno_core::error::{CoreErrorKind, JsError};
@@ -13,7 +12,10 @@ use tokio::sync::{mpsc, oneshot};
 use tokio_util::sync::CancellationToken;
 
 use crate::ops::{Backend, RunScope};
-use crate::{BotBackend, LoadError, RunOutcome, SkillError, SkillErrorKind, SkillLibrary, js_modules};
+use crate::{BotBackend, EngineEvent, LoadError, RunOutcome, SkillError, SkillErrorKind, SkillLibrary, js_modules};
+
+/// Events kept for a subscriber that reads slower than skills run; older ones are dropped.
+const EVENT_BUFFER: usize = 256;
 
 #[derive(Debug, thiserror::Error)]
 pub enum EngineError {
@@ -36,7 +38,12 @@ pub struct Engine {
     pub(crate) backend: Arc<dyn BotBackend>,
     bot_api: graph::BotApi,
     library: parking_lot::RwLock<SkillLibrary>,
+    current: CurrentRun,
+    pub(crate) events: tokio::sync::broadcast::Sender<EngineEvent>,
 }
+
+/// How to stop the run in progress from outside the engine thread.
+type CurrentRun = Arc<parking_lot::Mutex<Option<Watchdog>>>;
 
 impl Engine {
     /// Starts the engine thread, loads `library` into it and waits until it is ready.
@@ -45,6 +52,8 @@ impl Engine {
         let (ready_tx, ready_rx) = std::sync::mpsc::channel();
         let thread_backend = backend.clone();
         let thread_library = library.clone();
+        let current = CurrentRun::default();
+        let thread_current = current.clone();
         std::thread::Builder::new()
             .name("odyssey-js".into())
             .spawn(move || {
@@ -53,7 +62,7 @@ impl Engine {
                     Err(err) => return drop(ready_tx.send(Err(EngineError::Start(err.to_string())))),
                 };
                 runtime.block_on(async move {
-                    let mut host = match SkillHost::new(thread_backend, &thread_library) {
+                    let mut host = match SkillHost::new(thread_backend, &thread_library, thread_current) {
                         Ok((host, bot_api)) => {
                             let _ = ready_tx.send(Ok(bot_api));
                             host
@@ -74,7 +83,25 @@ impl Engine {
             })
             .map_err(|err| EngineError::Start(err.to_string()))?;
         let bot_api = ready_rx.recv().map_err(|_| EngineError::Stopped)??;
-        Ok(Engine { jobs, backend, bot_api, library: parking_lot::RwLock::new(library) })
+        let (events, _) = tokio::sync::broadcast::channel(EVENT_BUFFER);
+        Ok(Engine { jobs, backend, bot_api, library: parking_lot::RwLock::new(library), current, events })
+    }
+
+    /// What the engine does from now on: skills started and ended, prerequisite plans.
+    pub fn subscribe(&self) -> tokio::sync::broadcast::Receiver<EngineEvent> {
+        self.events.subscribe()
+    }
+
+    /// Stops the skill running now, if one is: it fails with [`SkillErrorKind::Stopped`], and
+    /// a resolved run it belongs to fails with it. False when nothing was running.
+    pub fn stop(&self) -> bool {
+        match &*self.current.lock() {
+            Some(watchdog) => {
+                watchdog.stop();
+                true
+            }
+            None => false,
+        }
     }
 
     /// Runs one skill with `args`, stopping it once `limit` has passed.
@@ -85,10 +112,13 @@ impl Engine {
         limit: Duration,
     ) -> Result<RunOutcome, EngineError> {
         let (reply, outcome) = oneshot::channel();
+        let _ = self.events.send(EngineEvent::SkillStarted { skill: skill.to_string(), args: args.clone() });
         self.jobs
             .send(Job::Run { skill: skill.to_string(), args, limit, reply })
             .map_err(|_| EngineError::Stopped)?;
-        outcome.await.map_err(|_| EngineError::Stopped)
+        let outcome = outcome.await.map_err(|_| EngineError::Stopped)?;
+        let _ = self.events.send(EngineEvent::ended(&outcome));
+        Ok(outcome)
     }
 
     /// Makes `library` the one the next runs use and returns the skills that changed (added,
@@ -123,13 +153,18 @@ struct SkillHost {
     invoke: v8::Global<v8::Function>,
     /// Skill name -> the file it came from.
     skills: BTreeMap<String, PathBuf>,
+    current: CurrentRun,
     /// The files evaluated so far, with the source evaluated, so a swap evaluates only changes.
     loaded: Vec<(PathBuf, String)>,
 }
 
 impl SkillHost {
     /// The host with `library` loaded, and the members of its bot.
-    fn new(backend: Arc<dyn BotBackend>, library: &SkillLibrary) -> Result<(SkillHost, graph::BotApi), EngineError> {
+    fn new(
+        backend: Arc<dyn BotBackend>,
+        library: &SkillLibrary,
+        current: CurrentRun,
+    ) -> Result<(SkillHost, graph::BotApi), EngineError> {
         let mut extension = crate::ops::odyssey::init();
         extension.esm_files = Cow::Owned(js_modules::sources());
         extension.esm_entry_point = Some(js_modules::ENTRY_POINT);
@@ -142,7 +177,7 @@ impl SkillHost {
             .map_err(|err| EngineError::Start(err.to_string()))?;
         let invoke = take_invoke_function(&mut runtime)?;
         let bot_api = take_bot_api(&mut runtime)?;
-        let mut host = SkillHost { runtime, backend, invoke, skills: BTreeMap::new(), loaded: Vec::new() };
+        let mut host = SkillHost { runtime, backend, invoke, skills: BTreeMap::new(), current, loaded: Vec::new() };
         host.swap(library)?;
         Ok((host, bot_api))
     }
@@ -265,15 +300,22 @@ impl SkillHost {
         self.runtime.op_state().borrow_mut().put(RunScope { cancel: cancel.clone(), chat: Vec::new() });
         self.runtime.v8_isolate().cancel_terminate_execution();
         let watchdog = Watchdog::arm(self.runtime.v8_isolate().thread_safe_handle(), limit);
+        let stopped = watchdog.stopped.clone();
+        *self.current.lock() = Some(watchdog.clone());
 
-        let outcome = self.call_skill(skill, args, limit).await;
+        let outcome = self.call_skill(skill, args, limit, &stopped).await;
 
-        let terminated = watchdog.disarm();
+        let watchdog = self.current.lock().take().unwrap_or(watchdog);
+        let fired = watchdog.disarm();
         cancel.cancel();
         // A terminated isolate stays terminated until told otherwise (QuickJS's flag is sticky).
         self.runtime.v8_isolate().cancel_terminate_execution();
-        let result = match outcome {
-            Some(result) if !terminated => result,
+        let result = match (outcome, fired) {
+            (Some(result), None) => result,
+            (_, Some(Alarm::Stop)) => {
+                self.backend.stop_actions();
+                Err(SkillError::new(SkillErrorKind::Stopped, format!("{skill} was stopped on request")))
+            }
             _ => {
                 self.backend.stop_actions();
                 Err(SkillError::new(
@@ -286,12 +328,14 @@ impl SkillHost {
         finish(result, chat)
     }
 
-    /// Calls the skill and drives the event loop until it settles; `None` when `limit` passed.
+    /// Calls the skill and drives the event loop until it settles; `None` when `limit` passed
+    /// or it was stopped.
     async fn call_skill(
         &mut self,
         skill: &str,
         args: Vec<serde_json::Value>,
         limit: Duration,
+        stopped: &CancellationToken,
     ) -> Option<Result<serde_json::Value, SkillError>> {
         let call_args = {
             deno_core::scope!(scope, &mut self.runtime);
@@ -300,12 +344,11 @@ impl SkillHost {
             [v8::Global::new(scope, name), v8::Global::new(scope, args)]
         };
         let call = self.runtime.call_with_args(&self.invoke, &call_args);
-        let settled = tokio::time::timeout(
-            limit,
-            self.runtime.with_event_loop_promise(Box::pin(call), PollEventLoopOptions::default()),
-        )
-        .await
-        .ok()?;
+        let settled = tokio::select! {
+            settled = self.runtime.with_event_loop_promise(Box::pin(call), PollEventLoopOptions::default()) => settled,
+            () = tokio::time::sleep(limit) => return None,
+            () = stopped.cancelled() => return None,
+        };
         Some(match settled {
             Ok(value) => {
                 deno_core::scope!(scope, &mut self.runtime);
@@ -395,32 +438,55 @@ fn location_in_stack(stack: &str, file: &str) -> Option<(u32, u32)> {
 }
 
 /// Stops a skill stuck in synchronous code: a second thread terminates the isolate at the
-/// deadline, which interrupts even `while (true) {}`.
+/// deadline or when told to stop, which interrupts even `while (true) {}`.
+#[derive(Clone)]
 struct Watchdog {
-    disarm: std::sync::mpsc::Sender<()>,
-    fired: Arc<AtomicBool>,
-    thread: std::thread::JoinHandle<()>,
+    alarm: std::sync::mpsc::Sender<Alarm>,
+    fired: Arc<parking_lot::Mutex<Option<Alarm>>>,
+    /// Cancelled by a stop, for the async side, which may be awaiting an action.
+    stopped: CancellationToken,
+    thread: Arc<parking_lot::Mutex<Option<std::thread::JoinHandle<()>>>>,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Alarm {
+    Disarm,
+    Stop,
+    Deadline,
 }
 
 impl Watchdog {
     fn arm(isolate: v8::IsolateHandle, limit: Duration) -> Watchdog {
-        let (disarm, disarmed) = std::sync::mpsc::channel::<()>();
-        let fired = Arc::new(AtomicBool::new(false));
+        let (alarm, alarms) = std::sync::mpsc::channel::<Alarm>();
+        let fired = Arc::new(parking_lot::Mutex::new(None));
         let flag = fired.clone();
         let thread = std::thread::spawn(move || {
-            if let Err(std::sync::mpsc::RecvTimeoutError::Timeout) = disarmed.recv_timeout(limit) {
-                flag.store(true, Ordering::SeqCst);
+            let alarm = match alarms.recv_timeout(limit) {
+                Ok(alarm) => alarm,
+                Err(std::sync::mpsc::RecvTimeoutError::Timeout) => Alarm::Deadline,
+                Err(std::sync::mpsc::RecvTimeoutError::Disconnected) => Alarm::Disarm,
+            };
+            if alarm != Alarm::Disarm {
+                *flag.lock() = Some(alarm);
                 isolate.terminate_execution();
             }
         });
-        Watchdog { disarm, fired, thread }
+        let thread = Arc::new(parking_lot::Mutex::new(Some(thread)));
+        Watchdog { alarm, fired, stopped: CancellationToken::new(), thread }
     }
 
-    /// Stops the watchdog; true when it had already fired.
-    fn disarm(self) -> bool {
-        let _ = self.disarm.send(());
-        let _ = self.thread.join();
-        self.fired.load(Ordering::SeqCst)
+    fn stop(&self) {
+        self.stopped.cancel();
+        let _ = self.alarm.send(Alarm::Stop);
+    }
+
+    /// Stops the watchdog; what made it fire, when it had.
+    fn disarm(self) -> Option<Alarm> {
+        let _ = self.alarm.send(Alarm::Disarm);
+        if let Some(thread) = self.thread.lock().take() {
+            let _ = thread.join();
+        }
+        *self.fired.lock()
     }
 }
 

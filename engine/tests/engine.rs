@@ -145,6 +145,59 @@ fn a_busy_loop_is_stopped_and_the_next_skill_runs() {
     }
 }
 
+/// Calls `engine.stop()` from another thread once the skill has said something, so the stop
+/// lands while it runs.
+fn stop_once_running(engine: &Arc<Engine>, bot: &Arc<FakeBot>) -> std::thread::JoinHandle<bool> {
+    let (engine, bot) = (engine.clone(), bot.clone());
+    std::thread::spawn(move || {
+        while bot.said().is_empty() {
+            std::thread::sleep(Duration::from_millis(5));
+        }
+        engine.stop()
+    })
+}
+
+#[test]
+fn a_stopped_skill_fails_as_stopped_whether_awaiting_or_spinning_and_the_next_runs() {
+    let hang = "async function hang(bot) { bot.chat('waiting'); await bot.waitForTicks(1000000); }";
+    let spin = "async function spin(bot) { bot.chat('spinning'); while (true) {} }";
+    for (name, source) in [("hang", hang), ("spin", spin)] {
+        let (bot, engine, _dir) = start(&[(name, source), ("say", SAY)]);
+        let engine = Arc::new(engine);
+        assert!(!engine.stop(), "nothing runs yet");
+        let stopper = stop_once_running(&engine, &bot);
+        let outcome = block_on(engine.run(name, vec![], LIMIT)).unwrap();
+        assert!(stopper.join().unwrap(), "{name}: stop found the run");
+        let error = outcome.error.unwrap();
+        assert_eq!(error.kind, SkillErrorKind::Stopped, "{name}: {}", error.message);
+        assert!(outcome.elapsed < LIMIT, "{name} stopped before its limit");
+        assert_eq!(bot.stops(), 1, "{name}: the bot is told to stop what it was doing");
+        let next = block_on(engine.run("say", vec![json!("after")], LIMIT)).unwrap();
+        assert!(next.success, "after {name}: {:?}", next.error);
+    }
+}
+
+#[test]
+fn subscribers_see_each_run_start_and_end() {
+    let broken = "async function broken(bot) { throw new Error('no pickaxe'); }";
+    let (_bot, engine, _dir) = start(&[("say", SAY), ("broken", broken)]);
+    let mut events = engine.subscribe();
+    block_on(engine.run("say", vec![json!("hi")], LIMIT)).unwrap();
+    block_on(engine.run("broken", vec![], LIMIT)).unwrap();
+    let seen: Vec<serde_json::Value> =
+        std::iter::from_fn(|| events.try_recv().ok()).map(|event| serde_json::to_value(event).unwrap()).collect();
+    let kinds: Vec<(&str, &str)> = seen.iter().map(|e| (e["type"].as_str().unwrap(), e["skill"].as_str().unwrap())).collect();
+    assert_eq!(
+        kinds,
+        [("skill_started", "say"), ("skill_finished", "say"), ("skill_started", "broken"), ("skill_failed", "broken")]
+    );
+    assert_eq!(seen[0]["args"], json!(["hi"]));
+    assert_eq!(seen[1]["result"], json!(2));
+    assert_eq!(seen[1]["chat"], json!(["hi"]));
+    assert_eq!(seen[3]["error"]["kind"], "threw");
+    assert!(seen[3]["error"]["message"].as_str().unwrap().contains("no pickaxe"));
+}
+
 #[test]
 fn a_promise_nothing_can_settle_is_reported_at_once() {
     let stuck = "async function stuck(bot) { await new Promise(() => {}); }";
@@ -641,10 +694,15 @@ fn the_resolver_runs_unmet_prerequisites_once_each_in_order() {
     let (bot, engine, _dir) = resolver_world();
     bot.set_block(BlockPos::new(2, 4, 0), "oak_log");
     bot.set_block(BlockPos::new(3, 4, 0), "oak_log");
+    let mut events = engine.subscribe();
     let run = block_on(engine.run_resolved("useTable", vec![], LIMIT)).unwrap();
     assert!(run.outcome.success, "{:?}", run.outcome.error);
     let ran: Vec<&str> = run.prerequisites.iter().map(|r| r.skill.as_str()).collect();
     assert_eq!(ran, ["getLog", "makePlanks", "makeTable"]);
+    let plan = serde_json::to_value(events.try_recv().unwrap()).unwrap();
+    assert_eq!(plan["type"], "plan", "the plan comes before any run: {plan}");
+    let steps: Vec<&str> = plan["steps"].as_array().unwrap().iter().map(|step| step["skill"].as_str().unwrap()).collect();
+    assert_eq!(steps, ["getLog", "makePlanks", "makeTable", "useTable"]);
     assert_eq!(run.outcome.result, json!(1));
     // The skills' own fallback calls found their items and did nothing twice: one log dug.
     assert_eq!(bot.block_at(BlockPos::new(3, 4, 0)).unwrap().unwrap().name, "oak_log");
