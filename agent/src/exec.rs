@@ -9,6 +9,7 @@ use protocol::{Bot, ConnectOptions, ItemSlot};
 use serde::Serialize;
 
 use crate::bundled_server::{BundledServer, World};
+use crate::inspector::{InspectOptions, InspectedMode, Inspector};
 
 /// What `odyssey exec` needs to know.
 #[derive(Clone, Debug)]
@@ -24,6 +25,7 @@ pub struct ExecRequest {
     pub time_limit: Duration,
     /// Run the skill's unmet prerequisites first, as the graph plans them.
     pub prerequisites: bool,
+    pub inspect: Option<InspectOptions>,
 }
 
 /// The JSON report `odyssey exec` prints.
@@ -53,6 +55,8 @@ pub enum ExecError {
     Watch(String),
     #[error("cannot write the trace: {0}")]
     Trace(std::io::Error),
+    #[error(transparent)]
+    Inspect(#[from] crate::inspector::InspectError),
 }
 
 /// Parses one command-line skill argument: JSON when it is JSON (`3`, `true`, `"x"`, `[1]`),
@@ -85,7 +89,8 @@ pub async fn exec(request: ExecRequest) -> Result<ExecReport, ExecError> {
     let started = Instant::now();
     let library = SkillLibrary::load(&request.skills_dirs)?;
     let (_bundled, address, bot) = connect(request.server.as_deref(), request.world, &request.username).await?;
-    let engine = Engine::start(bot.clone(), library)?;
+    let engine = Arc::new(Engine::start(bot.clone(), library)?);
+    let _inspector = inspect(request.inspect.as_ref(), InspectedMode::Exec, &request.username, &address, &engine, &bot).await?;
     let inventory_before = bot.inventory()?;
     let startup_seconds = started.elapsed().as_secs_f64();
     let run = if request.prerequisites {
@@ -104,6 +109,21 @@ pub async fn exec(request: ExecRequest) -> Result<ExecReport, ExecError> {
         inventory_after,
         startup_seconds,
     })
+}
+
+/// The inspector following `engine` and `bot`, when one was asked for.
+pub async fn inspect(
+    options: Option<&InspectOptions>,
+    mode: InspectedMode,
+    username: &str,
+    address: &str,
+    engine: &Arc<Engine>,
+    bot: &Arc<Bot>,
+) -> Result<Option<Inspector>, ExecError> {
+    let Some(options) = options else { return Ok(None) };
+    let inspector = Inspector::start(options, mode, username, address).await?;
+    inspector.attach(engine.clone(), bot.clone());
+    Ok(Some(inspector))
 }
 
 /// The item counts of a bot that connects to `server` for the moment it takes to read them.

@@ -9,6 +9,7 @@ pub mod embedding;
 pub mod exec;
 pub mod goal;
 pub mod inspect;
+pub mod inspector;
 pub mod llm;
 pub mod observation;
 pub mod planner;

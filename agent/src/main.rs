@@ -33,6 +33,8 @@ enum Command {
         /// Run only the skill, without first running its unmet prerequisites.
         #[arg(long)]
         no_prerequisites: bool,
+        #[command(flatten)]
+        inspect: InspectArgs,
         /// Stay connected and run the skill again each time the skill folders change and
         /// reload cleanly, printing `odyssey serve`'s JSON lines; ends when stdin closes.
         #[arg(long, conflicts_with = "no_prerequisites")]
@@ -54,6 +56,8 @@ enum Command {
         /// Seconds one request may run, prerequisites included.
         #[arg(long, default_value_t = 600.0)]
         timeout: f64,
+        #[command(flatten)]
+        inspect: InspectArgs,
     },
     /// Play towards a goal, or explore, as the agent: the planner chooses tasks, the actor a
     /// skill for each, the critic judges; with no --llm-url the embedded planner maps the
@@ -99,6 +103,8 @@ enum Command {
         connection: Connection,
         #[command(flatten)]
         skills: SkillDirs,
+        #[command(flatten)]
+        inspect: InspectArgs,
     },
     /// List or inspect the skill library.
     Skills {
@@ -361,7 +367,26 @@ impl Connection {
             operators: Vec::new(),
             time_limit: Duration::from_secs_f64(timeout),
             rerun: None,
+            inspect: None,
         }
+    }
+}
+
+/// Live inspection of the bot from a browser or a WebSocket client.
+#[derive(clap::Args)]
+struct InspectArgs {
+    /// Serve a web page and a WebSocket of events and commands at HOST:PORT (see
+    /// docs/inspect-protocol.md); loopback only, unless a token is given.
+    #[arg(long, value_name = "HOST:PORT")]
+    inspect: Option<std::net::SocketAddr>,
+    /// The token viewers must give as ?token=...; needed to bind beyond loopback.
+    #[arg(long, env = "ODYSSEY_INSPECT_TOKEN", requires = "inspect", hide_env_values = true)]
+    inspect_token: Option<String>,
+}
+
+impl InspectArgs {
+    fn options(self) -> Result<Option<agent::inspector::InspectOptions>, String> {
+        self.inspect.map(|address| agent::inspector::InspectOptions::new(address, self.inspect_token)).transpose()
     }
 }
 
@@ -384,12 +409,14 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let runtime = tokio::runtime::Runtime::new().expect("tokio runtime");
     let code = match cli.command {
-        Command::Exec { skill, args, connection, skills, timeout, watch: true, .. } => {
+        Command::Exec { skill, args, connection, skills, timeout, watch: true, inspect, .. } => {
+            let Some(inspect) = inspect_options(inspect) else { return ExitCode::from(2) };
             let rerun = Some((skill, args.iter().map(|arg| parse_skill_arg(arg)).collect()));
-            let options = agent::serve::ServeOptions { watch: true, rerun, ..connection.serve_options(skills, timeout) };
+            let options = agent::serve::ServeOptions { watch: true, rerun, inspect, ..connection.serve_options(skills, timeout) };
             serve_exit(runtime.block_on(agent::serve::serve(options)))
         }
-        Command::Exec { skill, args, connection, skills, timeout, no_prerequisites, watch: false } => {
+        Command::Exec { skill, args, connection, skills, timeout, no_prerequisites, watch: false, inspect } => {
+            let Some(inspect) = inspect_options(inspect) else { return ExitCode::from(2) };
             let request = ExecRequest {
                 skill,
                 args: args.iter().map(|arg| parse_skill_arg(arg)).collect(),
@@ -399,6 +426,7 @@ fn main() -> ExitCode {
                 skills_dirs: skills.dirs,
                 time_limit: Duration::from_secs_f64(timeout),
                 prerequisites: !no_prerequisites,
+                inspect,
             };
             match runtime.block_on(exec(request)) {
                 Ok(report) => {
@@ -411,15 +439,17 @@ fn main() -> ExitCode {
                 }
             }
         }
-        Command::Serve { connection, skills, watch, operators, timeout } => {
-            let options = agent::serve::ServeOptions { watch, operators, ..connection.serve_options(skills, timeout) };
+        Command::Serve { connection, skills, watch, operators, timeout, inspect } => {
+            let Some(inspect) = inspect_options(inspect) else { return ExitCode::from(2) };
+            let options = agent::serve::ServeOptions { watch, operators, inspect, ..connection.serve_options(skills, timeout) };
             serve_exit(runtime.block_on(agent::serve::serve(options)))
         }
         Command::Skills { command: SkillsCommand::List { skills } } => inspect(&skills, |graph, _| {
             print!("{}", agent::inspect::skills_list(graph));
             Ok(true)
         }),
-        Command::Run { goal, explore: _, mode, llm, top_k, max_iterations, max_ticks, task_timeout, trace, reconnect_tries, reconnect_backoff, embedding_model, connection, skills } => {
+        Command::Run { goal, explore: _, mode, llm, top_k, max_iterations, max_ticks, task_timeout, trace, reconnect_tries, reconnect_backoff, embedding_model, connection, skills, inspect } => {
+            let Some(inspect) = inspect_options(inspect) else { return ExitCode::from(2) };
             let llm = match llm.config() {
                 Ok(llm) => llm,
                 Err(err) => {
@@ -445,6 +475,7 @@ fn main() -> ExitCode {
                 embedding_model: embedding_model.unwrap_or_else(agent::embedding::Embedder::default_dir),
                 reset_first: false,
                 finale: Vec::new(),
+                inspect,
             };
             match runtime.block_on(agent::run::run(options)) {
                 Ok(summary) => {
@@ -605,6 +636,11 @@ fn warn_errors(problems: &[graph::Problem]) {
     for problem in problems.iter().filter(|p| p.is_error()) {
         eprintln!("{problem}");
     }
+}
+
+/// The inspector's options, or `None` after saying why they are refused.
+fn inspect_options(args: InspectArgs) -> Option<Option<agent::inspector::InspectOptions>> {
+    args.options().map_err(|err| eprintln!("odyssey: {err}")).ok()
 }
 
 fn serve_exit(outcome: Result<(), agent::exec::ExecError>) -> ExitCode {

@@ -13,6 +13,7 @@ use serde::Serialize;
 
 use crate::bundled_server::World;
 use crate::exec::ExecError;
+use crate::inspector::{AgentEvent, InspectOptions, InspectedMode, Inspector};
 use crate::llm::{LlmClient, LlmConfig};
 use crate::observation::{InventoryDiff, Observation, Observer};
 use crate::planner::{Decision, Planner, Task};
@@ -53,6 +54,7 @@ pub struct RunOptions {
     /// test of what the run prepared: an arena, monsters, the fight); the first failure
     /// ends it.
     pub finale: Vec<(String, Vec<serde_json::Value>)>,
+    pub inspect: Option<InspectOptions>,
 }
 
 /// What the run did, printed at its end and written last to the trace.
@@ -169,19 +171,36 @@ impl Tasks {
 /// The bot and the engine driving it; made again after a lost connection.
 struct Session {
     bot: Arc<Bot>,
-    engine: Engine,
+    engine: Arc<Engine>,
+}
+
+/// Who watches each session: the observer, and the live inspector when there is one.
+struct Watchers {
+    observer: Observer,
+    inspector: Option<Inspector>,
+}
+
+impl Watchers {
+    fn publish(&self, event: &AgentEvent) {
+        if let Some(inspector) = &self.inspector {
+            inspector.publish(event);
+        }
+    }
 }
 
 impl Session {
-    /// The engine on `bot`, with the observer watching it.
-    fn new(bot: Arc<Bot>, library: SkillLibrary, observer: &Observer) -> Result<Session, ExecError> {
-        let engine = Engine::start(bot.clone(), library)?;
-        observer.attach(&bot);
+    /// The engine on `bot`, with the observer and the inspector watching it.
+    fn new(bot: Arc<Bot>, library: SkillLibrary, watchers: &Watchers) -> Result<Session, ExecError> {
+        let engine = Arc::new(Engine::start(bot.clone(), library)?);
+        watchers.observer.attach(&bot);
+        if let Some(inspector) = &watchers.inspector {
+            inspector.attach(engine.clone(), bot.clone());
+        }
         Ok(Session { bot, engine })
     }
 
-    async fn open(address: &str, username: &str, library: SkillLibrary, observer: &Observer) -> Result<Session, ExecError> {
-        Session::new(Arc::new(Bot::connect(ConnectOptions::new(address, username)).await?), library, observer)
+    async fn open(address: &str, username: &str, library: SkillLibrary, watchers: &Watchers) -> Result<Session, ExecError> {
+        Session::new(Arc::new(Bot::connect(ConnectOptions::new(address, username)).await?), library, watchers)
     }
 }
 
@@ -200,8 +219,13 @@ pub async fn run(options: RunOptions) -> Result<Summary, ExecError> {
     let model = llm.as_ref().map(|llm| llm.model().to_string()).unwrap_or_else(|| "none: the embedded planner".into());
     let mut trace = Trace::create(options.trace.as_deref()).map_err(ExecError::Trace)?;
     let (_bundled, address, bot) = crate::exec::connect(options.server.as_deref(), options.world, &options.username).await?;
-    let observer = Observer::default();
-    let mut session = Session::new(bot, library, &observer)?;
+    let inspector = match &options.inspect {
+        Some(inspect) => Some(Inspector::start(inspect, InspectedMode::Run, &options.username, &address).await?),
+        None => None,
+    };
+    let watchers = Watchers { observer: Observer::default(), inspector };
+    let observer = &watchers.observer;
+    let mut session = Session::new(bot, library, &watchers)?;
     trace.write(&Line::Start {
         goal: options.goal.as_deref(),
         mode: options.mode,
@@ -234,10 +258,12 @@ pub async fn run(options: RunOptions) -> Result<Summary, ExecError> {
             break format!("the budget of {limit} game ticks is spent");
         }
         iteration += 1;
-        let before = match observe_or_reconnect(&mut session, &observer, &address, &options, iteration, &mut trace, &mut reconnects).await {
+        let before = match observe_or_reconnect(&mut session, &watchers, &address, &options, iteration, &mut trace, &mut reconnects).await {
             Ok(observation) => observation,
             Err(reason) => break reason,
         };
+        watchers.publish(&AgentEvent::Observation { iteration, observation: &before });
+        watchers.publish(&AgentEvent::Inventory { items: before.inventory.clone() });
         let mut record = IterationRecord {
             iteration,
             observation: before.clone(),
@@ -279,6 +305,7 @@ pub async fn run(options: RunOptions) -> Result<Summary, ExecError> {
             }
         };
         idle = 0;
+        watchers.publish(&AgentEvent::Task { iteration, task: &task.text, skill: task.skill.as_deref() });
         record.task = Some(task.clone());
         let clock = Instant::now();
         let choice = actor.choose(&task, last_skill.as_deref(), tasks.critique.as_deref(), &mut record.exchanges).await;
@@ -293,6 +320,13 @@ pub async fn run(options: RunOptions) -> Result<Summary, ExecError> {
                 continue;
             }
         };
+        watchers.publish(&AgentEvent::Choice {
+            iteration,
+            skill: &choice.skill,
+            args: &choice.args,
+            chosen_by: choice.chosen_by,
+            candidates: &choice.candidates,
+        });
         let limit = match options.max_ticks {
             Some(limit) => options.task_limit.min(Duration::from_millis(limit.saturating_sub(ticks) * 50)),
             None => options.task_limit,
@@ -328,6 +362,7 @@ pub async fn run(options: RunOptions) -> Result<Summary, ExecError> {
         let error = outcome.outcome.error.as_ref().map(|error| error.message.clone());
         let verdict = crate::critic::judge(llm.as_ref(), &graph, &input, outcome.outcome.success, error.as_deref(), &mut record.exchanges).await;
         record.timings.critique = clock.elapsed().as_secs_f64();
+        watchers.publish(&AgentEvent::Verdict { iteration, task: &task.text, success: verdict.success, critique: &verdict.critique });
         let done = if verdict.success { "done" } else { "failed" };
         eprintln!("iteration {iteration}: {} -> {} {done} ({:.1} s) {}", task.text, choice.skill, record.timings.run, diff.describe());
         if verdict.success {
@@ -395,6 +430,13 @@ pub async fn run(options: RunOptions) -> Result<Summary, ExecError> {
         progress,
     };
     trace.write(&Line::End(&summary));
+    watchers.publish(&AgentEvent::RunEnded {
+        goal_met: summary.goal_met,
+        ended: &summary.ended,
+        iterations: summary.iterations,
+        completed: &summary.completed,
+        failed: &summary.failed,
+    });
     Ok(summary)
 }
 
@@ -416,13 +458,14 @@ fn crafted_item(line: &str) -> Option<String> {
 /// `Err` is why the run must end.
 async fn observe_or_reconnect(
     session: &mut Session,
-    observer: &Observer,
+    watchers: &Watchers,
     address: &str,
     options: &RunOptions,
     iteration: usize,
     trace: &mut Trace,
     reconnects: &mut u32,
 ) -> Result<Observation, String> {
+    let observer = &watchers.observer;
     match observer.observe(&session.bot) {
         Ok(observation) => return Ok(observation),
         Err(err) if session.bot.is_connected() => return Err(format!("cannot observe the bot: {err}")),
@@ -437,7 +480,7 @@ async fn observe_or_reconnect(
     for tries in 1..=options.reconnect_tries {
         tokio::time::sleep(wait).await;
         wait = (wait * 2).min(MAX_BACKOFF);
-        match Session::open(address, &options.username, session.engine.library(), observer).await {
+        match Session::open(address, &options.username, session.engine.library(), watchers).await {
             Ok(fresh) => {
                 *session = fresh;
                 *reconnects += 1;

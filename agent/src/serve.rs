@@ -15,6 +15,7 @@ use tokio::sync::mpsc;
 
 use crate::bundled_server::World;
 use crate::exec::{ExecError, parse_skill_arg};
+use crate::inspector::{AgentEvent, InspectOptions, InspectedMode, ViewerRequest};
 use crate::reload::{ReloadOutcome, Reloader};
 
 /// What an operator types in chat before a request.
@@ -33,6 +34,7 @@ pub struct ServeOptions {
     pub time_limit: Duration,
     /// `exec --watch`: run this at the start and again after every reload that took.
     pub rerun: Option<(String, Vec<serde_json::Value>)>,
+    pub inspect: Option<InspectOptions>,
 }
 
 enum Request {
@@ -85,6 +87,11 @@ pub async fn serve(options: ServeOptions) -> Result<(), ExecError> {
     if let Some((skill, args)) = &options.rerun {
         let _ = requests.send(Request::Run { skill: skill.clone(), args: args.clone() });
     }
+    let inspector =
+        crate::exec::inspect(options.inspect.as_ref(), InspectedMode::Serve, &options.username, &address, &engine, &bot).await?;
+    if let Some(inspector) = &inspector {
+        forward_viewers(inspector, requests.clone());
+    }
     forward_stdin(requests.clone());
     forward_sighup(requests.clone());
     forward_operator_chat(&bot, options.operators.clone(), requests.clone());
@@ -108,6 +115,9 @@ pub async fn serve(options: ServeOptions) -> Result<(), ExecError> {
                     ReloadOutcome::Unchanged { .. } => {}
                 }
                 print(&outcome);
+                if let Some(inspector) = &inspector {
+                    inspector.publish(&AgentEvent::reload(&outcome));
+                }
                 if let (ReloadOutcome::Reloaded { .. }, Some((skill, args))) = (&outcome, &options.rerun) {
                     let run = engine.run_resolved(skill, args.clone(), options.time_limit).await?;
                     print(&Note::Run { run: &run, entity_id: entity_id() });
@@ -121,6 +131,23 @@ pub async fn serve(options: ServeOptions) -> Result<(), ExecError> {
     }
     bot.disconnect();
     Ok(())
+}
+
+/// Viewers' `run` and `reload`, queued with the others.
+fn forward_viewers(inspector: &crate::inspector::Inspector, requests: mpsc::UnboundedSender<Request>) {
+    let (viewers, mut asked) = mpsc::unbounded_channel();
+    inspector.take_requests(viewers);
+    tokio::spawn(async move {
+        while let Some(request) = asked.recv().await {
+            let request = match request {
+                ViewerRequest::Run { skill, args } => Request::Run { skill, args },
+                ViewerRequest::Reload => Request::Reload { cause: "viewer".into() },
+            };
+            if requests.send(request).is_err() {
+                return;
+            }
+        }
+    });
 }
 
 /// Each stdin line is a request; the end of stdin is `quit`.

@@ -98,6 +98,7 @@ impl Setup {
             // A shared server keeps the last run's inventory and surroundings.
             reset_first: self.server.is_some(),
             finale: Vec::new(),
+            inspect: None,
             server: self.server.clone(),
             world: World::Generated { seed },
             username: "benchmark".into(),

@@ -1,0 +1,205 @@
+//! Live inspection (`--inspect HOST:PORT`): a WebSocket that streams what the bot does as
+//! typed JSON events and takes commands, and a web page, shipped inside the binary, that shows
+//! the dependency graph, the running plan, the inventory and the event log. The protocol is
+//! `docs/inspect-protocol.md`.
+//!
+//! Viewers never slow the bot: each has a bounded buffer of the latest events, and one that
+//! falls behind is told how many it missed instead of being waited for.
+
+mod commands;
+mod events;
+mod server;
+
+use std::net::SocketAddr;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicU64, Ordering};
+
+use axum::extract::ws::Utf8Bytes;
+use engine::Engine;
+use protocol::Bot;
+use serde::Serialize;
+use tokio::sync::{broadcast, mpsc};
+
+pub use commands::{Command, ViewerRequest};
+pub use events::AgentEvent;
+
+/// Events kept for each viewer; a viewer further behind misses the oldest.
+pub const VIEWER_BUFFER: usize = 1024;
+
+/// Where the inspector listens, and the token it wants when not on loopback.
+#[derive(Clone, Debug)]
+pub struct InspectOptions {
+    pub address: SocketAddr,
+    pub token: Option<String>,
+}
+
+impl InspectOptions {
+    /// Refuses to serve beyond loopback without a token.
+    pub fn new(address: SocketAddr, token: Option<String>) -> Result<InspectOptions, String> {
+        let token = token.filter(|token| !token.is_empty());
+        if !address.ip().is_loopback() && token.is_none() {
+            return Err(format!(
+                "--inspect {address} is not a loopback address: give a token with --inspect-token or ODYSSEY_INSPECT_TOKEN"
+            ));
+        }
+        Ok(InspectOptions { address, token })
+    }
+}
+
+/// Which command answers: it sets what `hello` tells and which commands are taken.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum InspectedMode {
+    Exec,
+    Serve,
+    Run,
+}
+
+impl InspectedMode {
+    fn name(self) -> &'static str {
+        match self {
+            InspectedMode::Exec => "exec",
+            InspectedMode::Serve => "serve",
+            InspectedMode::Run => "run",
+        }
+    }
+}
+
+/// The bot as a viewer is first told of it.
+#[derive(Clone, Debug, Serialize)]
+struct Hello {
+    mode: InspectedMode,
+    username: String,
+    server: String,
+    skills: usize,
+}
+
+/// The live inspector: the listening server, the event stream, and the engine it controls.
+#[derive(Clone)]
+pub struct Inspector {
+    shared: Arc<Shared>,
+    address: SocketAddr,
+}
+
+struct Shared {
+    events: broadcast::Sender<Utf8Bytes>,
+    seq: AtomicU64,
+    hello: parking_lot::Mutex<Hello>,
+    token: Option<String>,
+    engine: parking_lot::Mutex<Option<Arc<Engine>>>,
+    /// Where `run` and `reload` go, for the modes that take them.
+    requests: parking_lot::Mutex<Option<mpsc::UnboundedSender<ViewerRequest>>>,
+}
+
+#[derive(Debug, thiserror::Error)]
+#[error("cannot listen for viewers on {address}: {source}")]
+pub struct InspectError {
+    address: SocketAddr,
+    source: std::io::Error,
+}
+
+impl Inspector {
+    /// Binds the address and serves the page and the socket in the background.
+    pub async fn start(options: &InspectOptions, mode: InspectedMode, username: &str, server: &str) -> Result<Inspector, InspectError> {
+        let listener = tokio::net::TcpListener::bind(options.address)
+            .await
+            .map_err(|source| InspectError { address: options.address, source })?;
+        let address = listener.local_addr().map_err(|source| InspectError { address: options.address, source })?;
+        let (events, _) = broadcast::channel(VIEWER_BUFFER);
+        let shared = Arc::new(Shared {
+            events,
+            seq: AtomicU64::new(0),
+            hello: parking_lot::Mutex::new(Hello { mode, username: username.into(), server: server.into(), skills: 0 }),
+            token: options.token.clone(),
+            engine: parking_lot::Mutex::new(None),
+            requests: parking_lot::Mutex::new(None),
+        });
+        let inspector = Inspector { shared, address };
+        server::spawn(listener, inspector.clone());
+        let query = options.token.as_ref().map(|token| format!("?token={token}")).unwrap_or_default();
+        tracing::info!("inspect the bot at http://{address}/{query}");
+        eprintln!("inspector: http://{address}/");
+        Ok(inspector)
+    }
+
+    /// The address it listens on (the port chosen when 0 was asked for).
+    pub fn address(&self) -> SocketAddr {
+        self.address
+    }
+
+    /// Sends an event to every viewer, numbered and timed. Never waits.
+    pub fn publish(&self, event: &impl Serialize) {
+        let Ok(serde_json::Value::Object(mut fields)) = serde_json::to_value(event) else {
+            return tracing::error!("an inspector event is not a JSON object");
+        };
+        let seq = self.shared.seq.fetch_add(1, Ordering::Relaxed) + 1;
+        fields.insert("seq".into(), seq.into());
+        fields.insert("time".into(), now_millis().into());
+        // No viewer is no error: the event is for nobody.
+        let _ = self.shared.events.send(serde_json::Value::Object(fields).to_string().into());
+    }
+
+    /// Follows `engine` and `bot` from now on: their runs, plans, inventory and chat reach the
+    /// viewers, and `stop` stops the engine's run. Called again after a reconnection.
+    pub fn attach(&self, engine: Arc<Engine>, bot: Arc<Bot>) {
+        self.shared.hello.lock().skills = engine.library().graph.library.skills.len();
+        let mut runs = engine.subscribe();
+        *self.shared.engine.lock() = Some(engine);
+        let inspector = self.clone();
+        let inventory_bot = bot.clone();
+        tokio::spawn(async move {
+            loop {
+                match runs.recv().await {
+                    Ok(event) => {
+                        let ended = matches!(event, engine::EngineEvent::SkillFinished { .. } | engine::EngineEvent::SkillFailed { .. });
+                        inspector.publish(&event);
+                        if ended && let Ok(items) = inventory_bot.inventory() {
+                            inspector.publish(&AgentEvent::inventory(items));
+                        }
+                    }
+                    Err(broadcast::error::RecvError::Lagged(count)) => tracing::warn!("the inspector missed {count} engine events"),
+                    Err(broadcast::error::RecvError::Closed) => return,
+                }
+            }
+        });
+        let mut chat = bot.subscribe_chat();
+        let inspector = self.clone();
+        tokio::spawn(async move {
+            loop {
+                match chat.recv().await {
+                    Ok(line) => inspector.publish(&AgentEvent::Chat { username: line.username, message: line.message }),
+                    Err(broadcast::error::RecvError::Lagged(_)) => continue,
+                    Err(broadcast::error::RecvError::Closed) => return,
+                }
+            }
+        });
+    }
+
+    /// Takes `run` and `reload` from viewers into `requests` (`serve` does; the others refuse them).
+    pub fn take_requests(&self, requests: mpsc::UnboundedSender<ViewerRequest>) {
+        *self.shared.requests.lock() = Some(requests);
+    }
+
+    /// A viewer's first message: the bot, and the commands this mode takes.
+    fn hello(&self) -> String {
+        let hello = self.shared.hello.lock().clone();
+        let commands: &[&str] = if self.shared.requests.lock().is_some() { &["run", "stop", "reload"] } else { &["stop"] };
+        let mut fields = serde_json::to_value(&hello).unwrap_or_default();
+        fields["type"] = "hello".into();
+        fields["commands"] = serde_json::json!(commands);
+        fields["seq"] = 0.into();
+        fields["time"] = now_millis().into();
+        fields.to_string()
+    }
+
+    fn engine(&self) -> Option<Arc<Engine>> {
+        self.shared.engine.lock().clone()
+    }
+}
+
+fn now_millis() -> u64 {
+    std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map(|since| since.as_millis() as u64).unwrap_or(0)
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,108 @@
+//! The HTTP side: the page's files, the graph as JSON, and the WebSocket, behind the
+//! loopback-or-token guard.
+
+use std::net::SocketAddr;
+
+use axum::extract::ws::{Message, WebSocket, WebSocketUpgrade};
+use axum::extract::{ConnectInfo, Query, Request, State};
+use axum::http::{StatusCode, header};
+use axum::middleware::Next;
+use axum::response::{IntoResponse, Response};
+use axum::routing::get;
+use futures_util::{SinkExt, StreamExt};
+use graph::{ExportFormat, Selection};
+use tokio::sync::broadcast;
+
+use super::{AgentEvent, Inspector};
+
+const INDEX: &str = include_str!("../../inspector/index.html");
+const SCRIPT: &str = include_str!("../../inspector/app.js");
+const STYLE: &str = include_str!("../../inspector/style.css");
+
+pub(super) fn spawn(listener: tokio::net::TcpListener, inspector: Inspector) {
+    let app = axum::Router::new()
+        .route("/", get(|| async { page(INDEX, "text/html; charset=utf-8") }))
+        .route("/app.js", get(|| async { page(SCRIPT, "text/javascript; charset=utf-8") }))
+        .route("/style.css", get(|| async { page(STYLE, "text/css; charset=utf-8") }))
+        .route("/graph.json", get(graph_json))
+        .route("/events", get(events))
+        .layer(axum::middleware::from_fn_with_state(inspector.clone(), guard))
+        .with_state(inspector);
+    tokio::spawn(async move {
+        if let Err(err) = axum::serve(listener, app.into_make_service_with_connect_info::<SocketAddr>()).await {
+            tracing::error!("the inspector stopped serving: {err}");
+        }
+    });
+}
+
+fn page(body: &'static str, content_type: &'static str) -> Response {
+    ([(header::CONTENT_TYPE, content_type), (header::CACHE_CONTROL, "no-store")], body).into_response()
+}
+
+#[derive(serde::Deserialize)]
+struct TokenQuery {
+    token: Option<String>,
+}
+
+/// With a token, every request must carry it; without one, only loopback peers are served.
+async fn guard(
+    State(inspector): State<Inspector>,
+    ConnectInfo(peer): ConnectInfo<SocketAddr>,
+    Query(query): Query<TokenQuery>,
+    request: Request,
+    next: Next,
+) -> Response {
+    match &inspector.shared.token {
+        Some(token) if query.token.as_deref() != Some(token.as_str()) => {
+            (StatusCode::UNAUTHORIZED, "this inspector wants ?token=...\n").into_response()
+        }
+        None if !peer.ip().is_loopback() => (StatusCode::FORBIDDEN, "this inspector serves only loopback\n").into_response(),
+        _ => next.run(request).await,
+    }
+}
+
+async fn graph_json(State(inspector): State<Inspector>) -> Response {
+    match inspector.engine() {
+        Some(engine) => {
+            let json = engine.library().graph.export(ExportFormat::Json, &Selection::default());
+            ([(header::CONTENT_TYPE, "application/json")], json).into_response()
+        }
+        None => (StatusCode::SERVICE_UNAVAILABLE, "no skills are loaded yet\n").into_response(),
+    }
+}
+
+async fn events(State(inspector): State<Inspector>, upgrade: WebSocketUpgrade) -> Response {
+    upgrade.on_upgrade(move |socket| viewer(socket, inspector))
+}
+
+/// One viewer: its own hello, then every event, and its commands answered. A viewer that
+/// does not keep up misses events (and is told how many), it is never waited for.
+async fn viewer(socket: WebSocket, inspector: Inspector) {
+    let mut events = inspector.shared.events.subscribe();
+    let (mut sink, mut incoming) = socket.split();
+    if sink.send(Message::Text(inspector.hello().into())).await.is_err() {
+        return;
+    }
+    loop {
+        let outgoing = tokio::select! {
+            event = events.recv() => match event {
+                Ok(event) => event,
+                Err(broadcast::error::RecvError::Lagged(count)) => {
+                    let mut dropped = serde_json::to_value(AgentEvent::Dropped { count }).unwrap_or_default();
+                    dropped["seq"] = 0.into();
+                    dropped["time"] = super::now_millis().into();
+                    dropped.to_string().into()
+                }
+                Err(broadcast::error::RecvError::Closed) => return,
+            },
+            message = incoming.next() => match message {
+                Some(Ok(Message::Text(text))) => serde_json::to_string(&inspector.command(&text)).unwrap_or_default().into(),
+                Some(Ok(Message::Close(_))) | Some(Err(_)) | None => return,
+                Some(Ok(_)) => continue,
+            },
+        };
+        if sink.send(Message::Text(outgoing)).await.is_err() {
+            return;
+        }
+    }
+}
