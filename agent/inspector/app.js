@@ -657,27 +657,36 @@
     }
   }
 
-  function markStarted(name) {
+  // The bot's clock for when something happened, never later than now.
+  function eventTime(event) {
+    return typeof event.time === 'number' && event.time > 0 ? Math.min(event.time, Date.now()) : Date.now();
+  }
+
+  function markStarted(name, at) {
     state.running.set(name, (state.running.get(name) || 0) + 1);
-    if (!state.runningSince.has(name)) state.runningSince.set(name, Date.now());
+    if (!state.runningSince.has(name)) state.runningSince.set(name, at);
     applyRunClassesFor(name);
     updateNowRunning();
   }
 
-  function markEnded(name, cls) {
+  // A run that ended a while ago (one replayed to a page opened late) shows no mark.
+  function markEnded(name, cls, at) {
     const count = (state.running.get(name) || 0) - 1;
     if (count > 0) state.running.set(name, count);
     else {
       state.running.delete(name);
       state.runningSince.delete(name);
     }
-    const previous = state.recent.get(name);
-    if (previous) clearTimeout(previous.timer);
-    const timer = setTimeout(() => {
-      state.recent.delete(name);
-      applyRunClassesFor(name);
-    }, RECENT_MS);
-    state.recent.set(name, { cls, timer });
+    const left = RECENT_MS - (Date.now() - at);
+    if (left > 0) {
+      const previous = state.recent.get(name);
+      if (previous) clearTimeout(previous.timer);
+      const timer = setTimeout(() => {
+        state.recent.delete(name);
+        applyRunClassesFor(name);
+      }, left);
+      state.recent.set(name, { cls, timer });
+    }
     applyRunClassesFor(name);
     updateNowRunning();
   }
@@ -743,6 +752,7 @@
       return li;
     });
     $('plan-steps').replaceChildren(...items);
+    $('plan-steps').closest('.panel-body').scrollTop = 0;
   }
 
   function setStepState(entry, value) {
@@ -967,9 +977,24 @@
 
   // ---------------------------------------------------------------- events
 
+  // The bot replays its latest events to each viewer that connects, so a page that reconnects
+  // gets some it has seen: those (the same seq at the same time) are applied again, to rebuild
+  // what is running, but not logged twice. A restarted bot counts seq from 1 at other times.
+  const seen = new Map();
+  function seenBefore(event) {
+    if (typeof event.seq !== 'number' || event.seq <= 0) return false;
+    if (seen.get(event.seq) === event.time) return true;
+    seen.set(event.seq, event.time);
+    if (seen.size > 4096) seen.delete(seen.keys().next().value);
+    return false;
+  }
+
   function onEvent(event) {
-    state.events += 1;
-    $('event-count').textContent = String(state.events);
+    const replayed = seenBefore(event);
+    if (!replayed) {
+      state.events += 1;
+      $('event-count').textContent = String(state.events);
+    }
     const summary = summarize(event);
     switch (event.type) {
       case 'hello':
@@ -991,15 +1016,15 @@
         renderPlan(event);
         break;
       case 'skill_started':
-        markStarted(event.skill);
+        markStarted(event.skill, eventTime(event));
         planStarted(event.skill);
         break;
       case 'skill_finished':
-        markEnded(event.skill, 'finished');
+        markEnded(event.skill, 'finished', eventTime(event));
         planEnded(event.skill, true);
         break;
       case 'skill_failed':
-        markEnded(event.skill, 'failed');
+        markEnded(event.skill, 'failed', eventTime(event));
         planEnded(event.skill, false);
         break;
       case 'inventory':
@@ -1030,12 +1055,12 @@
           h('span', { class: 'muted', text: ' · ' + summary.text.split(' · ').slice(1).join(' · ') })]);
         break;
       case 'reload':
-        if (event.outcome === 'reloaded') loadGraph();
+        if (event.outcome === 'reloaded' && !replayed) loadGraph();
         break;
       default:
         break;
     }
-    logEvent(event, summary);
+    if (!replayed) logEvent(event, summary);
   }
 
   // ---------------------------------------------------------------- graph loading

@@ -47,7 +47,7 @@ enum Request {
 #[derive(Serialize)]
 #[serde(tag = "event", rename_all = "snake_case")]
 enum Note<'a> {
-    Ready { server: &'a str, username: &'a str, entity_id: i32, skills: usize, watching: bool },
+    Ready { server: &'a str, username: &'a str, entity_id: i32, skills: usize, watching: bool, inspector: Option<String> },
     Run { #[serde(flatten)] run: &'a engine::ResolvedRun, entity_id: i32 },
     Invalid { line: &'a str, expected: &'a str },
 }
@@ -98,7 +98,15 @@ pub async fn serve(options: ServeOptions) -> Result<(), ExecError> {
     drop(requests);
 
     let entity_id = || bot.state().map(|state| state.entity_id).unwrap_or(-1);
-    print(&Note::Ready { server: &address, username: &options.username, entity_id: entity_id(), skills, watching: options.watch });
+    let inspector_url = inspector.as_ref().map(|inspector| format!("http://{}/", inspector.address()));
+    print(&Note::Ready {
+        server: &address,
+        username: &options.username,
+        entity_id: entity_id(),
+        skills,
+        watching: options.watch,
+        inspector: inspector_url,
+    });
     while let Some(request) = incoming.recv().await {
         match request {
             Request::Run { skill, args } => {

@@ -43,7 +43,7 @@ impl Engine {
                 return Ok(ResolvedRun { plan: None, prerequisites: Vec::new(), outcome });
             }
         };
-        let _ = self.events.send(crate::EngineEvent::Plan(plan.clone()));
+        self.emit(crate::EngineEvent::Plan(plan.clone()));
         let mut prerequisites = Vec::new();
         for step in plan.prerequisites() {
             if let Some(reason) = self.run_step(step, deadline, &mut prerequisites).await? {

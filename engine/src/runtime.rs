@@ -14,8 +14,8 @@ use tokio_util::sync::CancellationToken;
 use crate::ops::{Backend, RunScope};
 use crate::{BotBackend, EngineEvent, LoadError, RunOutcome, SkillError, SkillErrorKind, SkillLibrary, js_modules};
 
-/// Events kept for a subscriber that reads slower than skills run; older ones are dropped.
-const EVENT_BUFFER: usize = 256;
+/// Told of each engine event as it happens, on the caller's task; must not block.
+type Listener = Box<dyn Fn(&EngineEvent) + Send + Sync>;
 
 #[derive(Debug, thiserror::Error)]
 pub enum EngineError {
@@ -39,7 +39,7 @@ pub struct Engine {
     bot_api: graph::BotApi,
     library: parking_lot::RwLock<SkillLibrary>,
     current: CurrentRun,
-    pub(crate) events: tokio::sync::broadcast::Sender<EngineEvent>,
+    listeners: parking_lot::RwLock<Vec<Listener>>,
 }
 
 /// How to stop the run in progress from outside the engine thread.
@@ -83,13 +83,20 @@ impl Engine {
             })
             .map_err(|err| EngineError::Start(err.to_string()))?;
         let bot_api = ready_rx.recv().map_err(|_| EngineError::Stopped)??;
-        let (events, _) = tokio::sync::broadcast::channel(EVENT_BUFFER);
-        Ok(Engine { jobs, backend, bot_api, library: parking_lot::RwLock::new(library), current, events })
+        let listeners = parking_lot::RwLock::new(Vec::new());
+        Ok(Engine { jobs, backend, bot_api, library: parking_lot::RwLock::new(library), current, listeners })
     }
 
-    /// What the engine does from now on: skills started and ended, prerequisite plans.
-    pub fn subscribe(&self) -> tokio::sync::broadcast::Receiver<EngineEvent> {
-        self.events.subscribe()
+    /// Calls `listener` with what the engine does from now on (skills started and ended,
+    /// prerequisite plans), in order, as it happens; it must return quickly.
+    pub fn on_event(&self, listener: impl Fn(&EngineEvent) + Send + Sync + 'static) {
+        self.listeners.write().push(Box::new(listener));
+    }
+
+    pub(crate) fn emit(&self, event: EngineEvent) {
+        for listener in self.listeners.read().iter() {
+            listener(&event);
+        }
     }
 
     /// Stops the skill running now, if one is: it fails with [`SkillErrorKind::Stopped`], and
@@ -112,12 +119,12 @@ impl Engine {
         limit: Duration,
     ) -> Result<RunOutcome, EngineError> {
         let (reply, outcome) = oneshot::channel();
-        let _ = self.events.send(EngineEvent::SkillStarted { skill: skill.to_string(), args: args.clone() });
+        self.emit(EngineEvent::SkillStarted { skill: skill.to_string(), args: args.clone() });
         self.jobs
             .send(Job::Run { skill: skill.to_string(), args, limit, reply })
             .map_err(|_| EngineError::Stopped)?;
         let outcome = outcome.await.map_err(|_| EngineError::Stopped)?;
-        let _ = self.events.send(EngineEvent::ended(&outcome));
+        self.emit(EngineEvent::ended(&outcome));
         Ok(outcome)
     }
 

@@ -145,6 +145,14 @@ fn a_busy_loop_is_stopped_and_the_next_skill_runs() {
     }
 }
 
+/// The events `engine` emits from now on, as JSON.
+fn record_events(engine: &Engine) -> Arc<std::sync::Mutex<Vec<serde_json::Value>>> {
+    let seen = Arc::new(std::sync::Mutex::new(Vec::new()));
+    let sink = seen.clone();
+    engine.on_event(move |event| sink.lock().unwrap().push(serde_json::to_value(event).unwrap()));
+    seen
+}
+
 /// Calls `engine.stop()` from another thread once the skill has said something, so the stop
 /// lands while it runs.
 fn stop_once_running(engine: &Arc<Engine>, bot: &Arc<FakeBot>) -> std::thread::JoinHandle<bool> {
@@ -178,14 +186,13 @@ fn a_stopped_skill_fails_as_stopped_whether_awaiting_or_spinning_and_the_next_ru
 }
 
 #[test]
-fn subscribers_see_each_run_start_and_end() {
+fn listeners_hear_each_run_start_and_end_in_order() {
     let broken = "async function broken(bot) { throw new Error('no pickaxe'); }";
     let (_bot, engine, _dir) = start(&[("say", SAY), ("broken", broken)]);
-    let mut events = engine.subscribe();
+    let events = record_events(&engine);
     block_on(engine.run("say", vec![json!("hi")], LIMIT)).unwrap();
     block_on(engine.run("broken", vec![], LIMIT)).unwrap();
-    let seen: Vec<serde_json::Value> =
-        std::iter::from_fn(|| events.try_recv().ok()).map(|event| serde_json::to_value(event).unwrap()).collect();
+    let seen = events.lock().unwrap().clone();
     let kinds: Vec<(&str, &str)> = seen.iter().map(|e| (e["type"].as_str().unwrap(), e["skill"].as_str().unwrap())).collect();
     assert_eq!(
         kinds,
@@ -694,12 +701,12 @@ fn the_resolver_runs_unmet_prerequisites_once_each_in_order() {
     let (bot, engine, _dir) = resolver_world();
     bot.set_block(BlockPos::new(2, 4, 0), "oak_log");
     bot.set_block(BlockPos::new(3, 4, 0), "oak_log");
-    let mut events = engine.subscribe();
+    let events = record_events(&engine);
     let run = block_on(engine.run_resolved("useTable", vec![], LIMIT)).unwrap();
     assert!(run.outcome.success, "{:?}", run.outcome.error);
     let ran: Vec<&str> = run.prerequisites.iter().map(|r| r.skill.as_str()).collect();
     assert_eq!(ran, ["getLog", "makePlanks", "makeTable"]);
-    let plan = serde_json::to_value(events.try_recv().unwrap()).unwrap();
+    let plan = events.lock().unwrap()[0].clone();
     assert_eq!(plan["type"], "plan", "the plan comes before any run: {plan}");
     let steps: Vec<&str> = plan["steps"].as_array().unwrap().iter().map(|step| step["skill"].as_str().unwrap()).collect();
     assert_eq!(steps, ["getLog", "makePlanks", "makeTable", "useTable"]);

@@ -1,87 +1,11 @@
 //! Hot reload in `odyssey serve`: skill files rewritten while the bot stays connected.
 
-use std::io::{BufRead, BufReader, Write};
-use std::path::Path;
-use std::process::{Child, ChildStdin, Command, Stdio};
-use std::sync::mpsc;
+use std::process::Command;
 use std::time::Duration;
 
 use agent::bundled_server::BundledServer;
-use serde_json::Value;
 
-use crate::support::{connect, runtime};
-
-/// `odyssey serve` with its stdin to write requests to and its JSON lines to read.
-struct Serve {
-    child: Child,
-    stdin: ChildStdin,
-    lines: mpsc::Receiver<Value>,
-}
-
-impl Serve {
-    /// `odyssey COMMAND... --server ... --skills ... EXTRA...`
-    fn start(command: &[&str], server: &BundledServer, skills: &Path, extra: &[&str]) -> Serve {
-        let mut child = Command::new(env!("CARGO_BIN_EXE_odyssey"))
-            .args(command)
-            .args(["--server", &server.address(), "--skills", skills.to_str().unwrap()])
-            .args(extra)
-            .stdin(Stdio::piped())
-            .stdout(Stdio::piped())
-            .spawn()
-            .unwrap();
-        let stdin = child.stdin.take().unwrap();
-        let (tx, lines) = mpsc::channel();
-        let stdout = BufReader::new(child.stdout.take().unwrap());
-        std::thread::spawn(move || {
-            for line in stdout.lines().map_while(Result::ok) {
-                let value = serde_json::from_str(&line).unwrap_or_else(|err| panic!("not JSON ({err}): {line}"));
-                if tx.send(value).is_err() {
-                    return;
-                }
-            }
-        });
-        let mut serve = Serve { child, stdin, lines };
-        assert_eq!(serve.next()["event"], "ready");
-        serve
-    }
-
-    fn next(&mut self) -> Value {
-        self.lines.recv_timeout(Duration::from_secs(60)).expect("odyssey serve printed a line")
-    }
-
-    /// The next line with this event; others (e.g. `unchanged`) are skipped.
-    fn next_event(&mut self, event: &str) -> Value {
-        loop {
-            let line = self.next();
-            if line["event"] == event {
-                return line;
-            }
-            assert!(line["event"] == "unchanged", "expected {event}, got {line}");
-        }
-    }
-
-    fn run(&mut self, request: &str) -> Value {
-        writeln!(self.stdin, "run {request}").unwrap();
-        self.next_event("run")
-    }
-}
-
-impl Drop for Serve {
-    fn drop(&mut self) {
-        let _ = writeln!(self.stdin, "quit");
-        for _ in 0..100 {
-            if let Ok(Some(_)) = self.child.try_wait() {
-                return;
-            }
-            std::thread::sleep(Duration::from_millis(100));
-        }
-        let _ = self.child.kill();
-        let _ = self.child.wait();
-        if !std::thread::panicking() {
-            panic!("odyssey serve did not quit within 10 s of `quit`");
-        }
-    }
-}
+use crate::support::{Serve, connect, runtime};
 
 fn probe(version: u32) -> String {
     format!(

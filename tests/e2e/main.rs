@@ -10,6 +10,7 @@ mod containers;
 mod crafting;
 mod exec_cli;
 mod hot_reload;
+mod inspector;
 mod observation;
 mod server_fixture;
 mod skill_graph;

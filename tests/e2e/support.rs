@@ -1,9 +1,14 @@
 //! What the end-to-end tests share: a bot of the test's own, the binary, waiting.
 
-use std::process::{Command, Output};
+use std::io::{BufRead, BufReader, Write};
+use std::path::Path;
+use std::process::{Child, ChildStdin, Command, Output, Stdio};
+use std::sync::mpsc;
 use std::time::{Duration, Instant};
 
+use agent::bundled_server::BundledServer;
 use protocol::{Bot, ConnectOptions};
+use serde_json::Value;
 
 pub fn runtime() -> tokio::runtime::Runtime {
     tokio::runtime::Builder::new_multi_thread().worker_threads(2).enable_all().build().unwrap()
@@ -84,3 +89,78 @@ pub fn run_skill_in(world: agent::bundled_server::World, username: &str, skill: 
     assert!(outcome.success, "{skill} failed: {:?}\nserver log:\n{}", outcome.error, server.log());
     outcome.result
 }
+
+/// `odyssey serve` with its stdin to write requests to and its JSON lines to read.
+pub struct Serve {
+    pub child: Child,
+    stdin: ChildStdin,
+    lines: mpsc::Receiver<Value>,
+    /// The `ready` line.
+    pub ready: Value,
+}
+
+impl Serve {
+    /// `odyssey COMMAND... --server ... --skills ... EXTRA...`
+    pub fn start(command: &[&str], server: &BundledServer, skills: &Path, extra: &[&str]) -> Serve {
+        let mut child = Command::new(env!("CARGO_BIN_EXE_odyssey"))
+            .args(command)
+            .args(["--server", &server.address(), "--skills", skills.to_str().unwrap()])
+            .args(extra)
+            .stdin(Stdio::piped())
+            .stdout(Stdio::piped())
+            .spawn()
+            .unwrap();
+        let stdin = child.stdin.take().unwrap();
+        let (tx, lines) = mpsc::channel();
+        let stdout = BufReader::new(child.stdout.take().unwrap());
+        std::thread::spawn(move || {
+            for line in stdout.lines().map_while(Result::ok) {
+                let value: Value = serde_json::from_str(&line).unwrap_or_else(|err| panic!("not JSON ({err}): {line}"));
+                if tx.send(value).is_err() {
+                    return;
+                }
+            }
+        });
+        let ready = lines.recv_timeout(Duration::from_secs(60)).expect("odyssey serve printed a line");
+        assert_eq!(ready["event"], "ready");
+        Serve { child, stdin, lines, ready }
+    }
+
+    pub fn next(&mut self) -> Value {
+        self.lines.recv_timeout(Duration::from_secs(60)).expect("odyssey serve printed a line")
+    }
+
+    /// The next line with this event; others (e.g. `unchanged`) are skipped.
+    pub fn next_event(&mut self, event: &str) -> Value {
+        loop {
+            let line = self.next();
+            if line["event"] == event {
+                return line;
+            }
+            assert!(line["event"] == "unchanged", "expected {event}, got {line}");
+        }
+    }
+
+    pub fn run(&mut self, request: &str) -> Value {
+        writeln!(self.stdin, "run {request}").unwrap();
+        self.next_event("run")
+    }
+}
+
+impl Drop for Serve {
+    fn drop(&mut self) {
+        let _ = writeln!(self.stdin, "quit");
+        for _ in 0..100 {
+            if let Ok(Some(_)) = self.child.try_wait() {
+                return;
+            }
+            std::thread::sleep(Duration::from_millis(100));
+        }
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+        if !std::thread::panicking() {
+            panic!("odyssey serve did not quit within 10 s of `quit`");
+        }
+    }
+}
+

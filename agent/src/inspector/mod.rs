@@ -25,6 +25,9 @@ pub use events::AgentEvent;
 
 /// Events kept for each viewer; a viewer further behind misses the oldest.
 pub const VIEWER_BUFFER: usize = 1024;
+/// The latest events a viewer gets when it connects, so a page opened late shows the plan
+/// already running and what just happened.
+pub const REPLAYED: usize = 256;
 
 /// Where the inspector listens, and the token it wants when not on loopback.
 #[derive(Clone, Debug)]
@@ -83,10 +86,13 @@ pub struct Inspector {
 
 struct Shared {
     events: broadcast::Sender<Utf8Bytes>,
+    /// The latest events; locked while one is sent, so a viewer joining gets each event once.
+    history: parking_lot::Mutex<std::collections::VecDeque<Utf8Bytes>>,
     seq: AtomicU64,
     hello: parking_lot::Mutex<Hello>,
     token: Option<String>,
-    engine: parking_lot::Mutex<Option<Arc<Engine>>>,
+    /// Weak: the engine's listener holds the inspector, and the command owns the engine.
+    engine: parking_lot::Mutex<std::sync::Weak<Engine>>,
     /// Where `run` and `reload` go, for the modes that take them.
     requests: parking_lot::Mutex<Option<mpsc::UnboundedSender<ViewerRequest>>>,
 }
@@ -108,10 +114,11 @@ impl Inspector {
         let (events, _) = broadcast::channel(VIEWER_BUFFER);
         let shared = Arc::new(Shared {
             events,
+            history: parking_lot::Mutex::new(std::collections::VecDeque::with_capacity(REPLAYED)),
             seq: AtomicU64::new(0),
             hello: parking_lot::Mutex::new(Hello { mode, username: username.into(), server: server.into(), skills: 0 }),
             token: options.token.clone(),
-            engine: parking_lot::Mutex::new(None),
+            engine: parking_lot::Mutex::new(std::sync::Weak::new()),
             requests: parking_lot::Mutex::new(None),
         });
         let inspector = Inspector { shared, address };
@@ -132,36 +139,39 @@ impl Inspector {
         let Ok(serde_json::Value::Object(mut fields)) = serde_json::to_value(event) else {
             return tracing::error!("an inspector event is not a JSON object");
         };
+        let mut history = self.shared.history.lock();
         let seq = self.shared.seq.fetch_add(1, Ordering::Relaxed) + 1;
         fields.insert("seq".into(), seq.into());
         fields.insert("time".into(), now_millis().into());
+        let event: Utf8Bytes = serde_json::Value::Object(fields).to_string().into();
+        if history.len() == REPLAYED {
+            history.pop_front();
+        }
+        history.push_back(event.clone());
         // No viewer is no error: the event is for nobody.
-        let _ = self.shared.events.send(serde_json::Value::Object(fields).to_string().into());
+        let _ = self.shared.events.send(event);
+    }
+
+    /// The latest events, and the stream of those after them.
+    fn join(&self) -> (Vec<Utf8Bytes>, broadcast::Receiver<Utf8Bytes>) {
+        let history = self.shared.history.lock();
+        (history.iter().cloned().collect(), self.shared.events.subscribe())
     }
 
     /// Follows `engine` and `bot` from now on: their runs, plans, inventory and chat reach the
     /// viewers, and `stop` stops the engine's run. Called again after a reconnection.
     pub fn attach(&self, engine: Arc<Engine>, bot: Arc<Bot>) {
         self.shared.hello.lock().skills = engine.library().graph.library.skills.len();
-        let mut runs = engine.subscribe();
-        *self.shared.engine.lock() = Some(engine);
         let inspector = self.clone();
         let inventory_bot = bot.clone();
-        tokio::spawn(async move {
-            loop {
-                match runs.recv().await {
-                    Ok(event) => {
-                        let ended = matches!(event, engine::EngineEvent::SkillFinished { .. } | engine::EngineEvent::SkillFailed { .. });
-                        inspector.publish(&event);
-                        if ended && let Ok(items) = inventory_bot.inventory() {
-                            inspector.publish(&AgentEvent::inventory(items));
-                        }
-                    }
-                    Err(broadcast::error::RecvError::Lagged(count)) => tracing::warn!("the inspector missed {count} engine events"),
-                    Err(broadcast::error::RecvError::Closed) => return,
-                }
+        engine.on_event(move |event| {
+            inspector.publish(event);
+            let ended = matches!(event, engine::EngineEvent::SkillFinished { .. } | engine::EngineEvent::SkillFailed { .. });
+            if ended && let Ok(items) = inventory_bot.inventory() {
+                inspector.publish(&AgentEvent::inventory(items));
             }
         });
+        *self.shared.engine.lock() = Arc::downgrade(&engine);
         let mut chat = bot.subscribe_chat();
         let inspector = self.clone();
         tokio::spawn(async move {
@@ -193,7 +203,7 @@ impl Inspector {
     }
 
     fn engine(&self) -> Option<Arc<Engine>> {
-        self.shared.engine.lock().clone()
+        self.shared.engine.lock().upgrade()
     }
 }
 

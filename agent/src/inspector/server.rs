@@ -75,13 +75,15 @@ async fn events(State(inspector): State<Inspector>, upgrade: WebSocketUpgrade) -
     upgrade.on_upgrade(move |socket| viewer(socket, inspector))
 }
 
-/// One viewer: its own hello, then every event, and its commands answered. A viewer that
+/// One viewer: its own hello, the latest events, then every event, and its commands answered. A viewer that
 /// does not keep up misses events (and is told how many), it is never waited for.
 async fn viewer(socket: WebSocket, inspector: Inspector) {
-    let mut events = inspector.shared.events.subscribe();
+    let (replayed, mut events) = inspector.join();
     let (mut sink, mut incoming) = socket.split();
-    if sink.send(Message::Text(inspector.hello().into())).await.is_err() {
-        return;
+    for message in std::iter::once(inspector.hello().into()).chain(replayed) {
+        if sink.send(Message::Text(message)).await.is_err() {
+            return;
+        }
     }
     loop {
         let outgoing = tokio::select! {

@@ -55,6 +55,22 @@ async fn a_viewer_is_greeted_then_gets_numbered_events() {
     assert!(one["time"].as_u64().unwrap() > 1_700_000_000_000);
 }
 
+#[tokio::test]
+async fn a_late_viewer_first_gets_the_latest_events_once_each() {
+    let inspector = start(InspectedMode::Exec, None).await;
+    let total = super::REPLAYED as u64 + 10;
+    for n in 0..total {
+        inspector.publish(&json!({"type": "test", "n": n}));
+    }
+    let mut viewer = connect(&inspector, "").await;
+    assert_eq!(next_json(&mut viewer).await["type"], "hello");
+    inspector.publish(&json!({"type": "test", "n": total}));
+    let first = total - super::REPLAYED as u64;
+    for n in first..=total {
+        assert_eq!(next_json(&mut viewer).await["n"], n, "replayed in order, then live, none twice");
+    }
+}
+
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn a_viewer_that_never_reads_misses_events_and_is_told_how_many_while_others_keep_up() {
     const EVENTS: u64 = 10_000;
