@@ -105,6 +105,12 @@ pub struct Progress {
     pub crafted_items: usize,
     /// Blocks travelled.
     pub distance: f64,
+    /// Recipes in the player's recipe book, as the server reports them.
+    #[serde(default)]
+    pub recipes_unlocked: usize,
+    /// Advancements the player has made, as the server reports them.
+    #[serde(default)]
+    pub advancements: usize,
     pub seconds: f64,
 }
 
@@ -378,6 +384,8 @@ pub async fn run(options: RunOptions) -> Result<Summary, ExecError> {
             distinct_items: held_ever.len(),
             crafted_items: crafted.len(),
             distance: observer.travelled(),
+            recipes_unlocked: session.bot.recipes_unlocked(),
+            advancements: session.bot.advancements_made().len(),
             seconds: started.elapsed().as_secs_f64(),
         });
         let done = if verdict.success { planner.done(&task) } else { None };

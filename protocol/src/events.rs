@@ -53,6 +53,7 @@ pub(crate) struct EventHub {
     pub(crate) time: Mutex<Option<WorldTime>>,
     /// The open window's data properties (a furnace's fuel and progress), by property id.
     pub(crate) window_data: Mutex<HashMap<u16, u16>>,
+    pub(crate) unlocks: Mutex<crate::unlocks::Unlocks>,
 }
 
 /// One chat message: who sent it (when the server says) and what it says.
@@ -71,6 +72,7 @@ impl Default for EventHub {
             names: Mutex::default(),
             time: Mutex::default(),
             window_data: Mutex::default(),
+            unlocks: Mutex::default(),
         }
     }
 }
@@ -131,6 +133,9 @@ impl EventHub {
                 let time_of_day = day.or(current.map(|t| t.time_of_day)).unwrap_or_default();
                 *current = Some(WorldTime { age: time.game_time, time_of_day });
             }
+            ClientboundGamePacket::RecipeBookAdd(_)
+            | ClientboundGamePacket::RecipeBookRemove(_)
+            | ClientboundGamePacket::UpdateAdvancements(_) => self.unlocks.lock().expect("unlocks lock").on_packet(packet),
             _ => {}
         }
     }

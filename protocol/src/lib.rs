@@ -17,6 +17,7 @@ mod movement;
 pub mod registry;
 mod state;
 mod types;
+mod unlocks;
 mod using;
 mod world;
 

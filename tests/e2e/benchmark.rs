@@ -59,8 +59,13 @@ fn the_exploration_benchmark_draws_its_curves() {
     assert_eq!(progress.len(), 3, "{:#?}", results.runs[0]);
     assert!(progress.windows(2).all(|pair| pair[1].distinct_items >= pair[0].distinct_items && pair[1].distance >= pair[0].distance));
     assert!(progress[2].distinct_items >= 2, "{progress:?}");
+    assert!(progress[2].recipes_unlocked > 0, "what the bot gathered unlocked recipes: {progress:?}");
+    assert!(progress.windows(2).all(|pair| pair[1].recipes_unlocked >= pair[0].recipes_unlocked));
     assert!(results.provenance.not_emulated.iter().any(|gap| gap.contains("advancements")));
-    assert!(table.starts_with("| Iteration | Distinct items | Items crafted | Distance (blocks) |"), "{table}");
+    assert!(
+        table.starts_with("| Iteration | Distinct items | Items crafted | Recipes unlocked | Advancements | Distance (blocks) |"),
+        "{table}"
+    );
     let drawn = std::fs::read_to_string(&svg).unwrap();
     assert!(drawn.starts_with("<svg") && drawn.contains("seed 4: distinct items"));
 }

@@ -38,3 +38,20 @@ fn an_observation_shows_the_chest_the_bot_filled_and_the_cow_beside_it() {
     assert_eq!(json["status"]["equipment"].as_array().unwrap().len(), 6);
     assert!(json["status"]["timeOfDay"].is_string() && json["nearbyChests"].is_object());
 }
+
+#[test]
+fn recipes_and_advancements_unlock_from_what_the_bot_carries() {
+    let server = BundledServer::start().unwrap();
+    let runtime = runtime();
+    let bot = connect(&runtime, &server.address(), "learner");
+    assert_eq!((bot.recipes_unlocked(), bot.advancements_made().len()), (0, 0), "a new player has unlocked nothing");
+    bot.chat("/give @s oak_log 1").unwrap();
+    wait_until("oak_log's recipes are unlocked", Duration::from_secs(10), || bot.recipes_unlocked() > 0);
+    let from_logs = bot.recipes_unlocked();
+    assert!(bot.advancements_made().is_empty());
+    bot.chat("/give @s crafting_table 1").unwrap();
+    bot.chat("/give @s cobblestone 3").unwrap();
+    wait_until("two advancements are made", Duration::from_secs(10), || bot.advancements_made().len() == 2);
+    assert_eq!(bot.advancements_made(), ["minecraft:story/mine_stone", "minecraft:story/root"]);
+    assert!(bot.recipes_unlocked() > from_logs, "cobblestone and the table unlock more recipes");
+}

@@ -79,6 +79,7 @@ function main () {
       [path.join(__dirname, 'plugins', 'smelting.js')]: {},
       [path.join(__dirname, 'plugins', 'windows.js')]: {},
       [path.join(__dirname, 'plugins', 'commands.js')]: {},
+      [path.join(__dirname, 'plugins', 'unlocks.js')]: {},
       [path.join(__dirname, 'plugins', 'spawn.js')]: {}
     }
   })

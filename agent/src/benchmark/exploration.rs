@@ -1,7 +1,7 @@
 //! `odyssey bench explore`: autonomous exploration from an empty inventory, N iterations per
 //! run: after each iteration, the distinct items the bot has held, the distinct items it has
-//! crafted and the distance it has travelled; as JSON, a Markdown table and an SVG plot of
-//! the curves.
+//! crafted, the recipes and advancements the server says it has unlocked and the distance it
+//! has travelled; as JSON, a Markdown table and an SVG plot of the curves.
 
 use std::path::Path;
 use std::time::Duration;
@@ -14,8 +14,9 @@ use crate::prompts::Mode;
 use crate::run::Progress;
 
 /// What exploration cannot show here.
-const NOT_EMULATED: [&str; 2] = [
-    "recipes and advancements unlocked are not counted: the test server sends neither",
+const NOT_EMULATED: [&str; 3] = [
+    "recipes unlock when the player holds an ingredient, one per result item; furnace recipes never",
+    "only the story advancements made by holding an item (Stone Age, Acquire Hardware, Diamonds!, ...)",
     "no mob AI or natural spawning: exploring is never dangerous",
 ];
 
@@ -65,23 +66,42 @@ pub async fn run(options: &Options, mut report: impl FnMut(&Run)) -> anyhow::Res
     })
 }
 
+/// One iteration's means over the runs.
+struct Means {
+    iteration: usize,
+    items: f64,
+    crafted: f64,
+    recipes: f64,
+    advancements: f64,
+    distance: f64,
+}
+
 /// The mean over runs of each curve at each iteration that every run reached.
-fn means(results: &Results) -> Vec<(usize, f64, f64, f64)> {
+fn means(results: &Results) -> Vec<Means> {
     let reached = results.runs.iter().map(|run| run.progress.len()).min().unwrap_or(0);
     (0..reached)
         .map(|i| {
             let n = results.runs.len() as f64;
-            let sum = |value: fn(&Progress) -> f64| results.runs.iter().map(|run| value(&run.progress[i])).sum::<f64>() / n;
-            (i + 1, sum(|p| p.distinct_items as f64), sum(|p| p.crafted_items as f64), sum(|p| p.distance))
+            let mean = |value: fn(&Progress) -> f64| results.runs.iter().map(|run| value(&run.progress[i])).sum::<f64>() / n;
+            Means {
+                iteration: i + 1,
+                items: mean(|p| p.distinct_items as f64),
+                crafted: mean(|p| p.crafted_items as f64),
+                recipes: mean(|p| p.recipes_unlocked as f64),
+                advancements: mean(|p| p.advancements as f64),
+                distance: mean(|p| p.distance),
+            }
         })
         .collect()
 }
 
 /// Per iteration (that ran a skill in every run), the means over runs.
 pub fn markdown(results: &Results) -> String {
-    let mut out = String::from("| Iteration | Distinct items | Items crafted | Distance (blocks) |\n|---|---|---|---|\n");
-    for (iteration, items, crafted, distance) in means(results) {
-        out.push_str(&format!("| {iteration} | {items:.1} | {crafted:.1} | {distance:.0} |\n"));
+    let mut out = String::from(
+        "| Iteration | Distinct items | Items crafted | Recipes unlocked | Advancements | Distance (blocks) |\n|---|---|---|---|---|---|\n",
+    );
+    for Means { iteration, items, crafted, recipes, advancements, distance } in means(results) {
+        out.push_str(&format!("| {iteration} | {items:.1} | {crafted:.1} | {recipes:.1} | {advancements:.1} | {distance:.0} |\n"));
     }
     for run in &results.runs {
         out.push_str(&format!("\nseed {}: done {}; failed {}; ended: {}", run.seed, run.completed.join(", "), run.failed.join(", "), run.ended));
@@ -91,10 +111,12 @@ pub fn markdown(results: &Results) -> String {
     out
 }
 
-/// Distinct items and items crafted against iterations, one line of each per run.
+/// Distinct items, items crafted, recipes unlocked and advancements against iterations, a line
+/// of each per run.
 pub fn plot(results: &Results, path: &Path) -> anyhow::Result<()> {
     let longest = results.runs.iter().map(|run| run.progress.len()).max().unwrap_or(0).max(1);
-    let highest = results.runs.iter().flat_map(|run| run.progress.iter().map(|p| p.distinct_items)).max().unwrap_or(0).max(1);
+    let highest =
+        results.runs.iter().flat_map(|run| run.progress.iter().map(|p| p.distinct_items.max(p.recipes_unlocked))).max().unwrap_or(0).max(1);
     let root = SVGBackend::new(path, (800, 500)).into_drawing_area();
     root.fill(&WHITE)?;
     let caption = format!("Exploration: {} ({})", results.provenance.model, results.provenance.commit);
@@ -114,10 +136,17 @@ pub fn plot(results: &Results, path: &Path) -> anyhow::Result<()> {
             .draw_series(LineSeries::new(curve(|p| p.distinct_items), colour.stroke_width(2)))?
             .label(format!("seed {}: distinct items", run.seed))
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(2)));
-        chart
-            .draw_series(LineSeries::new(curve(|p| p.crafted_items), colour.stroke_width(1)))?
-            .label(format!("seed {}: items crafted", run.seed))
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(1)));
+        let thin = [
+            ("items crafted", (|p| p.crafted_items) as fn(&Progress) -> usize, colour),
+            ("recipes unlocked", |p| p.recipes_unlocked, colour.mix(0.6)),
+            ("advancements", |p| p.advancements, colour.mix(0.35)),
+        ];
+        for (name, value, style) in thin {
+            chart
+                .draw_series(LineSeries::new(curve(value), style.stroke_width(1)))?
+                .label(format!("seed {}: {name}", run.seed))
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], style.stroke_width(1)));
+        }
     }
     chart.configure_series_labels().background_style(WHITE.mix(0.8)).border_style(BLACK).draw()?;
     root.present()?;
@@ -130,7 +159,15 @@ mod tests {
 
     fn results() -> Results {
         let progress = |items: &[usize]| {
-            items.iter().enumerate().map(|(i, &n)| Progress { iteration: i + 1, distinct_items: n, crafted_items: n / 2, distance: 10.0 * (i + 1) as f64, seconds: 0.0 }).collect()
+            items.iter().enumerate().map(|(i, &n)| Progress {
+                iteration: i + 1,
+                distinct_items: n,
+                crafted_items: n / 2,
+                distance: 10.0 * (i + 1) as f64,
+                recipes_unlocked: 3 * n,
+                advancements: n / 3,
+                seconds: 0.0,
+            }).collect()
         };
         let run = |seed, items: &[usize]| Run { seed, progress: progress(items), completed: vec![], failed: vec![], ended: "budget".into() };
         Results {
@@ -143,7 +180,7 @@ mod tests {
     #[test]
     fn the_table_averages_the_iterations_every_run_reached() {
         let table = markdown(&results());
-        assert!(table.contains("| 1 | 1.5 | 0.5 | 10 |\n| 2 | 4.0 | 1.5 | 20 |\n\n"), "{table}");
+        assert!(table.contains("| 1 | 1.5 | 0.5 | 4.5 | 0.0 | 10 |\n| 2 | 4.0 | 1.5 | 12.0 | 1.0 | 20 |\n\n"), "{table}");
     }
 
     #[test]
@@ -153,6 +190,7 @@ mod tests {
         plot(&results(), &path).unwrap();
         let svg = std::fs::read_to_string(&path).unwrap();
         assert!(svg.starts_with("<svg") && svg.contains("seed 2: distinct items"), "{}", &svg[..200.min(svg.len())]);
-        assert!(svg.matches("<polyline").count() >= 4, "{svg}");
+        assert!(svg.matches("<polyline").count() >= 8, "{svg}");
+        assert!(svg.contains("seed 1: recipes unlocked") && svg.contains("seed 1: advancements"));
     }
 }
