@@ -82,6 +82,8 @@ pub struct Summary {
     /// The blocks around the bot at the end.
     pub final_nearby_blocks: std::collections::BTreeSet<String>,
     pub final_health: f32,
+    /// Times the bot died (and respawned) during the run.
+    pub deaths: u32,
     /// The finale's runs, in order.
     pub finale: Vec<engine::RunOutcome>,
     /// What the bot had gathered after each iteration, for exploration curves.
@@ -253,6 +255,8 @@ pub async fn run(options: RunOptions) -> Result<Summary, ExecError> {
     let mut tasks = Tasks::default();
     let mut last_skill: Option<String> = None;
     let (mut ticks, mut reconnects, mut idle, mut goal_met, mut llm_calls) = (0u64, 0u32, 0usize, false, 0usize);
+    // Deaths on connections since lost; the live one counts its own.
+    let mut earlier_deaths = 0u32;
     let (mut held_ever, mut crafted) = (std::collections::BTreeSet::<String>::new(), std::collections::BTreeSet::<String>::new());
     let mut progress = Vec::new();
     let mut iteration = 0;
@@ -264,7 +268,8 @@ pub async fn run(options: RunOptions) -> Result<Summary, ExecError> {
             break format!("the budget of {limit} game ticks is spent");
         }
         iteration += 1;
-        let before = match observe_or_reconnect(&mut session, &watchers, &address, &options, iteration, &mut trace, &mut reconnects).await {
+        let lost = Lost { trace: &mut trace, reconnects: &mut reconnects, deaths: &mut earlier_deaths };
+        let before = match observe_or_reconnect(&mut session, &watchers, &address, &options, iteration, lost).await {
             Ok(observation) => observation,
             Err(reason) => break reason,
         };
@@ -434,6 +439,7 @@ pub async fn run(options: RunOptions) -> Result<Summary, ExecError> {
         final_inventory,
         final_nearby_blocks,
         final_health,
+        deaths: earlier_deaths + session.bot.deaths(),
         finale,
         progress,
     };
@@ -464,14 +470,20 @@ fn crafted_item(line: &str) -> Option<String> {
 
 /// Observes the bot; when its connection is gone, connects again with backoff first.
 /// `Err` is why the run must end.
+/// What a lost connection updates: the trace, the reconnection count and the deaths tally.
+struct Lost<'a> {
+    trace: &'a mut Trace,
+    reconnects: &'a mut u32,
+    deaths: &'a mut u32,
+}
+
 async fn observe_or_reconnect(
     session: &mut Session,
     watchers: &Watchers,
     address: &str,
     options: &RunOptions,
     iteration: usize,
-    trace: &mut Trace,
-    reconnects: &mut u32,
+    Lost { trace, reconnects, deaths }: Lost<'_>,
 ) -> Result<Observation, String> {
     let observer = &watchers.observer;
     match observer.observe(&session.bot) {
@@ -490,6 +502,7 @@ async fn observe_or_reconnect(
         wait = (wait * 2).min(MAX_BACKOFF);
         match Session::open(address, &options.username, session.engine.library(), watchers).await {
             Ok(fresh) => {
+                *deaths += session.bot.deaths();
                 *session = fresh;
                 *reconnects += 1;
                 eprintln!("iteration {iteration}: reconnected after {tries} tries");

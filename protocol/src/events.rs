@@ -54,6 +54,7 @@ pub(crate) struct EventHub {
     /// The open window's data properties (a furnace's fuel and progress), by property id.
     pub(crate) window_data: Mutex<HashMap<u16, u16>>,
     pub(crate) unlocks: Mutex<crate::unlocks::Unlocks>,
+    deaths: std::sync::atomic::AtomicU32,
 }
 
 /// One chat message: who sent it (when the server says) and what it says.
@@ -73,14 +74,21 @@ impl Default for EventHub {
             time: Mutex::default(),
             window_data: Mutex::default(),
             unlocks: Mutex::default(),
+            deaths: Default::default(),
         }
     }
 }
 
 impl EventHub {
     pub(crate) fn push(&self, event: BotEvent) {
-        if let BotEvent::Chat { username, message } = &event {
-            let _ = self.chat.send(ChatLine { username: username.clone(), message: message.clone() });
+        match &event {
+            BotEvent::Chat { username, message } => {
+                let _ = self.chat.send(ChatLine { username: username.clone(), message: message.clone() });
+            }
+            BotEvent::Death => {
+                self.deaths.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+            }
+            _ => {}
         }
         let mut queue = self.queue.lock().expect("event queue lock");
         if queue.len() == QUEUE_LIMIT {
@@ -165,6 +173,11 @@ impl Bot {
     /// Forgets the events nobody has taken: a skill run sees what happens while it runs.
     pub fn discard_events(&self) {
         self.events.queue.lock().expect("event queue lock").clear();
+    }
+
+    /// How often the player has died on this connection.
+    pub fn deaths(&self) -> u32 {
+        self.events.deaths.load(std::sync::atomic::Ordering::Relaxed)
     }
 
     /// The world's time, once the server has sent it.

@@ -72,16 +72,17 @@ fn the_exploration_benchmark_draws_its_curves() {
 
 #[test]
 fn the_combat_benchmark_prepares_builds_the_arena_and_fights() {
-    let (results, table): (combat::Results, _) = bench(&["combat", "--runs", "1", "--first-seed", "6", "--tasks", "1-zombie+1-skeleton", "--rounds", "3"]);
+    let (results, table): (combat::Results, _) = bench(&["combat", "--runs", "1", "--first-seed", "6", "--tasks", "1-zombie", "--rounds", "2"]);
     assert_named(&results.provenance, &[6]);
     let run = &results.runs[0];
     assert!(run.success, "{run:#?}");
-    // Won in the first round: no second one.
-    assert_eq!(run.rounds.len(), 1);
-    let round = &run.rounds[0];
-    assert_eq!(round.kills, [("zombie".to_string(), true), ("skeleton".to_string(), true)]);
+    // Rounds stop at the first won.
+    assert!(run.rounds.iter().rev().skip(1).all(|round| !round.success), "{run:#?}");
+    let round = run.rounds.last().unwrap();
+    assert_eq!(round.kills, [("zombie".to_string(), true)]);
     assert!(round.equipment.contains(&"stone_sword".to_string()), "{round:?}");
-    assert!(results.provenance.not_emulated.iter().any(|gap| gap.contains("no mob AI")));
+    assert!(round.health > 0.0 && round.health < 20.0, "the monsters fought back: {round:?}");
+    assert!(results.provenance.not_emulated.iter().any(|gap| gap.contains("no pathfinding")));
     assert!(table.starts_with("| Task | Success | Health left | Time (min) | LLM calls | Rounds |"), "{table}");
-    assert!(table.contains("| 1 zombie, 1 skeleton | 100.0% | 20.0 |"), "{table}");
+    assert!(table.contains("| 1 zombie | 100.0% |"), "{table}");
 }

@@ -122,6 +122,8 @@ async function arenaRound(bot) {
   const c = new Vec3(arena.centre.x, 20, arena.centre.z);
   const name = (dx, dy, dz) => bot.blockAt(c.offset(dx, dy, dz))?.name;
   const blocks = { floor: name(0, 0, 0), wall: name(8, 2, -3), roof: name(2, 5, 2), inside: name(3, 2, -4), outside: name(9, 2, 0) };
+  // combatEnv leaves the server on easy; this round tests the set-up, not the fight.
+  bot.chat("/difficulty peaceful");
   const summoned = await summonMob(bot, 2, 3, "zombie");
   const inArena = Object.values(bot.entities).filter((e) => e.name === "zombie" &&
     Math.abs(e.position.x - c.x) <= 7 && Math.abs(e.position.z - c.z) <= 7).length;
@@ -154,4 +156,46 @@ fn an_arena_round_builds_the_arena_summons_into_it_and_resets_the_bot() {
     assert_eq!(outcome.result["carried"], 0);
     assert!(outcome.result["moved"].as_u64().unwrap() >= 140, "{}", outcome.result);
     assert_eq!(outcome.result["mode"], "survival");
+}
+
+const FOUGHT_BACK: &str = r#"
+async function foughtBack(bot) {
+  const hits = [];
+  let last = bot.health;
+  let died = false;
+  bot.on("health", () => { if (bot.health < last) hits.push(+(last - bot.health).toFixed(3)); last = bot.health; });
+  bot.on("death", () => { died = true; });
+  const hitsTaken = async (n) => { for (let t = 0; t < 200 && hits.length < n; t++) await bot.waitForTicks(1); };
+  const armor = { iron_helmet: "head", iron_chestplate: "torso", iron_leggings: "legs", iron_boots: "feet" };
+  bot.chat("/difficulty easy");
+  const feet = bot.entity.position.floored();
+  bot.chat(`/summon zombie ${feet.x + 6} ${feet.y} ${feet.z}`);
+  await hitsTaken(2);
+  const bare = hits.slice(0, 2);
+  bot.chat("/difficulty peaceful");
+  for (const piece of Object.keys(armor)) bot.chat(`/give @s ${piece} 1`);
+  for (let t = 0; t < 60 && bot.inventory.items().length < 4; t++) await bot.waitForTicks(1);
+  for (const [piece, slot] of Object.entries(armor)) await bot.equip(piece, slot);
+  bot.chat("/difficulty easy");
+  await hitsTaken(4);
+  const armoured = hits.slice(2, 4);
+  for (const slot of Object.values(armor)) await bot.unequip(slot);
+  for (let t = 0; t < 400 && !died; t++) await bot.waitForTicks(1);
+  bot.chat("/difficulty peaceful");
+  const below = () => bot.blockAt(bot.entity.position.offset(0, -1, 0))?.name;
+  for (let t = 0; t < 100 && (bot.health < 20 || below() !== "grass_block"); t++) await bot.waitForTicks(1);
+  const ground = below();
+  return { bare, armoured, died, health: bot.health, ground };
+}"#;
+
+/// On easy a zombie walks up and hits for vanilla's 2.5, iron armor takes that to 1.125, and
+/// a bot it kills respawns where it died, with its world around it.
+#[test]
+fn a_zombie_fights_back_armor_softens_its_hits_and_a_killed_bot_respawns() {
+    let result = run_skill("gladiator", "foughtBack", FOUGHT_BACK, Duration::from_secs(120));
+    assert_eq!(result["bare"], json!([2.5, 2.5]), "{result}");
+    assert_eq!(result["armoured"], json!([1.125, 1.125]), "{result}");
+    assert_eq!(result["died"], true, "{result}");
+    assert_eq!(result["health"], 20, "{result}");
+    assert_eq!(result["ground"], "grass_block", "the chunks came back after the respawn: {result}");
 }

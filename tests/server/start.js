@@ -54,7 +54,8 @@ function main () {
     motd: 'odyssey test server',
     'max-players': 20,
     gameMode: 0,
-    difficulty: 1,
+    // Peaceful: hostile mobs fight back only above it (plugins/hostile.js).
+    difficulty: 0,
     generation: args.world === 'generated'
       ? { name: path.join(__dirname, 'lib', 'world-generator.js'), options: { seed: args.seed } }
       : { name: 'superflat', options: {} },
@@ -80,6 +81,7 @@ function main () {
       [path.join(__dirname, 'plugins', 'windows.js')]: {},
       [path.join(__dirname, 'plugins', 'commands.js')]: {},
       [path.join(__dirname, 'plugins', 'unlocks.js')]: {},
+      [path.join(__dirname, 'plugins', 'hostile.js')]: {},
       [path.join(__dirname, 'plugins', 'spawn.js')]: {}
     }
   })

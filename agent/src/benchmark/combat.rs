@@ -31,8 +31,8 @@ pub const TASKS: [Task; 8] = [
 ];
 
 const NOT_EMULATED: [&str; 2] = [
-    "mobs neither move nor attack (no mob AI; skeletons do not shoot): the bot keeps its health, so the fight tests only the kill",
-    "difficulty has no effect on the mobs",
+    "mobs walk straight at the bot with no pathfinding and deal no knockback; skeletons' arrows are not simulated: half the shots hit at once",
+    "spiders are hostile in light, zombified piglins only once hit; no creepers",
 ];
 
 /// The arena of the paper: 10 high, radius 15, floor at y 100; mobs 5 to 10 blocks away.
@@ -142,13 +142,16 @@ async fn round(options: &Options, task: &Task, seed: i64, number: usize, last: O
         .map(|(outcome, monster)| (monster.to_string(), outcome.success && outcome.result == json!(true)))
         .collect();
     let expected: u32 = task.monsters.iter().map(|(_, count)| count).sum();
-    let won = kills.len() == expected as usize && kills.iter().all(|(_, killed)| *killed) && summary.final_health > 0.0;
+    // A bot that died respawns with full health: its deaths, not its health, say it lost.
+    let won = kills.len() == expected as usize && kills.iter().all(|(_, killed)| *killed) && summary.deaths == 0;
     let set_up_error = summary.finale.iter().find(|outcome| !outcome.success).and_then(|outcome| outcome.error.as_ref());
     let critique = (!won).then(|| match set_up_error {
         Some(error) => format!("the fight could not be held: {}", error.message),
         None => {
             let alive: Vec<&str> = kills.iter().filter(|(_, killed)| !killed).map(|(monster, _)| monster.as_str()).collect();
-            format!("health {:.0}/20 at the end; still alive: {}", summary.final_health, if alive.is_empty() { "none".into() } else { alive.join(", ") })
+            let alive = if alive.is_empty() { "none".into() } else { alive.join(", ") };
+            let died = if summary.deaths > 0 { "the bot died in the fight; " } else { "" };
+            format!("{died}health {:.0}/20 at the end; still alive: {alive}", summary.final_health)
         }
     });
     Ok(Round {

@@ -17,7 +17,7 @@ use crate::run::Progress;
 const NOT_EMULATED: [&str; 3] = [
     "recipes unlock when the player holds an ingredient, one per result item; furnace recipes never",
     "only the story advancements made by holding an item (Stone Age, Acquire Hardware, Diamonds!, ...)",
-    "no mob AI or natural spawning: exploring is never dangerous",
+    "no natural spawning of mobs: exploring is never dangerous",
 ];
 
 #[derive(Clone, Debug)]

@@ -62,6 +62,8 @@ function rewritePacket (serv, name, params) {
   }
 }
 
+const GAME_MODES = ['survival', 'creative', 'adventure', 'spectator']
+
 module.exports.server = function (serv, settings) {
   serv.viewDistance = settings['view-distance']
   serv._server.on('connection', (client) => {
@@ -92,6 +94,32 @@ module.exports.player = function (player, serv) {
   // spawns: send the position again at once. ('asap': after flying-squid's own player
   // plugins, which load after this one and define waitPlayerLogin.)
   player.once('asap', () => { player.waitPlayerLogin = () => Promise.resolve() })
+  // 26.1's client_command names its action ('perform_respawn') where flying-squid compares it
+  // with 0, and its respawn packet carries the world as one `worldState` (flying-squid writes
+  // the old flat fields, which fail to serialise): a dead player never came back. Respawn as
+  // flying-squid means to: where it died (not at the world spawn), with full health and food,
+  // keeping its inventory.
+  player.once('asap', () => {
+    player._sendRespawn = () => player._client.write('respawn', {
+      worldState: { ...serv.registry.loginPacket.worldState, gamemode: GAME_MODES[player.gameMode] ?? 'survival' },
+      copyMetadata: 0
+    })
+  })
+  player._client.on('client_command', ({ actionId }) => {
+    if (actionId !== 'perform_respawn' || player.health > 0) return
+    player.behavior('requestRespawn', {}, async () => {
+      // The client forgets its chunks on a respawn: send them again.
+      player._unloadAllChunks()
+      player._sendRespawn()
+      player.updateHealth(20)
+      player.updateFood(20)
+      player.nearbyEntities = []
+      player.updateAndSpawn()
+      await player.worldSendInitialChunks()
+      player.sendSelfPosition()
+      player.worldSendRestOfChunks()
+    })
+  })
   // The entities around a joining player go out with its first chunks, and a client still
   // settling into the world (azalea, on a loaded machine) can lose them all; flying-squid never
   // sends them again. Send them once more when the client has had a second to settle.
