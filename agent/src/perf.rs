@@ -68,6 +68,7 @@ pub async fn run(process_runs: usize) -> anyhow::Result<()> {
     skill_graph()?;
     retrieval()?;
     hot_reload().await?;
+    inspector_events().await?;
 
     if process_runs > 0 {
         let server = tokio::task::spawn_blocking(BundledServer::start).await??;
@@ -89,6 +90,35 @@ pub async fn run(process_runs: usize) -> anyhow::Result<()> {
         );
         memory_beside_mineflayer(&server).await?;
     }
+    Ok(())
+}
+
+const EVENTS: u64 = 100_000;
+
+/// What publishing an event costs the bot, with no viewer, with one that keeps up and with one
+/// that never reads (whose events are dropped, not queued).
+async fn inspector_events() -> anyhow::Result<()> {
+    use futures_util::StreamExt;
+    let options = crate::inspector::InspectOptions::new("127.0.0.1:0".parse()?, None).map_err(anyhow::Error::msg)?;
+    let inspector = crate::inspector::Inspector::start(&options, crate::inspector::InspectedMode::Serve, "bench", "none").await?;
+    let url = format!("ws://{}/events", inspector.address());
+    let event = serde_json::json!({ "type": "skill_finished", "skill": "craftPlanks", "seconds": 0.5, "result": 4, "chat": ["I crafted 4 oak_planks"] });
+    let publish = |viewers: &str| {
+        let started = Instant::now();
+        for _ in 0..EVENTS {
+            inspector.publish(&event);
+        }
+        let per_event = started.elapsed().as_secs_f64() / EVENTS as f64;
+        println!("inspector event published, {viewers}: {:.2} µs per event ({EVENTS} events)", per_event * 1e6);
+    };
+    publish("no viewer");
+    let (reader, _) = tokio_tungstenite::connect_async(&url).await?;
+    let reading = tokio::spawn(reader.for_each(|_| async {}));
+    publish("one viewer reading");
+    let (_stalled, _) = tokio_tungstenite::connect_async(&url).await?;
+    publish("and one that never reads");
+    reading.abort();
+    println!("memory: {} KiB resident after {} events with a viewer that never reads", resident_kib().unwrap_or(0), 3 * EVENTS);
     Ok(())
 }
 

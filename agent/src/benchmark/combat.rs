@@ -104,8 +104,9 @@ fn goal(setup: &Setup, task: &Task, last: Option<&Round>) -> String {
         // The embedded planner plans items: one weapon that kills each of these in a few hits.
         None => "craft a stone sword".to_string(),
     };
-    match last.and_then(|round| round.critique.as_deref()) {
-        Some(critique) => format!("{base} (the last round: {critique})"),
+    match last.and_then(|round| round.critique.as_deref().map(|critique| (critique, &round.equipment))) {
+        Some((critique, equipment)) if equipment.is_empty() => format!("{base} (the last round, with no equipment: {critique})"),
+        Some((critique, equipment)) => format!("{base} (the last round, with {}: {critique})", equipment.join(", ")),
         None => base,
     }
 }
@@ -237,5 +238,27 @@ mod tests {
             "killMob[String(\"zombie\"), Number(120)]",
         ]);
         assert_eq!(task_named("1-zombie+1-spider").map(|task| task.name), Some("1 zombie, 1 spider"));
+    }
+
+    #[test]
+    fn a_lost_round_tells_the_next_plan_its_equipment_and_critique() {
+        let setup = Setup { server: None, llm: None, skills_dirs: vec![], embedding_model: "none".into() };
+        let lost = Round {
+            round: 1,
+            success: false,
+            health: 20.0,
+            seconds: 60.0,
+            llm_calls: 0,
+            kills: vec![("zombie".into(), false)],
+            equipment: vec!["stone_sword".into()],
+            critique: Some("the bot died in the fight; health 20/20 at the end; still alive: zombie".into()),
+        };
+        assert_eq!(goal(&setup, &TASKS[7], None), "craft a stone sword");
+        assert_eq!(
+            goal(&setup, &TASKS[7], Some(&lost)),
+            "craft a stone sword (the last round, with stone_sword: the bot died in the fight; health 20/20 at the end; still alive: zombie)"
+        );
+        let won = Round { success: true, critique: None, ..lost };
+        assert_eq!(goal(&setup, &TASKS[7], Some(&won)), "craft a stone sword");
     }
 }
