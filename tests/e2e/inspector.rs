@@ -130,18 +130,7 @@ fn serve_streams_runs_plans_inventory_chat_and_reloads_and_obeys_run_stop_and_re
 
 #[test]
 fn run_streams_the_agents_observations_tasks_choices_and_verdicts() {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_odyssey"))
-        .args(["run", "--goal", "collect 1 dirt", "--world", "flat", "--max-iterations", "3", "--username", "watched"])
-        .args(["--inspect", "127.0.0.1:0"])
-        .stdout(Stdio::null())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
-    let mut stderr = BufReader::new(child.stderr.take().unwrap()).lines().map_while(Result::ok);
-    let page = stderr
-        .find_map(|line| line.strip_prefix("inspector: ").map(str::to_string))
-        .expect("odyssey run says where its inspector is");
-    std::thread::spawn(move || stderr.for_each(drop));
+    let (mut child, page) = inspected(&["run", "--goal", "collect 1 dirt", "--world", "flat", "--max-iterations", "3", "--username", "watched"]);
     let mut viewer = Viewer::connect(&page);
     let hello = viewer.until("hello", |_| true);
     assert_eq!((hello["mode"].as_str(), hello["commands"].clone()), (Some("run"), json!(["stop"])));
@@ -158,6 +147,38 @@ fn run_streams_the_agents_observations_tasks_choices_and_verdicts() {
     assert_eq!((verdict["success"].as_bool(), verdict["task"].clone()), (Some(true), task["task"].clone()), "{verdict}");
     let ended = viewer.until("run_ended", |_| true);
     assert_eq!(ended["goal_met"], true, "{ended}");
+    assert!(child.wait().unwrap().success());
+}
+
+/// `odyssey ARGS... --inspect 127.0.0.1:0` started, and the inspector's page address it
+/// prints on stderr.
+fn inspected(args: &[&str]) -> (std::process::Child, String) {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_odyssey"))
+        .args(args)
+        .args(["--inspect", "127.0.0.1:0"])
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut stderr = BufReader::new(child.stderr.take().unwrap()).lines().map_while(Result::ok);
+    let page = stderr
+        .find_map(|line| line.strip_prefix("inspector: ").map(str::to_string))
+        .unwrap_or_else(|| panic!("odyssey {} says where its inspector is", args[0]));
+    std::thread::spawn(move || stderr.for_each(drop));
+    (child, page)
+}
+
+#[test]
+fn exec_streams_its_one_skill_and_takes_only_stop() {
+    let skills = tempfile::tempdir().unwrap();
+    write(skills.path(), "slowSay", "async function slowSay(bot) {\n  await bot.waitForTicks(60);\n  bot.chat('done');\n  return 7;\n}\n");
+    let (mut child, page) = inspected(&["exec", "slowSay", "--skills", skills.path().to_str().unwrap(), "--username", "once"]);
+    let mut viewer = Viewer::connect(&page);
+    let hello = viewer.until("hello", |_| true);
+    assert_eq!((hello["mode"].as_str(), hello["commands"].clone()), (Some("exec"), json!(["stop"])));
+    let refused = viewer.command(json!({"command": "reload"}));
+    assert!(refused["message"].as_str().unwrap().contains("exec takes only stop"), "{refused}");
+    assert_eq!(viewer.until("skill_finished", about_skill("slowSay"))["result"], 7);
     assert!(child.wait().unwrap().success());
 }
 
