@@ -111,45 +111,43 @@ pub fn markdown(results: &Results) -> String {
     out
 }
 
-/// Distinct items, items crafted, recipes unlocked and advancements against iterations, a line
-/// of each per run.
+/// Two panels against iterations, a line per run and measure: distinct items, items crafted
+/// and advancements on the left; recipes unlocked, which count in the hundreds, on the right.
 pub fn plot(results: &Results, path: &Path) -> anyhow::Result<()> {
-    let longest = results.runs.iter().map(|run| run.progress.len()).max().unwrap_or(0).max(1);
-    let highest =
-        results.runs.iter().flat_map(|run| run.progress.iter().map(|p| p.distinct_items.max(p.recipes_unlocked))).max().unwrap_or(0).max(1);
-    let root = SVGBackend::new(path, (800, 500)).into_drawing_area();
+    let root = SVGBackend::new(path, (1000, 500)).into_drawing_area();
     root.fill(&WHITE)?;
     let caption = format!("Exploration: {} ({})", results.provenance.model, results.provenance.commit);
-    let mut chart = ChartBuilder::on(&root)
-        .caption(caption, ("sans-serif", 20))
-        .margin(15)
-        .x_label_area_size(40)
-        .y_label_area_size(50)
-        .build_cartesian_2d(0..longest, 0..highest + 1)?;
-    chart.configure_mesh().x_desc("iteration").y_desc("items").draw()?;
+    let root = root.titled(&caption, ("sans-serif", 20))?;
+    let (left, right) = root.split_horizontally(560);
+    let items: [(&str, fn(&Progress) -> usize, u32); 3] =
+        [("distinct items", |p| p.distinct_items, 2), ("items crafted", |p| p.crafted_items, 1), ("advancements", |p| p.advancements, 1)];
+    panel(&left, results, "items", &items)?;
+    panel(&right, results, "recipes unlocked", &[("recipes unlocked", |p| p.recipes_unlocked, 2)])?;
+    root.present()?;
+    Ok(())
+}
+
+type Area<'a> = plotters::drawing::DrawingArea<SVGBackend<'a>, plotters::coord::Shift>;
+
+/// One chart of `measures` (name, value, line width), each run in its colour.
+fn panel(area: &Area, results: &Results, y_label: &str, measures: &[(&str, fn(&Progress) -> usize, u32)]) -> anyhow::Result<()> {
+    let longest = results.runs.iter().map(|run| run.progress.len()).max().unwrap_or(0).max(1);
+    let points = || results.runs.iter().flat_map(|run| run.progress.iter());
+    let highest = points().flat_map(|p| measures.iter().map(move |(_, value, _)| value(p))).max().unwrap_or(0).max(1);
+    let mut chart = ChartBuilder::on(area).margin(15).x_label_area_size(40).y_label_area_size(50).build_cartesian_2d(0..longest, 0..highest + 1)?;
+    chart.configure_mesh().x_desc("iteration").y_desc(y_label).draw()?;
     for (index, run) in results.runs.iter().enumerate() {
         let colour = Palette99::pick(index).to_rgba();
-        let curve = |value: fn(&Progress) -> usize| {
-            std::iter::once((0, 0)).chain(run.progress.iter().map(move |p| (p.iteration, value(p)))).collect::<Vec<_>>()
-        };
-        chart
-            .draw_series(LineSeries::new(curve(|p| p.distinct_items), colour.stroke_width(2)))?
-            .label(format!("seed {}: distinct items", run.seed))
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(2)));
-        let thin = [
-            ("items crafted", (|p| p.crafted_items) as fn(&Progress) -> usize, colour),
-            ("recipes unlocked", |p| p.recipes_unlocked, colour.mix(0.6)),
-            ("advancements", |p| p.advancements, colour.mix(0.35)),
-        ];
-        for (name, value, style) in thin {
+        for (rank, (name, value, width)) in measures.iter().enumerate() {
+            let style = colour.mix(1.0 - 0.3 * rank as f64).stroke_width(*width);
+            let curve: Vec<(usize, usize)> = std::iter::once((0, 0)).chain(run.progress.iter().map(|p| (p.iteration, value(p)))).collect();
             chart
-                .draw_series(LineSeries::new(curve(value), style.stroke_width(1)))?
+                .draw_series(LineSeries::new(curve, style))?
                 .label(format!("seed {}: {name}", run.seed))
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], style.stroke_width(1)));
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], style));
         }
     }
-    chart.configure_series_labels().background_style(WHITE.mix(0.8)).border_style(BLACK).draw()?;
-    root.present()?;
+    chart.configure_series_labels().position(SeriesLabelPosition::UpperLeft).background_style(WHITE.mix(0.8)).border_style(BLACK).draw()?;
     Ok(())
 }
 
