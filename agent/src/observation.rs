@@ -223,7 +223,7 @@ fn chests(bot: &Bot) -> Result<BTreeMap<String, ChestContents>, protocol::Protoc
 }
 
 /// Item counts by name, summed over the slots that hold each.
-fn counts_by_name(slots: &[protocol::ItemSlot]) -> BTreeMap<String, u32> {
+pub(crate) fn counts_by_name(slots: &[protocol::ItemSlot]) -> BTreeMap<String, u32> {
     slots.iter().map(|slot| (slot.name.clone(), slot.count)).collect::<graph::Inventory>().0
 }
 

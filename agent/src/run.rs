@@ -468,8 +468,6 @@ fn crafted_item(line: &str) -> Option<String> {
     Some(item.trim().to_string())
 }
 
-/// Observes the bot; when its connection is gone, connects again with backoff first.
-/// `Err` is why the run must end.
 /// What a lost connection updates: the trace, the reconnection count and the deaths tally.
 struct Lost<'a> {
     trace: &'a mut Trace,
@@ -477,6 +475,8 @@ struct Lost<'a> {
     deaths: &'a mut u32,
 }
 
+/// Observes the bot; when its connection is gone, connects again with backoff first.
+/// `Err` is why the run must end.
 async fn observe_or_reconnect(
     session: &mut Session,
     watchers: &Watchers,

@@ -39,8 +39,6 @@ pub(super) struct Reply {
     command: Option<&'static str>,
     ok: bool,
     message: String,
-    seq: u64,
-    time: u64,
 }
 
 const EXPECTED: &str = r#"expected {"command": "run", "skill": NAME, "args": [...]}, {"command": "stop"} or {"command": "reload"}"#;
@@ -53,8 +51,6 @@ impl Inspector {
             command,
             ok: outcome.is_ok(),
             message: outcome.unwrap_or_else(|why| why),
-            seq: 0,
-            time: super::now_millis(),
         };
         let command = match serde_json::from_str::<Command>(text) {
             Ok(command) => command,

@@ -29,12 +29,8 @@ pub enum AgentEvent<'a> {
 
 impl AgentEvent<'_> {
     /// The item counts of inventory slots.
-    pub fn inventory(slots: Vec<protocol::ItemSlot>) -> AgentEvent<'static> {
-        let mut items = BTreeMap::new();
-        for slot in slots {
-            *items.entry(slot.name).or_insert(0) += slot.count;
-        }
-        AgentEvent::Inventory { items }
+    pub fn inventory(slots: &[protocol::ItemSlot]) -> AgentEvent<'static> {
+        AgentEvent::Inventory { items: crate::observation::counts_by_name(slots) }
     }
 
     pub fn reload(outcome: &ReloadOutcome) -> AgentEvent<'_> {

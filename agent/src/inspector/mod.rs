@@ -68,7 +68,7 @@ impl InspectedMode {
     }
 }
 
-/// The bot as a viewer is first told of it.
+/// The bot as a viewer is first told of it (with the commands its mode takes).
 #[derive(Clone, Debug, Serialize)]
 struct Hello {
     mode: InspectedMode,
@@ -136,14 +136,8 @@ impl Inspector {
 
     /// Sends an event to every viewer, numbered and timed. Never waits.
     pub fn publish(&self, event: &impl Serialize) {
-        let Ok(serde_json::Value::Object(mut fields)) = serde_json::to_value(event) else {
-            return tracing::error!("an inspector event is not a JSON object");
-        };
         let mut history = self.shared.history.lock();
-        let seq = self.shared.seq.fetch_add(1, Ordering::Relaxed) + 1;
-        fields.insert("seq".into(), seq.into());
-        fields.insert("time".into(), now_millis().into());
-        let event: Utf8Bytes = serde_json::Value::Object(fields).to_string().into();
+        let event = stamped(event, self.shared.seq.fetch_add(1, Ordering::Relaxed) + 1);
         if history.len() == REPLAYED {
             history.pop_front();
         }
@@ -168,7 +162,7 @@ impl Inspector {
             inspector.publish(event);
             let ended = matches!(event, engine::EngineEvent::SkillFinished { .. } | engine::EngineEvent::SkillFailed { .. });
             if ended && let Ok(items) = inventory_bot.inventory() {
-                inspector.publish(&AgentEvent::inventory(items));
+                inspector.publish(&AgentEvent::inventory(&items));
             }
         });
         *self.shared.engine.lock() = Arc::downgrade(&engine);
@@ -191,20 +185,30 @@ impl Inspector {
     }
 
     /// A viewer's first message: the bot, and the commands this mode takes.
-    fn hello(&self) -> String {
-        let hello = self.shared.hello.lock().clone();
+    fn hello(&self) -> Utf8Bytes {
+        #[derive(Serialize)]
+        #[serde(tag = "type", rename = "hello")]
+        struct Greeting<'a> {
+            #[serde(flatten)]
+            bot: &'a Hello,
+            commands: &'a [&'a str],
+        }
         let commands: &[&str] = if self.shared.requests.lock().is_some() { &["run", "stop", "reload"] } else { &["stop"] };
-        let mut fields = serde_json::to_value(&hello).unwrap_or_default();
-        fields["type"] = "hello".into();
-        fields["commands"] = serde_json::json!(commands);
-        fields["seq"] = 0.into();
-        fields["time"] = now_millis().into();
-        fields.to_string()
+        stamped(&Greeting { bot: &self.shared.hello.lock(), commands }, 0)
     }
 
     fn engine(&self) -> Option<Arc<Engine>> {
         self.shared.engine.lock().upgrade()
     }
+}
+
+/// An event as viewers get it: its fields, `seq` (0 for a viewer's own messages: its hello,
+/// replies, what it missed) and `time`.
+fn stamped(event: &impl Serialize, seq: u64) -> Utf8Bytes {
+    let mut fields = serde_json::to_value(event).expect("inspector events serialise");
+    fields["seq"] = seq.into();
+    fields["time"] = now_millis().into();
+    fields.to_string().into()
 }
 
 fn now_millis() -> u64 {

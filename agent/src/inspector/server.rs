@@ -80,7 +80,7 @@ async fn events(State(inspector): State<Inspector>, upgrade: WebSocketUpgrade) -
 async fn viewer(socket: WebSocket, inspector: Inspector) {
     let (replayed, mut events) = inspector.join();
     let (mut sink, mut incoming) = socket.split();
-    for message in std::iter::once(inspector.hello().into()).chain(replayed) {
+    for message in std::iter::once(inspector.hello()).chain(replayed) {
         if sink.send(Message::Text(message)).await.is_err() {
             return;
         }
@@ -89,16 +89,11 @@ async fn viewer(socket: WebSocket, inspector: Inspector) {
         let outgoing = tokio::select! {
             event = events.recv() => match event {
                 Ok(event) => event,
-                Err(broadcast::error::RecvError::Lagged(count)) => {
-                    let mut dropped = serde_json::to_value(AgentEvent::Dropped { count }).unwrap_or_default();
-                    dropped["seq"] = 0.into();
-                    dropped["time"] = super::now_millis().into();
-                    dropped.to_string().into()
-                }
+                Err(broadcast::error::RecvError::Lagged(count)) => super::stamped(&AgentEvent::Dropped { count }, 0),
                 Err(broadcast::error::RecvError::Closed) => return,
             },
             message = incoming.next() => match message {
-                Some(Ok(Message::Text(text))) => serde_json::to_string(&inspector.command(&text)).unwrap_or_default().into(),
+                Some(Ok(Message::Text(text))) => super::stamped(&inspector.command(&text), 0),
                 Some(Ok(Message::Close(_))) | Some(Err(_)) | None => return,
                 Some(Ok(_)) => continue,
             },
