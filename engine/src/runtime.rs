@@ -43,7 +43,7 @@ pub struct Engine {
 }
 
 /// How to stop the run in progress from outside the engine thread.
-type CurrentRun = Arc<parking_lot::Mutex<Option<Watchdog>>>;
+type CurrentRun = Arc<parking_lot::Mutex<Option<Stopper>>>;
 
 impl Engine {
     /// Starts the engine thread, loads `library` into it and waits until it is ready.
@@ -103,8 +103,8 @@ impl Engine {
     /// a resolved run it belongs to fails with it. False when nothing was running.
     pub fn stop(&self) -> bool {
         match &*self.current.lock() {
-            Some(watchdog) => {
-                watchdog.stop();
+            Some(stopper) => {
+                stopper.stop();
                 true
             }
             None => false,
@@ -307,12 +307,12 @@ impl SkillHost {
         self.runtime.op_state().borrow_mut().put(RunScope { cancel: cancel.clone(), chat: Vec::new() });
         self.runtime.v8_isolate().cancel_terminate_execution();
         let watchdog = Watchdog::arm(self.runtime.v8_isolate().thread_safe_handle(), limit);
-        let stopped = watchdog.stopped.clone();
-        *self.current.lock() = Some(watchdog.clone());
+        let stopper = watchdog.stopper();
+        *self.current.lock() = Some(stopper.clone());
 
-        let outcome = self.call_skill(skill, args, limit, &stopped).await;
+        let outcome = self.call_skill(skill, args, limit, &stopper.stopped).await;
 
-        let watchdog = self.current.lock().take().unwrap_or(watchdog);
+        self.current.lock().take();
         let fired = watchdog.disarm();
         cancel.cancel();
         // A terminated isolate stays terminated until told otherwise (QuickJS's flag is sticky).
@@ -446,13 +446,26 @@ fn location_in_stack(stack: &str, file: &str) -> Option<(u32, u32)> {
 
 /// Stops a skill stuck in synchronous code: a second thread terminates the isolate at the
 /// deadline or when told to stop, which interrupts even `while (true) {}`.
-#[derive(Clone)]
 struct Watchdog {
     alarm: std::sync::mpsc::Sender<Alarm>,
     fired: Arc<parking_lot::Mutex<Option<Alarm>>>,
+    stopped: CancellationToken,
+    thread: std::thread::JoinHandle<()>,
+}
+
+/// Stops the run a watchdog guards, from any thread.
+#[derive(Clone)]
+struct Stopper {
+    alarm: std::sync::mpsc::Sender<Alarm>,
     /// Cancelled by a stop, for the async side, which may be awaiting an action.
     stopped: CancellationToken,
-    thread: Arc<parking_lot::Mutex<Option<std::thread::JoinHandle<()>>>>,
+}
+
+impl Stopper {
+    fn stop(&self) {
+        self.stopped.cancel();
+        let _ = self.alarm.send(Alarm::Stop);
+    }
 }
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -478,21 +491,17 @@ impl Watchdog {
                 isolate.terminate_execution();
             }
         });
-        let thread = Arc::new(parking_lot::Mutex::new(Some(thread)));
         Watchdog { alarm, fired, stopped: CancellationToken::new(), thread }
     }
 
-    fn stop(&self) {
-        self.stopped.cancel();
-        let _ = self.alarm.send(Alarm::Stop);
+    fn stopper(&self) -> Stopper {
+        Stopper { alarm: self.alarm.clone(), stopped: self.stopped.clone() }
     }
 
     /// Stops the watchdog; what made it fire, when it had.
     fn disarm(self) -> Option<Alarm> {
         let _ = self.alarm.send(Alarm::Disarm);
-        if let Some(thread) = self.thread.lock().take() {
-            let _ = thread.join();
-        }
+        let _ = self.thread.join();
         *self.fired.lock()
     }
 }
