@@ -71,8 +71,11 @@ module.exports.server = function (serv) {
     return best;
   }
 
-  function hit (mob, player, damage) {
-    const dealt = afterArmor(damage[Math.min(serv.difficulty, 3) - 1], armorPoints(player, registry));
+  /** Index of the difficulty (easy 0, normal 1, hard 2) into the per-difficulty tables. */
+  const level = () => Math.min(serv.difficulty, 3) - 1;
+
+  function hit (player, damage) {
+    const dealt = afterArmor(damage[level()], armorPoints(player, registry));
     // Health stops at 0, as vanilla's: clients respawn on exactly 0.
     player.takeDamage({ damage: Math.min(dealt, player.health), animation: true });
   }
@@ -104,13 +107,13 @@ module.exports.server = function (serv) {
         if (distance > REACH - 0.5) step(mob, player, melee.speed);
         if (distance <= REACH && tick - (mob.lastHit ?? -MELEE_TICKS) >= MELEE_TICKS) {
           mob.lastHit = tick;
-          hit(mob, player, melee.damage);
+          hit(player, melee.damage);
         }
       } else {
         if (distance > ranged.keep) step(mob, player, ranged.speed);
         if (distance <= RANGE && tick - (mob.lastHit ?? 0) >= SHOT_TICKS) {
           mob.lastHit = tick;
-          if (Math.random() < SHOT_HITS[Math.min(serv.difficulty, 3) - 1]) hit(mob, player, ranged.damage);
+          if (Math.random() < SHOT_HITS[level()]) hit(player, ranged.damage);
         }
       }
     }
