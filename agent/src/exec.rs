@@ -4,7 +4,7 @@ use std::path::PathBuf;
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
-use engine::{Engine, ResolvedRun, SkillLibrary};
+use engine::{Engine, ResolvedRun};
 use protocol::{Bot, ConnectOptions, ItemSlot};
 use serde::Serialize;
 
@@ -87,7 +87,7 @@ pub async fn connect(
 /// Loads the skills, connects, runs the skill and disconnects.
 pub async fn exec(request: ExecRequest) -> Result<ExecReport, ExecError> {
     let started = Instant::now();
-    let library = SkillLibrary::load(&request.skills_dirs)?;
+    let library = crate::library::load(&request.skills_dirs)?;
     let (_bundled, address, bot) = connect(request.server.as_deref(), request.world, &request.username).await?;
     let engine = Arc::new(Engine::start(bot.clone(), library)?);
     let _inspector = inspect(request.inspect.as_ref(), InspectedMode::Exec, &request.username, &address, &engine, &bot).await?;

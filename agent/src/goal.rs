@@ -61,9 +61,10 @@ fn singulars(phrase: &str) -> Vec<String> {
     forms
 }
 
-/// Whether `skill` declares that it yields `item`.
+/// Whether `skill` yields `item`: as it declares, or as its name says for a skill in
+/// Voyager's format, which declares nothing.
 pub fn yields(skill: &graph::Skill, item: &str) -> bool {
-    skill.meta.yields.iter().any(|made| made.matches(item))
+    skill.yields_item(item)
 }
 
 /// How many steps `skill` takes from `inventory`, its prerequisites included; `None` when it

@@ -3,19 +3,16 @@
 use std::fmt::Write;
 use std::path::{Path, PathBuf};
 
-use graph::{ExportFormat, Inventory, Library, Problem, Selection, SkillGraph};
+use graph::{ExportFormat, Inventory, Problem, Selection, SkillGraph};
 
-/// The library of `dirs` and every problem found loading and checking it.
+/// The library of `dirs` and every problem found loading and checking it (files with errors
+/// are left out of the graph), with what each folder held said on stderr.
 pub fn load(dirs: &[PathBuf]) -> anyhow::Result<(SkillGraph, Vec<Problem>)> {
-    let (library, mut problems) = Library::load(dirs)?;
-    let (graph, more) = SkillGraph::build(library);
-    problems.extend(more);
-    sort(&mut problems);
-    Ok((graph, problems))
-}
-
-fn sort(problems: &mut [Problem]) {
-    problems.sort_by(|a, b| (a.severity, &a.file, a.line).cmp(&(b.severity, &b.file, b.line)));
+    let loaded = graph::load(dirs, &|_| None)?;
+    for source in &loaded.sources {
+        eprintln!("odyssey: {source}");
+    }
+    Ok((loaded.graph, loaded.problems))
 }
 
 /// One line per skill: name, category, format and the first sentence of its description.
@@ -36,7 +33,7 @@ pub fn skills_list(graph: &SkillGraph) -> String {
 pub fn check_report(graph: &SkillGraph, problems: &[Problem]) -> anyhow::Result<(String, bool)> {
     let mut problems = problems.to_vec();
     problems.extend(engine::Engine::describe_bot()?.check(&graph.library));
-    sort(&mut problems);
+    graph::sort_problems(&mut problems);
     let mut out = String::new();
     for problem in &problems {
         let _ = writeln!(out, "{problem}");

@@ -10,6 +10,7 @@ pub mod exec;
 pub mod goal;
 pub mod inspect;
 pub mod inspector;
+pub mod library;
 pub mod llm;
 pub mod observation;
 pub mod planner;

@@ -214,7 +214,7 @@ impl Session {
 
 pub async fn run(options: RunOptions) -> Result<Summary, ExecError> {
     let started = Instant::now();
-    let library = SkillLibrary::load(&options.skills_dirs)?;
+    let library = crate::library::load(&options.skills_dirs)?;
     let graph = library.graph.clone();
     let (retriever, retriever_note) = match options.llm {
         Some(_) => Retriever::new(&graph, &options.embedding_model),

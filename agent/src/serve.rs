@@ -7,7 +7,7 @@ use std::path::PathBuf;
 use std::sync::Arc;
 use std::time::Duration;
 
-use engine::{Engine, SkillLibrary};
+use engine::Engine;
 use protocol::Bot;
 use serde::Serialize;
 use tokio::io::AsyncBufReadExt;
@@ -70,7 +70,7 @@ fn parse(line: &str, cause: &str) -> Option<Request> {
 }
 
 pub async fn serve(options: ServeOptions) -> Result<(), ExecError> {
-    let library = SkillLibrary::load(&options.skills_dirs)?;
+    let library = crate::library::load(&options.skills_dirs)?;
     let (_bundled, address, bot) = crate::exec::connect(options.server.as_deref(), options.world, &options.username).await?;
     let skills = library.graph.library.skills.len();
     let engine = Arc::new(Engine::start(bot.clone(), library)?);

@@ -22,13 +22,15 @@ import * as tool from "ext:odyssey/plugins/tool.js";
 import * as collectBlock from "ext:odyssey/plugins/collectBlock.js";
 import * as pvp from "ext:odyssey/plugins/pvp.js";
 import * as hawkEye from "ext:odyssey/plugins/hawkEye.js";
+import * as voyager from "ext:odyssey/voyager.js";
 
 const { goals, Movements } = pathfinder;
 const plugins = [registry, events, entity, inventory, equipment, entities, world, chat, pathfinder,
-  using, craft, containers, tool, collectBlock, pvp, hawkEye];
+  using, craft, containers, tool, collectBlock, pvp, hawkEye, voyager];
 const bot = createBot(ops, plugins, { Vec3, goals, items });
+const botForVoyager = voyager.voyagerBot(bot);
 
-Object.assign(globalThis, { bot, Vec3, Movements, goals, ...goals, ...timers() });
+Object.assign(globalThis, { bot, Vec3, Movements, goals, ...goals, ...timers(), console: skillConsole() });
 // Voyager's skills read `mcData` as a global; it is built on first use.
 Object.defineProperty(globalThis, "mcData", { get: () => bot.registry, configurable: true });
 
@@ -64,6 +66,30 @@ function timers() {
   return { setTimeout, setInterval, clearTimeout: clear, clearInterval: clear };
 }
 
+// `console.*` goes to the host's log and the run's report, never to stdout (where `exec`
+// prints its report): Node prints what it is given as util.inspect would, roughly so here.
+function skillConsole() {
+  const show = (value) => {
+    if (typeof value === "string") return value;
+    if (value instanceof Error) return value.stack ?? String(value);
+    if (typeof value === "function") return `[Function: ${value.name || "anonymous"}]`;
+    if (value === undefined || typeof value !== "object") return String(value);
+    try {
+      return JSON.stringify(value);
+    } catch {
+      return String(value);
+    }
+  };
+  // Odyssey's mineBlock logs whole block lists: a line is cut, not the process's log flooded.
+  const LINE_LIMIT = 16 * 1024;
+  const cut = (line) => (line.length > LINE_LIMIT ? `${line.slice(0, LINE_LIMIT)}... (${line.length} characters)` : line);
+  const writer = (level) => (...values) => ops.op_odyssey_log(level, cut(values.map(show).join(" ")));
+  return {
+    log: writer("log"), info: writer("info"), debug: writer("debug"), trace: writer("debug"),
+    warn: writer("warn"), error: writer("error"),
+  };
+}
+
 // What the bot offers, taken once by the engine for `odyssey check`: each member, and the
 // members of those that are objects of the bot's own. Getters are not called: what they make
 // (`entity`, `heldItem`, ...) is not looked into.
@@ -88,14 +114,16 @@ function memberNames(object) {
 }
 
 // The engine takes this function once, then removes it from the global scope.
-globalThis.__odysseyInvoke = async (name, args) => {
+// Skills in Voyager's format get the bot as Voyager's harness wraps it.
+globalThis.__odysseyInvoke = async (name, args, voyagerFormat) => {
   const skill = globalThis[name];
   if (typeof skill !== "function") {
     throw new ReferenceError(`${name} is not a loaded skill`);
   }
   pathfinder.beginRun();
   events.beginRun();
-  return await skill(bot, ...args);
+  voyager.resetFailCounters(globalThis);
+  return await skill(voyagerFormat ? botForVoyager : bot, ...args);
 };
 
 for (const name of ["Deno", "__bootstrap", "__infra", "gc"]) {

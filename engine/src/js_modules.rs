@@ -33,6 +33,7 @@ pub(crate) fn sources() -> Vec<ExtensionFileSource> {
         js_module!("plugins/collectBlock.js"),
         js_module!("plugins/pvp.js"),
         js_module!("plugins/hawkEye.js"),
+        js_module!("voyager.js"),
         js_module!("bootstrap.js"),
     ]
 }

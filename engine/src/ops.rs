@@ -17,12 +17,18 @@ use crate::BotBackend;
 /// The bot the ops act on.
 pub(crate) struct Backend(pub Arc<dyn BotBackend>);
 
-/// State of the skill run in progress: its cancellation and what it said.
+/// State of the skill run in progress: its cancellation and what it said and logged.
 #[derive(Default)]
 pub(crate) struct RunScope {
+    pub skill: String,
     pub cancel: CancellationToken,
     pub chat: Vec<String>,
+    pub log: Vec<String>,
 }
+
+/// How many `console` lines one run keeps for its report (Odyssey's `mineBlock` logs whole
+/// block lists in loops); the rest still go to the log.
+const LOG_LINES_KEPT: usize = 1000;
 
 fn backend(state: &OpState) -> Arc<dyn BotBackend> {
     state.borrow::<Backend>().0.clone()
@@ -120,6 +126,25 @@ fn op_odyssey_chat(state: &mut OpState, #[string] message: &str) -> Result<(), J
     backend(state).chat(message).map_err(js_error)?;
     state.borrow_mut::<RunScope>().chat.push(message.to_string());
     Ok(())
+}
+
+/// `console.*` from a skill: to the process log (stderr), never stdout, where `exec` prints
+/// its report and `serve` its JSON lines; and into the run's report.
+#[op2(fast)]
+fn op_odyssey_log(state: &mut OpState, #[string] level: &str, #[string] message: &str) {
+    let scope = state.borrow_mut::<RunScope>();
+    let skill = scope.skill.as_str();
+    match level {
+        "error" => tracing::error!(target: "odyssey::skill", skill, "{message}"),
+        "warn" => tracing::warn!(target: "odyssey::skill", skill, "{message}"),
+        "debug" => tracing::debug!(target: "odyssey::skill", skill, "{message}"),
+        _ => tracing::info!(target: "odyssey::skill", skill, "{message}"),
+    }
+    if scope.log.len() < LOG_LINES_KEPT {
+        scope.log.push(if level == "log" { message.to_string() } else { format!("{level}: {message}") });
+    } else if scope.log.len() == LOG_LINES_KEPT {
+        scope.log.push(format!("... (more than {LOG_LINES_KEPT} lines; the rest are in the process log only)"));
+    }
 }
 
 /// The registry JSON behind `mcData` / `bot.registry` (asked for once, on first use).
@@ -344,6 +369,7 @@ deno_core::extension!(
         op_odyssey_block_states,
         op_odyssey_biome_at,
         op_odyssey_chat,
+        op_odyssey_log,
         op_odyssey_stop_moving,
         op_odyssey_is_moving,
         op_odyssey_registry,

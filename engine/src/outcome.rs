@@ -14,6 +14,9 @@ pub struct RunOutcome {
     pub error: Option<SkillError>,
     /// What the skill said through `bot.chat`, in order.
     pub chat: Vec<String>,
+    /// What the skill wrote with `console.*`, in order (`"warn: ..."` for all but `log`).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub log: Vec<String>,
     #[serde(serialize_with = "seconds")]
     pub elapsed: Duration,
 }

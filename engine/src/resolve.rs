@@ -105,6 +105,7 @@ fn failure(skill: &str, message: String, chat: Vec<String>, started: Instant) ->
         result: serde_json::Value::Null,
         error: Some(SkillError::new(SkillErrorKind::Prerequisite, message)),
         chat,
+        log: Vec::new(),
         elapsed: started.elapsed(),
     }
 }

@@ -160,6 +160,8 @@ struct SkillHost {
     invoke: v8::Global<v8::Function>,
     /// Skill name -> the file it came from.
     skills: BTreeMap<String, PathBuf>,
+    /// The library loaded: its problems say why a skill asked for may be missing.
+    library: SkillLibrary,
     current: CurrentRun,
     /// The files evaluated so far, with the source evaluated, so a swap evaluates only changes.
     loaded: Vec<(PathBuf, String)>,
@@ -184,7 +186,8 @@ impl SkillHost {
             .map_err(|err| EngineError::Start(err.to_string()))?;
         let invoke = take_invoke_function(&mut runtime)?;
         let bot_api = take_bot_api(&mut runtime)?;
-        let mut host = SkillHost { runtime, backend, invoke, skills: BTreeMap::new(), current, loaded: Vec::new() };
+        let mut host =
+            SkillHost { runtime, backend, invoke, skills: BTreeMap::new(), library: SkillLibrary::empty(), current, loaded: Vec::new() };
         host.swap(library)?;
         Ok((host, bot_api))
     }
@@ -193,15 +196,23 @@ impl SkillHost {
     /// skills call each other by name, and forgets skills it no longer has. Everything else in
     /// the global scope, and the bot, stay as they are.
     fn swap(&mut self, library: &SkillLibrary) -> Result<Vec<String>, LoadError> {
+        let files = &library.graph.library.files;
         let unchanged: std::collections::HashSet<(&std::path::Path, &str)> =
             self.loaded.iter().map(|(path, source)| (path.as_path(), source.as_str())).collect();
-        let changed: Vec<&graph::SourceFile> = library
-            .graph
-            .library
-            .files
-            .iter()
-            .filter(|file| !unchanged.contains(&(file.path.as_path(), file.source.as_str())))
-            .collect();
+        let edited: Vec<&graph::SourceFile> =
+            files.iter().filter(|file| !unchanged.contains(&(file.path.as_path(), file.source.as_str()))).collect();
+        // A name defined in several files is the last one's (as in Voyager's evaluator), so
+        // a name whose winning file is another now (its newer version deleted, say) changed.
+        let winners: BTreeMap<&str, &std::path::Path> =
+            library.graph.library.skills.values().map(|skill| (skill.name.as_str(), skill.file.as_path())).collect();
+        let mut changed_skills: std::collections::BTreeSet<String> =
+            edited.iter().flat_map(|file| file.functions.iter().cloned()).collect();
+        changed_skills
+            .extend(winners.iter().filter(|(name, file)| self.skills.get(**name).map(PathBuf::as_path) != Some(**file)).map(|(name, _)| name.to_string()));
+        // Every file defining a changed name is evaluated again, in load order, so the
+        // winner's definition is the one left in the global scope.
+        let changed: Vec<&graph::SourceFile> =
+            files.iter().filter(|file| file.functions.iter().any(|name| changed_skills.contains(name))).collect();
         // Declarations are hoisted, so a file that throws half-way has already replaced its
         // functions: keep the old ones to put back.
         let replaced: Vec<(String, Option<v8::Global<v8::Value>>)> = changed
@@ -215,27 +226,18 @@ impl SkillHost {
             }
             return Err(err);
         }
-        let gone: Vec<String> =
-            self.skills.keys().filter(|name| !library.graph.library.skills.contains_key(*name)).cloned().collect();
+        let gone: Vec<String> = self.skills.keys().filter(|name| !winners.contains_key(name.as_str())).cloned().collect();
         for name in &gone {
             self.set_global(name, None);
         }
-        let mut changed_skills: Vec<String> =
-            changed.iter().flat_map(|file| file.functions.iter().cloned()).chain(gone).collect();
-        changed_skills.sort();
-        changed_skills.dedup();
-        self.skills.clear();
-        self.loaded.clear();
-        for file in &library.graph.library.files {
-            for name in &file.functions {
-                self.skills.insert(name.clone(), file.path.clone());
-            }
-            self.loaded.push((file.path.clone(), file.source.clone()));
-        }
+        changed_skills.extend(gone);
+        self.skills = winners.iter().map(|(name, file)| (name.to_string(), file.to_path_buf())).collect();
+        self.loaded = files.iter().map(|file| (file.path.clone(), file.source.clone())).collect();
         for skill in library.graph.library.skills.values() {
             self.attach_meta(&skill.name, &skill.meta);
         }
-        Ok(changed_skills)
+        self.library = library.clone();
+        Ok(changed_skills.into_iter().collect())
     }
 
     fn evaluate(&mut self, files: &[&graph::SourceFile]) -> Result<(), LoadError> {
@@ -291,20 +293,21 @@ impl SkillHost {
 
     async fn run(&mut self, skill: &str, args: Vec<serde_json::Value>, limit: Duration) -> RunOutcome {
         let started = Instant::now();
-        let finish = |result: Result<serde_json::Value, SkillError>, chat: Vec<String>| {
+        let finish = |result: Result<serde_json::Value, SkillError>, scope: RunScope| {
             let (result, error) = match result {
                 Ok(value) => (value, None),
                 Err(err) => (serde_json::Value::Null, Some(err)),
             };
-            RunOutcome { skill: skill.to_string(), success: error.is_none(), result, error, chat, elapsed: started.elapsed() }
+            let RunScope { chat, log, .. } = scope;
+            RunOutcome { skill: skill.to_string(), success: error.is_none(), result, error, chat, log, elapsed: started.elapsed() }
         };
         if !self.skills.contains_key(skill) {
-            return finish(Err(self.unknown_skill(skill)), Vec::new());
+            return finish(Err(self.unknown_skill(skill)), RunScope::default());
         }
 
         self.backend.discard_events();
         let cancel = CancellationToken::new();
-        self.runtime.op_state().borrow_mut().put(RunScope { cancel: cancel.clone(), chat: Vec::new() });
+        self.runtime.op_state().borrow_mut().put(RunScope { skill: skill.to_string(), cancel: cancel.clone(), ..RunScope::default() });
         self.runtime.v8_isolate().cancel_terminate_execution();
         let watchdog = Watchdog::arm(self.runtime.v8_isolate().thread_safe_handle(), limit);
         let stopper = watchdog.stopper();
@@ -331,8 +334,8 @@ impl SkillHost {
                 ))
             }
         };
-        let chat = std::mem::take(&mut self.runtime.op_state().borrow_mut().borrow_mut::<RunScope>().chat);
-        finish(result, chat)
+        let scope = std::mem::take(self.runtime.op_state().borrow_mut().borrow_mut::<RunScope>());
+        finish(result, scope)
     }
 
     /// Calls the skill and drives the event loop until it settles; `None` when `limit` passed
@@ -344,11 +347,13 @@ impl SkillHost {
         limit: Duration,
         stopped: &CancellationToken,
     ) -> Option<Result<serde_json::Value, SkillError>> {
+        let voyager_format = self.library.graph.skill(skill).is_some_and(|found| found.format == graph::Format::Voyager);
         let call_args = {
             deno_core::scope!(scope, &mut self.runtime);
             let name = serde_v8::to_v8(scope, skill).expect("a string converts");
             let args = serde_v8::to_v8(scope, &args).expect("JSON converts");
-            [v8::Global::new(scope, name), v8::Global::new(scope, args)]
+            let voyager_format = v8::Boolean::new(scope, voyager_format);
+            [v8::Global::new(scope, name), v8::Global::new(scope, args), v8::Global::new(scope, v8::Local::<v8::Value>::from(voyager_format))]
         };
         let call = self.runtime.call_with_args(&self.invoke, &call_args);
         let settled = tokio::select! {
@@ -374,6 +379,9 @@ impl SkillHost {
     }
 
     fn unknown_skill(&self, skill: &str) -> SkillError {
+        if let Some(problem) = self.library.left_out(skill) {
+            return SkillError::new(SkillErrorKind::UnknownSkill, format!("no skill named {skill}: its file was left out for its errors: {problem}"));
+        }
         let closest = graph::closest_names(skill, self.skills.keys().map(String::as_str));
         let hint = if closest.is_empty() {
             format!("{} skills are loaded", self.skills.len())

@@ -1,48 +1,16 @@
 //! The engine on an in-memory bot: loading, results, errors, limits and the sandbox.
 
-use std::path::Path;
 use std::sync::Arc;
 use std::time::Duration;
 
 use engine::fake_backend::FakeBot;
-use engine::{BotBackend, Engine, LoadError, SkillErrorKind, SkillLibrary};
+use engine::{BotBackend, Engine, SkillErrorKind, SkillLibrary};
 use protocol::BlockPos;
 use serde_json::json;
 
-const LIMIT: Duration = Duration::from_secs(5);
+mod support;
 
-fn write_skills(dir: &Path, skills: &[(&str, &str)]) {
-    for (name, source) in skills {
-        std::fs::write(dir.join(format!("{name}.js")), source).unwrap();
-    }
-}
-
-fn start(skills: &[(&str, &str)]) -> (Arc<FakeBot>, Engine, tempfile::TempDir) {
-    let dir = tempfile::tempdir().unwrap();
-    write_skills(dir.path(), skills);
-    let bot = Arc::new(FakeBot::new());
-    let engine = Engine::start(bot.clone(), SkillLibrary::load_dir(dir.path()).unwrap()).unwrap();
-    (bot, engine, dir)
-}
-
-fn block_on<T>(future: impl std::future::Future<Output = T>) -> T {
-    tokio::runtime::Builder::new_current_thread().enable_all().build().unwrap().block_on(future)
-}
-
-/// A living entity on the x axis with 20 health, as the fake bot's world holds them.
-fn mob(id: i32, name: &str, x: f64) -> protocol::EntityInfo {
-    protocol::EntityInfo {
-        id,
-        uuid: None,
-        name: name.into(),
-        username: None,
-        position: protocol::Vec3 { x, y: 0.0, z: 0.0 },
-        velocity: protocol::Vec3::default(),
-        health: Some(20.0),
-        item: None,
-        biting: None,
-    }
-}
+use support::{LIMIT, block_on, mob, start, write_skills};
 
 const SAY: &str = "async function say(bot, text) { bot.chat(text); return text.length; }";
 
@@ -228,14 +196,19 @@ async function probe(bot) {
 }
 
 #[test]
-fn a_syntax_error_names_the_file_and_line() {
+fn a_syntax_error_names_the_file_and_line_and_the_rest_of_the_library_runs() {
     let dir = tempfile::tempdir().unwrap();
     write_skills(dir.path(), &[("good", SAY), ("bad", "async function bad(bot) {\n  const = 3;\n}\n")]);
-    let err = SkillLibrary::load_dir(dir.path()).err().expect("load fails");
-    let LoadError::Problems(problems) = &err else { panic!("expected problems, got {err}") };
-    assert_eq!(problems.len(), 1, "{err}");
-    assert_eq!(problems[0].file, std::fs::canonicalize(dir.path()).unwrap().join("bad.js"));
-    assert_eq!(problems[0].line, 2);
+    let library = SkillLibrary::load_dir(dir.path()).unwrap();
+    let errors: Vec<_> = library.errors().collect();
+    assert_eq!(errors.len(), 1, "{errors:?}");
+    assert_eq!(errors[0].file, std::fs::canonicalize(dir.path()).unwrap().join("bad.js"));
+    assert_eq!(errors[0].line, 2);
+    let engine = Engine::start(Arc::new(FakeBot::new()), library).unwrap();
+    assert!(block_on(engine.run("say", vec![json!("x")], LIMIT)).unwrap().success);
+    let missing = block_on(engine.run("bad", vec![], LIMIT)).unwrap().error.unwrap();
+    assert_eq!(missing.kind, SkillErrorKind::UnknownSkill);
+    assert!(missing.message.contains("its file was left out for its errors") && missing.message.contains("bad.js:2: error:"), "{}", missing.message);
 }
 
 #[test]
@@ -635,7 +608,7 @@ async function logs(bot) {
 #[test]
 fn pvp_hits_until_the_target_dies_and_then_says_so() {
     use protocol::BotEvent;
-    let skill = r#"
+    let skill = r#"skill({ description: "odyssey format: the plain bot, without Voyager's wrappers" });
 async function fight(bot) {
   const zombie = bot.nearestEntity((e) => e.name === "zombie");
   let stopped = 0;
@@ -767,7 +740,7 @@ fn a_swap_whose_code_throws_at_load_keeps_the_old_library() {
 #[test]
 fn fishing_waits_for_the_bite_and_reels_the_catch_in() {
     use protocol::EntityInfo;
-    let skill = r#"
+    let skill = r#"skill({ description: "odyssey format: the plain bot, without Voyager's wrappers" });
 async function fishOnce(bot) {
   await bot.equip("fishing_rod", "hand");
   await bot.fish();
@@ -780,7 +753,7 @@ async function fishOnce(bot) {
     assert!(outcome.success, "{:?}", outcome.error);
     assert_eq!(outcome.result, json!(1));
 
-    let without_rod = "async function noRod(bot) { await bot.fish(); }";
+    let without_rod = "skill({});\nasync function noRod(bot) { await bot.fish(); }";
     let (_bot, engine, _dir) = start(&[("noRod", without_rod)]);
     let outcome = block_on(engine.run("noRod", vec![], LIMIT)).unwrap();
     assert!(outcome.error.unwrap().message.contains("holds no fishing_rod"));
@@ -850,7 +823,7 @@ async function oneArrow(bot) {
 
 #[test]
 fn the_bot_sleeps_in_a_bed_at_night_only_and_wakes() {
-    let skill = r#"
+    let skill = r#"skill({ description: "odyssey format: the plain bot, without Voyager's wrappers" });
 async function bedtime(bot) {
   const bed = bot.blockAt(new Vec3(1, 0, 0));
   const tried = await bot.sleep(bed).then(() => "slept", (err) => err.message);

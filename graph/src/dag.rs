@@ -9,7 +9,7 @@ use petgraph::visit::EdgeRef;
 use serde::Serialize;
 
 use crate::problem::did_you_mean;
-use crate::{Library, Problem, Skill};
+use crate::{Format, Library, Problem, Skill};
 
 /// How one skill depends on another.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
@@ -66,11 +66,20 @@ impl SkillGraph {
                 if nodes.contains_key(&free.name) {
                     depends.entry(&free.name).or_default().called = true;
                 } else if free.called && !GLOBAL_FUNCTIONS.contains(&free.name.as_str()) {
-                    problems.push(Problem::error(
-                        &skill.file,
-                        free.line,
-                        format!("{} calls {}, which is neither a skill nor a global function{}", skill.name, free.name, did_you_mean(&free.name, library.names())),
-                    ));
+                    let message = format!(
+                        "{} calls {}, which is neither a skill nor a global function{}",
+                        skill.name,
+                        free.name,
+                        did_you_mean(&free.name, library.names())
+                    );
+                    // Voyager's libraries hold such calls in branches that rarely run; in
+                    // Node they throw only when that line runs, and so they do here.
+                    problems.push(match skill.format {
+                        Format::Odyssey => Problem::error(&skill.file, free.line, message),
+                        Format::Voyager => {
+                            Problem::note(&skill.file, free.line, format!("{message}: a ReferenceError if that line runs"))
+                        }
+                    });
                 }
             }
             for (name, dependency) in depends {

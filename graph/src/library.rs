@@ -1,18 +1,19 @@
 //! Skill folders read statically: every top-level function of every `*.js` file is a skill.
 //! A file with `skill({ ... })` is in odyssey's format (its metadata belongs to the function
-//! named like the file); one without is in Voyager/Odyssey format, described by an optional
-//! `description/NAME.txt` beside it.
+//! named like the file); one without is in Voyager/Odyssey format, described by the library's
+//! `description/NAME.txt` or `skills.json` ([`Layout`]).
 
 use std::collections::BTreeMap;
 use std::fmt;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use serde::Serialize;
 
+use crate::layout::{Layout, LayoutError};
 use crate::scan::{self, BotMember, FreeName, ScanError};
 use crate::{Problem, SkillMeta};
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Serialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Format {
     /// `skill({ ... })` metadata above the function.
@@ -54,42 +55,28 @@ pub struct Library {
     pub skills: BTreeMap<String, Skill>,
 }
 
-/// A file that could not be read or parsed; the library loads without it.
-#[derive(Debug, thiserror::Error)]
-pub enum LoadError {
-    #[error("cannot read skill folder {path}: {source}")]
-    ReadDir { path: PathBuf, source: std::io::Error },
-}
-
 impl Library {
-    /// Reads every `*.js` file directly inside each folder, in order. Files that do not parse
-    /// and skills defined twice are left out and reported as problems.
-    pub fn load(dirs: &[PathBuf]) -> Result<(Library, Vec<Problem>), LoadError> {
-        let mut paths = Vec::new();
-        for dir in dirs {
-            // Absolute paths make error locations usable from any working directory.
-            let dir = std::fs::canonicalize(dir).map_err(|source| LoadError::ReadDir { path: dir.clone(), source })?;
-            let entries = std::fs::read_dir(&dir).map_err(|source| LoadError::ReadDir { path: dir.clone(), source })?;
-            let mut found: Vec<PathBuf> = entries
-                .filter_map(|entry| entry.ok().map(|entry| entry.path()))
-                .filter(|path| path.extension().is_some_and(|ext| ext == "js") && path.is_file())
-                .collect();
-            found.sort();
-            paths.extend(found);
-        }
+    /// Reads the skill files of each folder, in order (see [`Layout`]). Files that do not parse
+    /// are left out and reported as problems; see [`crate::load`] for the checked library.
+    pub fn load(dirs: &[PathBuf]) -> Result<(Library, Vec<Problem>), LayoutError> {
         let mut library = Library::default();
         let mut problems = Vec::new();
-        for path in paths {
-            match std::fs::read_to_string(&path) {
-                Ok(source) => library.add_file(path, source, &mut problems),
-                Err(err) => problems.push(Problem::error(&path, 0, format!("cannot read: {err}"))),
+        for dir in dirs {
+            let layout = Layout::find(dir)?;
+            let descriptions = layout.descriptions()?;
+            for path in layout.files()? {
+                match std::fs::read_to_string(&path) {
+                    Ok(source) => library.add_file(path, source, &descriptions, &mut problems),
+                    Err(err) => problems.push(Problem::error(&path, 0, format!("cannot read: {err}"))),
+                }
             }
         }
         Ok((library, problems))
     }
 
-    /// Adds one file's skills, or reports why they cannot be added.
-    pub fn add_file(&mut self, path: PathBuf, source: String, problems: &mut Vec<Problem>) {
+    /// Adds one file's skills, or reports why they cannot be added. `descriptions` are the
+    /// library's own (`description/`, `skills.json`), for skills without `skill({ ... })`.
+    pub fn add_file(&mut self, path: PathBuf, source: String, descriptions: &BTreeMap<String, String>, problems: &mut Vec<Problem>) {
         let scanned = match scan::scan(&source) {
             Ok(scanned) => scanned,
             Err(ScanError { line, column, message }) => {
@@ -114,22 +101,26 @@ impl Library {
         if scanned.functions.is_empty() {
             return problems.push(Problem::error(&path, 1, "defines no top-level function".to_string()));
         }
+        let format = if meta.is_some() { Format::Odyssey } else { Format::Voyager };
         let mut functions = Vec::new();
         for function in scanned.functions {
             if let Some(existing) = self.skills.get(&function.name) {
-                problems.push(Problem::error(
+                let earlier = format!("{}:{}", existing.file.display(), existing.line);
+                if existing.format == Format::Odyssey && format == Format::Odyssey {
+                    problems.push(Problem::error(&path, function.line, format!("{} is already defined at {earlier}", function.name)));
+                    continue;
+                }
+                // Voyager's evaluator runs every file in one scope, so the later declaration
+                // is the one calls reach; its learned libraries rely on it (NAMEV2.js).
+                problems.push(Problem::note(
                     &path,
                     function.line,
-                    format!("{} is already defined at {}:{}", function.name, existing.file.display(), existing.line),
+                    format!("{} is defined again here; this definition replaces the one at {earlier}", function.name),
                 ));
-                continue;
             }
-            let (format, skill_meta) = match &meta {
-                Some(meta) if function.name == stem => (Format::Odyssey, meta.clone()),
-                _ => (
-                    if meta.is_some() { Format::Odyssey } else { Format::Voyager },
-                    SkillMeta { description: voyager_description(&path, &function.name), ..SkillMeta::default() },
-                ),
+            let skill_meta = match &meta {
+                Some(meta) if function.name == stem => meta.clone(),
+                _ => SkillMeta { description: descriptions.get(&function.name).cloned().unwrap_or_default(), ..SkillMeta::default() },
             };
             let is_main = function.name == stem;
             let category = skill_meta.category.clone().unwrap_or_else(|| category_of(&function.name).to_string());
@@ -161,16 +152,87 @@ impl Library {
     }
 }
 
-/// Voyager keeps descriptions in `description/NAME.txt` next to the code.
-fn voyager_description(path: &Path, name: &str) -> String {
-    let file = path.parent().unwrap_or(Path::new(".")).join("description").join(format!("{name}.txt"));
-    std::fs::read_to_string(file).map(|text| text.trim().to_string()).unwrap_or_default()
+/// The verbs Voyager's and Odyssey's skill names start with when the rest names an item.
+const YIELDING_VERBS: [&str; 9] = ["craft", "mine", "smelt", "collect", "obtain", "get", "make", "cook", "gather"];
+/// Counts in names such as `mineThreeWoodLogs`, dropped before the item.
+const COUNT_WORDS: [&str; 11] = ["one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten", "some"];
+
+impl Skill {
+    /// Whether a run of the skill leaves `item` in the inventory: what it declares, or for a
+    /// skill that declares nothing (Voyager's format), what its name says it makes:
+    /// `craftStonePickaxe` yields `stone_pickaxe`, `mineDiamond` `diamond`, `mineThreeWoodLogs`
+    /// any `*_log`.
+    pub fn yields_item(&self, item: &str) -> bool {
+        if !self.meta.yields.is_empty() {
+            return self.meta.yields.iter().any(|made| made.matches(item));
+        }
+        self.format == Format::Voyager && named_item(&self.name).is_some_and(|named| names_item(&named, item))
+    }
+}
+
+/// The item words of a skill name, lowercase and without underscores (`stonepickaxe`).
+fn named_item(name: &str) -> Option<String> {
+    let lower = name.to_lowercase();
+    let rest = YIELDING_VERBS.iter().find_map(|verb| lower.strip_prefix(verb))?;
+    let rest = COUNT_WORDS.iter().find_map(|count| rest.strip_prefix(count)).unwrap_or(rest);
+    let rest = rest.trim_end_matches(|c: char| c.is_ascii_digit());
+    (!rest.is_empty()).then(|| rest.to_string())
+}
+
+/// Whether the words `named` (from a name) name `item`, plurals and `wood`/`wooden` for any
+/// kind of wood allowed.
+fn names_item(named: &str, item: &str) -> bool {
+    let wanted = item.replace('_', "");
+    let singulars = [named, named.strip_suffix("es").unwrap_or(named), named.strip_suffix('s').unwrap_or(named)];
+    singulars.iter().any(|form| {
+        let wood = form.strip_prefix("wooden").or_else(|| form.strip_prefix("wood"));
+        *form == wanted
+            || wood.is_some_and(|kind| {
+                ["log", "plank"].contains(&kind) && item.trim_end_matches('s').ends_with(&format!("_{kind}"))
+            })
+    })
 }
 
 /// The paper's categories, from the name's prefix.
 pub fn category_of(name: &str) -> &'static str {
     const PREFIXES: [&str; 11] = ["craft", "collect", "kill", "mine", "equip", "smelt", "cook", "place", "breed", "plant", "make"];
     PREFIXES.into_iter().find(|prefix| name.starts_with(prefix)).unwrap_or("other")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn voyager(name: &str) -> Skill {
+        Skill {
+            name: name.into(),
+            file: PathBuf::new(),
+            line: 1,
+            format: Format::Voyager,
+            category: category_of(name).into(),
+            meta: SkillMeta::default(),
+            meta_line: 0,
+            requirement_lines: Vec::new(),
+            params: Vec::new(),
+            free_names: Vec::new(),
+            bot_members: Vec::new(),
+        }
+    }
+
+    #[test]
+    fn a_voyager_skill_yields_what_its_name_says() {
+        assert!(voyager("craftStonePickaxe").yields_item("stone_pickaxe"));
+        assert!(voyager("mineDiamond").yields_item("diamond"));
+        assert!(voyager("craftCraftingTable").yields_item("crafting_table"));
+        assert!(voyager("craftSticks").yields_item("stick"));
+        assert!(voyager("mineThreeWoodLogs").yields_item("birch_log"));
+        assert!(voyager("craftWoodenPlanks").yields_item("oak_planks"));
+        assert!(!voyager("craftWoodenPlanks").yields_item("stick"));
+        assert!(!voyager("craftStonePickaxe").yields_item("stone"));
+        assert!(!voyager("equipArmor").yields_item("armor"));
+        assert!(!voyager("mineWoodLog").yields_item("stone"));
+        assert!(voyager("mineWoodLog").yields_item("oak_log"));
+    }
 }
 
 impl fmt::Display for Format {

@@ -9,7 +9,7 @@ fn build(files: &[(&str, &str)]) -> (SkillGraph, Vec<Problem>) {
     let mut library = Library::default();
     let mut problems = Vec::new();
     for (name, source) in files {
-        library.add_file(PathBuf::from(format!("/skills/{name}")), source.to_string(), &mut problems);
+        library.add_file(PathBuf::from(format!("/skills/{name}")), source.to_string(), &Default::default(), &mut problems);
     }
     let (graph, more) = SkillGraph::build(library);
     problems.extend(more);
@@ -78,12 +78,45 @@ fn a_missing_provider_is_an_error_at_its_line_with_the_closest_names() {
 fn calling_an_unknown_function_is_an_error_at_the_call() {
     let (_, problems) = build(&[
         ("mineBlock.js", "async function mineBlock(bot, name) {}\n"),
-        ("mineTwo.js", "async function mineTwo(bot) {\n  setTimeout(() => {}, 1);\n  await mineBlok(bot, \"stone\");\n}\n"),
+        ("mineTwo.js", "skill({});\nasync function mineTwo(bot) {\n  setTimeout(() => {}, 1);\n  await mineBlok(bot, \"stone\");\n}\n"),
     ]);
     assert_eq!(
         errors(&problems),
-        ["/skills/mineTwo.js:3: error: mineTwo calls mineBlok, which is neither a skill nor a global function; did you mean mineBlock?"]
+        ["/skills/mineTwo.js:4: error: mineTwo calls mineBlok, which is neither a skill nor a global function; did you mean mineBlock?"]
     );
+}
+
+#[test]
+fn in_voyager_format_an_unknown_call_is_a_note_as_it_throws_only_when_reached() {
+    let (graph, problems) = build(&[
+        ("smeltAllRawIron.js", "async function smeltAllRawIron(bot) {}\n"),
+        ("smeltOres.js", "async function smeltOres(bot, gold) {\n  if (gold) await smeltAllRawgold(bot);\n  await smeltAllRawIron(bot);\n}\n"),
+    ]);
+    assert_eq!(errors(&problems), Vec::<String>::new());
+    let note = problems.iter().find(|p| p.message.contains("smeltAllRawgold")).expect("a note").to_string();
+    assert!(note.starts_with("/skills/smeltOres.js:2: note: smeltOres calls smeltAllRawgold, which is neither"), "{note}");
+    assert!(note.ends_with("a ReferenceError if that line runs"), "{note}");
+    assert_eq!(graph.dependencies("smeltOres").iter().map(|(skill, _)| skill.name.as_str()).collect::<Vec<_>>(), ["smeltAllRawIron"]);
+}
+
+#[test]
+fn a_later_definition_replaces_an_earlier_one_in_voyager_format_but_not_in_odyssey_format() {
+    let (graph, problems) = build(&[
+        ("primitive/equipArmor.js", "async function equipArmor(bot) { return 1; }\n"),
+        ("compositional/equipArmor.js", "async function equipArmor(bot) { return 2; }\n"),
+    ]);
+    assert_eq!(errors(&problems), Vec::<String>::new());
+    let note = problems.iter().find(|p| !p.is_error()).expect("a note").to_string();
+    assert_eq!(
+        note,
+        "/skills/compositional/equipArmor.js:1: note: equipArmor is defined again here; this definition replaces the one at /skills/primitive/equipArmor.js:1"
+    );
+    assert_eq!(graph.skill("equipArmor").unwrap().file, PathBuf::from("/skills/compositional/equipArmor.js"));
+
+    let strict = provider("craftTable", "crafting_table", &[]);
+    let (graph, problems) = build(&[("a/craftTable.js", &strict), ("b/craftTable.js", &strict)]);
+    assert_eq!(errors(&problems), ["/skills/b/craftTable.js:2: error: craftTable is already defined at /skills/a/craftTable.js:2"]);
+    assert_eq!(graph.skill("craftTable").unwrap().file, PathBuf::from("/skills/a/craftTable.js"));
 }
 
 #[test]
@@ -167,7 +200,7 @@ fn declared_and_called_edges_that_disagree_are_noted() {
 fn fixture_with_extra(name: &str, source: &str) -> (SkillGraph, Vec<Problem>) {
     let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/chain");
     let (mut library, mut problems) = Library::load(&[dir]).unwrap();
-    library.add_file(PathBuf::from(format!("/skills/{name}")), source.to_string(), &mut problems);
+    library.add_file(PathBuf::from(format!("/skills/{name}")), source.to_string(), &Default::default(), &mut problems);
     let (graph, more) = SkillGraph::build(library);
     problems.extend(more);
     (graph, problems)

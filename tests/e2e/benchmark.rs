@@ -38,6 +38,17 @@ fn the_programmatic_benchmark_writes_results_that_parse_back() {
 }
 
 #[test]
+fn the_programmatic_benchmark_runs_through_an_odyssey_format_library() {
+    let fixtures = format!("{}/../tests/fixtures/libraries", env!("CARGO_MANIFEST_DIR"));
+    let (primitives, library) = (format!("{fixtures}/control_primitives"), format!("{fixtures}/odyssey"));
+    let (results, table): (programmatic::Results, _) =
+        bench(&["tasks", "--runs", "1", "--first-seed", "3", "--tasks", "wooden-tool", "--skills", &primitives, "--skills", &library]);
+    assert!(results.runs[0].success, "{:?}", results.runs[0]);
+    assert_eq!(results.provenance.skills, [primitives, library]);
+    assert!(table.contains("| wooden tool | ") && table.contains("skills: "), "{table}");
+}
+
+#[test]
 fn the_farming_benchmark_runs_its_tasks_and_names_what_the_server_leaves_out() {
     let (results, table): (farming::Results, _) = bench(&["farming", "--runs", "1", "--first-seed", "2", "--tasks", "collect-seeds,make-sugar,hoe-farmland"]);
     assert_named(&results.provenance, &[2]);

@@ -54,10 +54,19 @@ fn edits_take_effect_on_the_next_call_without_a_reconnect() {
     std::fs::remove_file(&extra).unwrap();
     serve.next_event("reloaded");
     assert_eq!(serve.run("extra")["error"]["kind"], "unknown_skill");
-    // A skill calling one that is missing is a check error, not a silent break.
-    std::fs::write(&extra, "async function extra(bot) { return await probeTwo(bot); }\n").unwrap();
+    // In Voyager's format a call to a missing skill loads, as in Voyager's evaluator, and is a
+    // ReferenceError at its line when it runs.
+    std::fs::write(&extra, "async function extra(bot) {\n  return await probeTwo(bot);\n}\n").unwrap();
+    serve.next_event("reloaded");
+    let failed = serve.run("extra");
+    assert_eq!(failed["error"]["kind"], "threw", "{failed}");
+    assert_eq!(failed["error"]["line"], 2, "{failed}");
+    assert!(failed["error"]["message"].as_str().unwrap().contains("probeTwo"), "{failed}");
+    // In odyssey's format it is a check error: the new file stays out, the rest active.
+    std::fs::write(skills.path().join("strict.js"), "skill({ description: \"calls a missing skill\" });\nasync function strict(bot) { return await probeTwo(bot); }\n").unwrap();
     let problem = serve.next_event("reload_rejected")["problems"][0].as_str().unwrap().to_string();
-    assert!(problem.contains("extra.js:1: error: extra calls probeTwo"), "{problem}");
+    assert!(problem.contains("strict.js:2: error: strict calls probeTwo"), "{problem}");
+    assert_eq!(serve.run("strict")["error"]["kind"], "unknown_skill");
     assert_eq!(serve.run("probe")["entity_id"], entity_id, "still the first connection");
 }
 

@@ -12,6 +12,7 @@ mod exec_cli;
 mod hot_reload;
 mod inspector;
 mod observation;
+mod original_libraries;
 mod server_fixture;
 mod skill_graph;
 mod skill_library;

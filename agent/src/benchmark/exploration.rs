@@ -169,7 +169,7 @@ mod tests {
         };
         let run = |seed, items: &[usize]| Run { seed, progress: progress(items), completed: vec![], failed: vec![], ended: "budget".into() };
         Results {
-            provenance: Provenance { benchmark: "b".into(), commit: "c".into(), server: "s".into(), model: "m".into(), seeds: vec![1, 2], not_emulated: vec![] },
+            provenance: Provenance { benchmark: "b".into(), commit: "c".into(), server: "s".into(), model: "m".into(), seeds: vec![1, 2], skills: vec![], not_emulated: vec![] },
             iterations: 3,
             runs: vec![run(1, &[1, 3, 4]), run(2, &[2, 5])],
         }

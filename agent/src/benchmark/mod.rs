@@ -27,6 +27,9 @@ pub struct Provenance {
     /// The language model, or the embedded planner.
     pub model: String,
     pub seeds: Vec<i64>,
+    /// The skill folders the agent played with, as given.
+    #[serde(default)]
+    pub skills: Vec<String>,
     /// Mechanics the tasks involve that the server does not emulate.
     pub not_emulated: Vec<String>,
 }
@@ -76,6 +79,7 @@ impl Setup {
             server,
             model: self.llm.as_ref().map(|llm| format!("{} at {}", llm.model, llm.base_url)).unwrap_or_else(|| "none: the embedded planner".into()),
             seeds,
+            skills: self.skills_dirs.iter().map(|dir| dir.display().to_string()).collect(),
             // A real server emulates everything.
             not_emulated: if self.server.is_none() { not_emulated.iter().map(|gap| gap.to_string()).collect() } else { Vec::new() },
         }
@@ -169,6 +173,9 @@ pub fn footnote(provenance: &Provenance) -> String {
         provenance.server,
         provenance.commit
     );
+    if !provenance.skills.is_empty() {
+        out.push_str(&format!("skills: {}\n", provenance.skills.join(", ")));
+    }
     for gap in &provenance.not_emulated {
         out.push_str(&format!("not emulated by this server: {gap}\n"));
     }

@@ -14,12 +14,28 @@ export function inject(bot, _ops, { goals: { GoalBlock, GoalGetToBlock, GoalInve
     await bot.pathfinder.goto(new GoalBlock(at.x, at.y, at.z)).catch(() => {});
   };
 
+  const collectDrop = async (drop) => {
+    for (let tick = 0; tick < PICKUP_TICKS && bot.entities[drop.id]; tick++) {
+      if (tick % 12 === 0) {
+        const at = (bot.entities[drop.id] ?? drop).position.floored();
+        await bot.pathfinder.goto(new GoalBlock(at.x, at.y, at.z)).catch(() => {});
+      }
+      await bot.waitForTicks(1);
+    }
+  };
+
   bot.collectBlock = {
     /** Collects one block or a list; returns how many were dug. */
     async collect(target, { count = Infinity, ignoreNoPath = false } = {}) {
       const targets = (Array.isArray(target) ? target : [target]).slice(0, count);
       let dug = 0;
       for (const block of targets) {
+        // A dropped item (Voyager's killMob collects the drop it sees): walk onto it and wait
+        // for the pickup.
+        if (typeof block.getDroppedItem === "function") {
+          await collectDrop(block);
+          continue;
+        }
         const { x, y, z } = block.position;
         try {
           await bot.pathfinder.goto(new GoalGetToBlock(x, y, z));

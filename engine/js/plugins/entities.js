@@ -1,6 +1,21 @@
 // Other entities: `bot.entities`, `bot.nearestEntity`, and acting on them.
-export function inject(bot, ops, { Vec3 }) {
+export function inject(bot, ops, shared) {
+  const { Vec3 } = shared;
+  // One object per entity for as long as it is in view, as Mineflayer keeps them: skills
+  // compare entities with === (Voyager's waitForMobRemoved, `list.includes(entity)`).
+  const known = new Map();
+  const KNOWN_LIMIT = 4096;
   const toEntity = (raw) => {
+    const fresh = describe(raw);
+    const existing = known.get(raw.id);
+    if (existing && existing.name === fresh.name) return Object.assign(existing, fresh);
+    known.set(raw.id, fresh);
+    return fresh;
+  };
+  // The entity as it was last seen, for the events about it (entityGone); forgotten after.
+  shared.knownEntity = (id) => known.get(id);
+  shared.forgetEntity = (id) => known.delete(id);
+  const describe = (raw) => {
     const info = bot.registry.entitiesByName[raw.name];
     return {
       id: raw.id,
@@ -20,7 +35,15 @@ export function inject(bot, ops, { Vec3 }) {
       biting: raw.biting ?? undefined,
     };
   };
-  const entities = () => ops.op_odyssey_entities().map(toEntity);
+  const entities = () => {
+    const listed = ops.op_odyssey_entities().map(toEntity);
+    // Entities leave through entityGone; this bounds what an unheard departure leaves behind.
+    if (known.size > KNOWN_LIMIT) {
+      const live = new Set(listed.map((entity) => entity.id));
+      for (const id of known.keys()) if (!live.has(id)) known.delete(id);
+    }
+    return listed;
+  };
 
   Object.defineProperty(bot, "entities", {
     get: () => Object.fromEntries(entities().map((entity) => [entity.id, entity])),

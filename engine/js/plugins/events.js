@@ -12,7 +12,7 @@ export function beginRun() {
   listeners = new Map();
 }
 
-export function inject(bot, ops) {
+export function inject(bot, ops, shared) {
   let pumping = false;
   let ticking = false;
   const countOf = (names) => names.reduce((total, name) => total + (listeners.get(name)?.length ?? 0), 0);
@@ -73,7 +73,8 @@ export function inject(bot, ops) {
         break;
       }
       case "entityGone":
-        bot.emit("entityGone", { id: event.id, name: event.name });
+        bot.emit("entityGone", shared.knownEntity?.(event.id) ?? { id: event.id, name: event.name });
+        shared.forgetEntity?.(event.id);
         break;
       case "entityDead":
         bot.emit("entityDead", entityOf(event.id, { id: event.id }));

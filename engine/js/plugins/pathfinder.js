@@ -2,9 +2,16 @@
 // azalea pathfinder goals; `goto` resolves when the bot arrives and rejects when no path
 // is found or the move times out.
 
+/**
+ * mineflayer-pathfinder's base class. Goals here are descriptions Rust walks to, so a goal
+ * of a skill's own (a subclass with its own `isEnd`) cannot be followed and is refused.
+ */
+export class Goal {}
+
 /** A goal about one block: `kind` tells Rust which. */
-class BlockGoal {
+class BlockGoal extends Goal {
   constructor(kind, x, y, z) {
+    super();
     this.kind = kind;
     this.x = Math.floor(x);
     this.y = Math.floor(y);
@@ -49,8 +56,9 @@ export class GoalPlaceBlock extends BlockGoal {
 }
 
 /** In this column, at any height. */
-export class GoalXZ {
+export class GoalXZ extends Goal {
   constructor(x, z) {
+    super();
     this.kind = "xz";
     this.x = Math.floor(x);
     this.z = Math.floor(z);
@@ -67,40 +75,45 @@ export class GoalNearXZ extends GoalXZ {
 }
 
 /** At this height. */
-export class GoalY {
+export class GoalY extends Goal {
   constructor(y) {
+    super();
     this.kind = "y";
     this.y = Math.floor(y);
   }
 }
 
 /** Anywhere the goal is not met. */
-export class GoalInvert {
+export class GoalInvert extends Goal {
   constructor(goal) {
+    super();
     this.kind = "invert";
     this.goal = goal;
   }
 }
 
 /** Any one of the goals. */
-export class GoalCompositeAny {
+export class GoalCompositeAny extends Goal {
   constructor(goals = []) {
+    super();
     this.kind = "compositeAny";
     this.goals = goals;
   }
 }
 
 /** All the goals at once. */
-export class GoalCompositeAll {
+export class GoalCompositeAll extends Goal {
   constructor(goals = []) {
+    super();
     this.kind = "compositeAll";
     this.goals = goals;
   }
 }
 
 /** Within `range` of an entity; it moves, so the goal is taken afresh at each step. */
-export class GoalFollow {
+export class GoalFollow extends Goal {
   constructor(entity, range = 1) {
+    super();
     this.kind = "follow";
     this.entity = entity;
     this.range = range;
@@ -120,12 +133,15 @@ export class Movements {
 }
 
 export const goals = {
-  GoalBlock, GoalNear, GoalXZ, GoalNearXZ, GoalY, GoalGetToBlock, GoalLookAtBlock, GoalPlaceBlock,
+  Goal, GoalBlock, GoalNear, GoalXZ, GoalNearXZ, GoalY, GoalGetToBlock, GoalLookAtBlock, GoalPlaceBlock,
   GoalInvert, GoalCompositeAny, GoalCompositeAll, GoalFollow,
 };
 
 /** The goal as Rust takes it: a follow goal becomes "near where the entity is now". */
 function resolve(goal, bot) {
+  if (goal instanceof Goal && typeof goal.kind !== "string") {
+    throw new TypeError(`pathfinder cannot follow ${goal.constructor.name}: only mineflayer-pathfinder's own goals are supported`);
+  }
   if (!goal || typeof goal.kind !== "string") {
     throw new TypeError("pathfinder expects a goal, e.g. new GoalBlock(x, y, z)");
   }

@@ -30,6 +30,17 @@ export function inject(bot, ops, { Vec3 }) {
    * predicate over blocks), nearest first: Mineflayer's findBlocks over the loaded chunks.
    * A predicate is asked once per block state (as Mineflayer does), not per position.
    */
+  // prismarine-world's read methods, as Mineflayer's `bot.world` has them synchronously:
+  // Voyager's primitives pass it to GoalLookAtBlock and GoalPlaceBlock, and read blocks
+  // through it.
+  bot.world = {
+    getBlock: (position) => bot.blockAt(position),
+    getBlockStateId: (position) => bot.blockAt(position)?.stateId,
+    getBlockType: (position) => bot.blockAt(position)?.type,
+    getBlockName: (position) => bot.blockAt(position)?.name,
+    getBiome: (position) => bot.blockAt(position)?.biome?.id,
+  };
+
   bot.findBlocks = ({ matching, maxDistance = 16, count = 1 } = {}) => {
     let list;
     if (typeof matching === "function") {
