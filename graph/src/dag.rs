@@ -66,18 +66,14 @@ impl SkillGraph {
                 if nodes.contains_key(&free.name) {
                     depends.entry(&free.name).or_default().called = true;
                 } else if free.called && !GLOBAL_FUNCTIONS.contains(&free.name.as_str()) {
-                    let message = format!(
-                        "{} calls {}, which is neither a skill nor a global function{}",
-                        skill.name,
-                        free.name,
-                        did_you_mean(&free.name, library.names())
-                    );
+                    let what = format!("{} calls {}, which is neither a skill nor a global function", skill.name, free.name);
+                    let hint = did_you_mean(&free.name, library.names());
                     // Voyager's libraries hold such calls in branches that rarely run; in
                     // Node they throw only when that line runs, and so they do here.
                     problems.push(match skill.format {
-                        Format::Odyssey => Problem::error(&skill.file, free.line, message),
+                        Format::Odyssey => Problem::error(&skill.file, free.line, format!("{what}{hint}")),
                         Format::Voyager => {
-                            Problem::note(&skill.file, free.line, format!("{message}: a ReferenceError if that line runs"))
+                            Problem::note(&skill.file, free.line, format!("{what} (a ReferenceError if that line runs){hint}"))
                         }
                     });
                 }

@@ -95,7 +95,7 @@ fn in_voyager_format_an_unknown_call_is_a_note_as_it_throws_only_when_reached() 
     assert_eq!(errors(&problems), Vec::<String>::new());
     let note = problems.iter().find(|p| p.message.contains("smeltAllRawgold")).expect("a note").to_string();
     assert!(note.starts_with("/skills/smeltOres.js:2: note: smeltOres calls smeltAllRawgold, which is neither"), "{note}");
-    assert!(note.ends_with("a ReferenceError if that line runs"), "{note}");
+    assert!(note.contains("(a ReferenceError if that line runs)"), "{note}");
     assert_eq!(graph.dependencies("smeltOres").iter().map(|(skill, _)| skill.name.as_str()).collect::<Vec<_>>(), ["smeltAllRawIron"]);
 }
 

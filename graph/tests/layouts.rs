@@ -38,7 +38,7 @@ fn an_odyssey_skill_root_is_found_with_both_code_folders_and_its_descriptions() 
     assert!(graph.skill("equipArmor").unwrap().file.ends_with("compositional/equipArmor.js"));
     let notes: Vec<String> = loaded.problems.iter().filter(|p| !p.is_error()).map(ToString::to_string).collect();
     assert!(notes.iter().any(|n| n.contains("compositional/equipArmor.js:3: note: equipArmor is defined again here; this definition replaces the one at ") && n.ends_with("primitive/equipArmor.js:3")), "{notes:#?}");
-    assert!(notes.iter().any(|n| n.contains("smeltRawIron calls smeltRawGlod, which is neither a skill nor a global function") && n.ends_with("a ReferenceError if that line runs")), "{notes:#?}");
+    assert!(notes.iter().any(|n| n.contains("smeltRawIron calls smeltRawGlod, which is neither a skill nor a global function") && n.contains("(a ReferenceError if that line runs)")), "{notes:#?}");
     // The statically found calls are the graph's edges: mineDiamond's chain of skills.
     let closure = graph.closure("mineDiamond", false);
     for skill in ["craftIronPickaxe", "smeltRawIron", "mineIronOre", "craftStonePickaxe", "mineCobblestone", "craftWoodenPickaxe", "craftSticks", "craftWoodenPlanks", "mineWoodLog", "mineBlock", "craftItem", "smeltItem", "exploreUntil"] {
