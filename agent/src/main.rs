@@ -402,7 +402,8 @@ struct SkillDirs {
 fn main() -> ExitCode {
     tracing_subscriber::fmt()
         .with_env_filter(
-            tracing_subscriber::EnvFilter::try_from_default_env().unwrap_or_else(|_| "warn".into()),
+            // Skills' console output is theirs to see: on stderr unless RUST_LOG says otherwise.
+            tracing_subscriber::EnvFilter::try_from_default_env().unwrap_or_else(|_| "warn,odyssey::skill=info".into()),
         )
         .with_writer(std::io::stderr)
         .init();

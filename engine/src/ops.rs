@@ -135,10 +135,10 @@ fn op_odyssey_log(state: &mut OpState, #[string] level: &str, #[string] message:
     let scope = state.borrow_mut::<RunScope>();
     let skill = scope.skill.as_str();
     match level {
-        "error" => tracing::error!(target: "odyssey::skill", skill, "{message}"),
-        "warn" => tracing::warn!(target: "odyssey::skill", skill, "{message}"),
-        "debug" => tracing::debug!(target: "odyssey::skill", skill, "{message}"),
-        _ => tracing::info!(target: "odyssey::skill", skill, "{message}"),
+        "error" => tracing::error!(target: "odyssey::skill", "{skill}: {message}"),
+        "warn" => tracing::warn!(target: "odyssey::skill", "{skill}: {message}"),
+        "debug" => tracing::debug!(target: "odyssey::skill", "{skill}: {message}"),
+        _ => tracing::info!(target: "odyssey::skill", "{skill}: {message}"),
     }
     if scope.log.len() < LOG_LINES_KEPT {
         scope.log.push(if level == "log" { message.to_string() } else { format!("{level}: {message}") });

@@ -52,6 +52,7 @@ fn a_broken_file_is_reported_and_the_rest_of_the_library_runs() {
     assert_eq!(report["log"], serde_json::json!(["to the log, not stdout"]));
     let err = stderr(&output);
     assert!(err.contains("broken.js:2: error:") && err.contains("1 files left out for their errors"), "{err}");
+    assert!(err.contains("odyssey::skill") && err.contains("hello: to the log, not stdout"), "{err}");
 
     let check = odyssey(&["check", "--skills", skills.path().to_str().unwrap()]);
     assert_eq!(check.status.code(), Some(1), "check still fails on an error");
