@@ -81,6 +81,11 @@ impl FakeBot {
         self.world.lock().unwrap().entities.push(entity);
     }
 
+    /// Takes an entity out of the world (picked up, killed, gone out of view).
+    pub fn remove_entity(&self, id: i32) {
+        self.world.lock().unwrap().entities.retain(|entity| entity.id != id);
+    }
+
     /// Queues an event for the skills' listeners.
     pub fn push_event(&self, event: BotEvent) {
         self.world.lock().unwrap().events.push(event);

@@ -199,3 +199,27 @@ async function startFight(bot) {
     let outcome = block_on(engine.run("startFight", vec![], LIMIT)).unwrap();
     assert_eq!(outcome.result, json!({ "attacking": true, "after": null }), "{:?}", outcome.error);
 }
+
+#[test]
+fn collect_block_walks_onto_a_dropped_item_and_waits_for_the_pickup() {
+    use engine::BotBackend;
+    let skill = r#"
+async function pickUp(bot) {
+  const drop = bot.nearestEntity((e) => e.name === "item");
+  await bot.collectBlock.collect(drop);
+  return { at: bot.entity.position.floored().toArray(), stillThere: Boolean(bot.entities[drop.id]) };
+}"#;
+    let (bot, engine, _dir) = start(&[("pickUp", skill)]);
+    bot.add_entity(mob(11, "item", 5.0));
+    let picker = bot.clone();
+    let pickup = std::thread::spawn(move || {
+        // The server hands the item over once the bot stands on it.
+        while picker.position().unwrap().x < 5.0 {
+            std::thread::sleep(std::time::Duration::from_millis(10));
+        }
+        picker.remove_entity(11);
+    });
+    let outcome = block_on(engine.run("pickUp", vec![], LIMIT)).unwrap();
+    pickup.join().unwrap();
+    assert_eq!(outcome.result, json!({ "at": [5, 0, 0], "stillThere": false }), "{:?}", outcome.error);
+}

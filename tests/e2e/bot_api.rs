@@ -212,7 +212,8 @@ fn stone_drops_cobblestone_only_to_a_pickaxe() {
     assert_eq!(run_skill("quarry", "digStone", DIG_STONE, Duration::from_secs(60)), json!([0, 1]));
 }
 
-const SLEEP_THE_NIGHT: &str = r#"
+// In odyssey's format: the plain bot.sleep, without the waits Voyager's harness adds around it.
+const SLEEP_THE_NIGHT: &str = r#"skill({ description: "sleeps through the night in a bed it places" });
 async function sleepTheNight(bot) {
   const feet = bot.entity.position.floored();
   bot.chat(`/setblock ${feet.x + 1} ${feet.y} ${feet.z} red_bed`);
