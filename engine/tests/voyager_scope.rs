@@ -36,13 +36,14 @@ async function readWorld(bot) {
   const at = new Vec3(2, 0, 0);
   const goal = new GoalLookAtBlock(at, bot.world, {});
   const placing = new GoalPlaceBlock(at.offset(0, 1, 0), bot.world, { range: 5 });
+  const breaking = new GoalBreakBlock(2, 0, 0, bot);
   return [bot.world.getBlock(at).name, bot.world.getBlockName(at), goal instanceof Goal, placing.y,
-    typeof bot.world.getBlockStateId(at), bot.world.getBlock(new Vec3(2, 1, 0)).name];
+    typeof bot.world.getBlockStateId(at), bot.world.getBlock(new Vec3(2, 1, 0)).name, breaking.kind];
 }"#;
     let (bot, engine, _dir) = start(&[("readWorld", skill)]);
     bot.set_block(BlockPos { x: 2, y: 0, z: 0 }, "oak_log");
     let outcome = block_on(engine.run("readWorld", vec![], LIMIT)).unwrap();
-    assert_eq!(outcome.result, json!(["oak_log", "oak_log", true, 1, "number", "air"]), "{:?}", outcome.error);
+    assert_eq!(outcome.result, json!(["oak_log", "oak_log", true, 1, "number", "air", "lookAtBlock"]), "{:?}", outcome.error);
 }
 
 #[test]

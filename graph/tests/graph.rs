@@ -273,17 +273,26 @@ fn overlapping_patterns_for_one_provider_add_up() {
 
 #[test]
 fn bot_members_the_api_lacks_are_errors_at_their_line() {
-    let (graph, _) = build(&[(
-        "flyAway.js",
-        "async function flyAway(bot) {\n  bot.chat(\"up\");\n  await bot.fly();\n  await bot.pathfinder.gotoo(null);\n  bot.entity.position.y;\n}\n",
-    )]);
+    let body = "async function flyAway(bot) {\n  bot.chat(\"up\");\n  await bot.fly();\n  await bot.pathfinder.gotoo(null);\n  bot.entity.position.y;\n}\n";
+    let (graph, _) = build(&[("flyAway.js", &format!("skill({{}});\n{body}"))]);
     let api: graph::BotApi = serde_json::from_str(r#"{ "chat": null, "entity": null, "pathfinder": ["goto", "setGoal", "stop"], "fish": null }"#).unwrap();
     let problems: Vec<String> = api.check(&graph.library).iter().map(ToString::to_string).collect();
     assert_eq!(
         problems,
         [
-            "/skills/flyAway.js:3: error: flyAway uses bot.fly, which the bot API does not have",
-            "/skills/flyAway.js:4: error: flyAway uses bot.pathfinder.gotoo, which the bot API does not have; did you mean bot.pathfinder.goto?",
+            "/skills/flyAway.js:4: error: flyAway uses bot.fly, which the bot API does not have",
+            "/skills/flyAway.js:5: error: flyAway uses bot.pathfinder.gotoo, which the bot API does not have; did you mean bot.pathfinder.goto?",
+        ]
+    );
+    // In Voyager's format the same uses are notes: they fail only where they run, and a skill
+    // may keep state of its own on the bot.
+    let (graph, _) = build(&[("flyAway.js", body)]);
+    let problems: Vec<String> = api.check(&graph.library).iter().map(ToString::to_string).collect();
+    assert_eq!(
+        problems,
+        [
+            "/skills/flyAway.js:3: note: flyAway uses bot.fly, which the bot API does not have (undefined unless the skill sets it)",
+            "/skills/flyAway.js:4: note: flyAway uses bot.pathfinder.gotoo, which the bot API does not have (undefined unless the skill sets it); did you mean bot.pathfinder.goto?",
         ]
     );
 }

@@ -74,3 +74,12 @@ fn exec_without_a_server_at_the_address_fails_clearly() {
     assert!(stderr.contains(&format!("cannot connect to {address}")), "stderr: {stderr}");
     assert!(output.stdout.is_empty());
 }
+
+#[test]
+fn a_duration_that_is_not_one_is_refused_by_name() {
+    let output = odyssey(&["exec", "mineBlock", "--timeout", "-1"]);
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert_eq!(output.status.code(), Some(2), "stderr: {stderr}");
+    assert!(stderr.contains("--timeout") && stderr.contains("-1 is not a duration: give a number above 0"), "stderr: {stderr}");
+    assert!(output.stdout.is_empty());
+}

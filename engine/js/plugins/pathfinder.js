@@ -48,6 +48,13 @@ export class GoalLookAtBlock extends BlockGoal {
   }
 }
 
+/** Within reach of the block at (x, y, z), to dig it: mineflayer-pathfinder's GoalBreakBlock. */
+export class GoalBreakBlock extends BlockGoal {
+  constructor(x, y, z, _bot, _options = {}) {
+    super("lookAtBlock", x, y, z);
+  }
+}
+
 /** Within reach of the cell at `pos`, standing outside it, to place a block there. */
 export class GoalPlaceBlock extends BlockGoal {
   constructor(pos, _world, _options = {}) {
@@ -133,7 +140,7 @@ export class Movements {
 }
 
 export const goals = {
-  Goal, GoalBlock, GoalNear, GoalXZ, GoalNearXZ, GoalY, GoalGetToBlock, GoalLookAtBlock, GoalPlaceBlock,
+  Goal, GoalBlock, GoalNear, GoalXZ, GoalNearXZ, GoalY, GoalGetToBlock, GoalLookAtBlock, GoalBreakBlock, GoalPlaceBlock,
   GoalInvert, GoalCompositeAny, GoalCompositeAll, GoalFollow,
 };
 
