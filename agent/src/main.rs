@@ -28,7 +28,7 @@ enum Command {
         #[command(flatten)]
         skills: SkillDirs,
         /// Seconds the skill may run before it is stopped, prerequisites included.
-        #[arg(long, value_parser = duration, default_value_t = 120.0)]
+        #[arg(long, value_parser = duration, allow_hyphen_values = true, default_value_t = 120.0)]
         timeout: f64,
         /// Run only the skill, without first running its unmet prerequisites.
         #[arg(long)]
@@ -54,7 +54,7 @@ enum Command {
         #[arg(long = "operator")]
         operators: Vec<String>,
         /// Seconds one request may run, prerequisites included.
-        #[arg(long, value_parser = duration, default_value_t = 600.0)]
+        #[arg(long, value_parser = duration, allow_hyphen_values = true, default_value_t = 600.0)]
         timeout: f64,
         #[command(flatten)]
         inspect: InspectArgs,
@@ -84,7 +84,7 @@ enum Command {
         #[arg(long)]
         max_ticks: Option<u64>,
         /// Seconds one task may run, prerequisites included.
-        #[arg(long, value_parser = duration, default_value_t = 900.0)]
+        #[arg(long, value_parser = duration, allow_hyphen_values = true, default_value_t = 900.0)]
         task_timeout: f64,
         /// Write a JSON line per iteration here.
         #[arg(long)]
@@ -93,7 +93,7 @@ enum Command {
         #[arg(long, default_value_t = 5)]
         reconnect_tries: u32,
         /// Seconds before the first reconnection attempt, doubled each time.
-        #[arg(long, value_parser = duration, default_value_t = 1.0)]
+        #[arg(long, value_parser = duration, allow_hyphen_values = true, default_value_t = 1.0)]
         reconnect_backoff: f64,
         /// The sentence-embedding model's folder (default: $ODYSSEY_EMBEDDING_MODEL, or the
         /// one scripts/setup installs); BM25 ranks skills when it is absent.
@@ -169,7 +169,7 @@ enum BenchSuite {
         #[arg(long, value_delimiter = ',', value_parser = parse_task)]
         tasks: Vec<agent::benchmark::programmatic::Task>,
         /// Minutes of game time before a run counts as failed.
-        #[arg(long, value_parser = duration, default_value_t = 15.0)]
+        #[arg(long, value_parser = duration, allow_hyphen_values = true, default_value_t = 15.0)]
         limit_minutes: f64,
         #[command(flatten)]
         common: BenchArgs,
@@ -182,7 +182,7 @@ enum BenchSuite {
         #[arg(long, value_delimiter = ',', value_parser = parse_farming_task)]
         tasks: Vec<agent::benchmark::farming::Task>,
         /// Minutes of game time before a run counts as failed (the paper: 30).
-        #[arg(long, value_parser = duration, default_value_t = 30.0)]
+        #[arg(long, value_parser = duration, allow_hyphen_values = true, default_value_t = 30.0)]
         limit_minutes: f64,
         #[command(flatten)]
         common: BenchArgs,
@@ -198,7 +198,7 @@ enum BenchSuite {
         #[arg(long, default_value_t = 1)]
         rounds: usize,
         /// Minutes of game time the preparation may take (the paper: 20, 24000 ticks).
-        #[arg(long, value_parser = duration, default_value_t = 20.0)]
+        #[arg(long, value_parser = duration, allow_hyphen_values = true, default_value_t = 20.0)]
         limit_minutes: f64,
         #[command(flatten)]
         common: BenchArgs,
@@ -209,7 +209,7 @@ enum BenchSuite {
         #[arg(long, default_value_t = 160)]
         iterations: usize,
         /// Minutes one task may run.
-        #[arg(long, value_parser = duration, default_value_t = 5.0)]
+        #[arg(long, value_parser = duration, allow_hyphen_values = true, default_value_t = 5.0)]
         task_minutes: f64,
         /// Draw the curves into this SVG file.
         #[arg(long)]
@@ -318,7 +318,7 @@ struct LlmArgs {
     #[arg(long)]
     api_key_env: Option<String>,
     /// Seconds one answer may take.
-    #[arg(long, value_parser = duration, default_value_t = 120.0)]
+    #[arg(long, value_parser = duration, allow_hyphen_values = true, default_value_t = 120.0)]
     llm_timeout: f64,
     /// Tries after the first for an answer that timed out or failed with 5xx/429.
     #[arg(long, default_value_t = 3)]

@@ -58,14 +58,20 @@ fn a_broken_file_is_reported_and_the_rest_of_the_library_runs() {
     assert_eq!(check.status.code(), Some(1), "check still fails on an error");
 }
 
-#[test]
-fn a_voyager_trial_runs_its_newest_version() {
-    let output = odyssey(&[
-        "exec", "craftCraftingTable", "--world", "generated", "--seed", "5", "--timeout", "300", "--username", "trial",
-        "--skills", &library("control_primitives"), "--skills", &library("voyager-trial"),
-    ]);
+/// `odyssey exec SKILL` on the generated world of seed 5 with the control primitives and
+/// `library`; the report of a run that succeeded.
+fn exec_with(library_root: &str, skill: &str, username: &str) -> serde_json::Value {
+    let (primitives, root) = (library("control_primitives"), library(library_root));
+    let args = ["exec", skill, "--world", "generated", "--seed", "5", "--timeout", "600", "--username", username];
+    let output = odyssey(&[&args[..], &["--skills", &primitives, "--skills", &root]].concat());
     let report = exec_report(&output);
     assert!(output.status.success(), "{report:#}");
+    report
+}
+
+#[test]
+fn a_voyager_trial_runs_its_newest_version() {
+    let report = exec_with("voyager-trial", "craftCraftingTable", "trial");
     assert_eq!(report["result"], 2, "craftCraftingTableV2.js is the version that runs: {report:#}");
     assert_eq!(count_of(&report["inventory_after"], "crafting_table"), 1, "{report:#}");
     // mineBlock's console.log went to the report's log, and stdout held only the report.
@@ -75,12 +81,7 @@ fn a_voyager_trial_runs_its_newest_version() {
 
 #[test]
 fn an_odyssey_library_makes_a_stone_pickaxe_from_nothing_unchanged() {
-    let output = odyssey(&[
-        "exec", "craftStonePickaxe", "--world", "generated", "--seed", "5", "--timeout", "600", "--username", "original",
-        "--skills", &library("control_primitives"), "--skills", &library("odyssey/skill"),
-    ]);
-    let report = exec_report(&output);
-    assert!(output.status.success(), "{report:#}");
+    let report = exec_with("odyssey/skill", "craftStonePickaxe", "original");
     assert_eq!(count_of(&report["inventory_before"], "*"), 0, "from an empty inventory");
     assert_eq!(count_of(&report["inventory_after"], "stone_pickaxe"), 1, "{report:#}");
     let chat: Vec<&str> = report["chat"].as_array().unwrap().iter().map(|line| line.as_str().unwrap()).collect();
