@@ -9,9 +9,7 @@ use graph::{ExportFormat, Inventory, Problem, Selection, SkillGraph};
 /// are left out of the graph), with what each folder held said on stderr.
 pub fn load(dirs: &[PathBuf]) -> anyhow::Result<(SkillGraph, Vec<Problem>)> {
     let loaded = graph::load(dirs, &|_| None)?;
-    for source in &loaded.sources {
-        eprintln!("odyssey: {source}");
-    }
+    crate::library::announce_sources(&loaded.sources);
     Ok((loaded.graph, loaded.problems))
 }
 

@@ -14,16 +14,24 @@ pub fn load(dirs: &[PathBuf]) -> Result<SkillLibrary, LoadError> {
     Ok(library)
 }
 
-/// One line per folder (`N skills from FOLDER (layout; format), descriptions found for M`),
-/// then each error; notes are counted, `odyssey check` lists them.
-pub fn announce(library: &SkillLibrary) {
-    for source in &library.sources {
+/// One line per folder: `N skills from FOLDER (layout; format), descriptions found for M`.
+pub fn announce_sources(sources: &[graph::SourceReport]) {
+    for source in sources {
         eprintln!("odyssey: {source}");
     }
+}
+
+/// What each folder held, then each error; notes are counted, `odyssey check` lists them.
+fn announce(library: &SkillLibrary) {
+    announce_sources(&library.sources);
     for problem in library.errors() {
         eprintln!("{problem}");
     }
-    let notes = library.problems.iter().filter(|problem| !problem.is_error()).count();
+    let notes = library
+        .problems
+        .iter()
+        .filter(|problem| !problem.is_error())
+        .count();
     if notes > 0 {
         eprintln!("odyssey: {notes} notes about the skill library; `odyssey check` lists them");
     }

@@ -2,7 +2,6 @@
 
 use std::borrow::Cow;
 use std::collections::BTreeMap;
-use std::path::PathBuf;
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
@@ -158,13 +157,10 @@ struct SkillHost {
     runtime: JsRuntime,
     backend: Arc<dyn BotBackend>,
     invoke: v8::Global<v8::Function>,
-    /// Skill name -> the file it came from.
-    skills: BTreeMap<String, PathBuf>,
-    /// The library loaded: its problems say why a skill asked for may be missing.
+    /// The library evaluated: its files and sources (a swap evaluates only what changed), the
+    /// file each skill comes from, and the problems that say why a skill asked for is missing.
     library: SkillLibrary,
     current: CurrentRun,
-    /// The files evaluated so far, with the source evaluated, so a swap evaluates only changes.
-    loaded: Vec<(PathBuf, String)>,
 }
 
 impl SkillHost {
@@ -186,8 +182,7 @@ impl SkillHost {
             .map_err(|err| EngineError::Start(err.to_string()))?;
         let invoke = take_invoke_function(&mut runtime)?;
         let bot_api = take_bot_api(&mut runtime)?;
-        let mut host =
-            SkillHost { runtime, backend, invoke, skills: BTreeMap::new(), library: SkillLibrary::empty(), current, loaded: Vec::new() };
+        let mut host = SkillHost { runtime, backend, invoke, library: SkillLibrary::empty(), current };
         host.swap(library)?;
         Ok((host, bot_api))
     }
@@ -197,8 +192,9 @@ impl SkillHost {
     /// the global scope, and the bot, stay as they are.
     fn swap(&mut self, library: &SkillLibrary) -> Result<Vec<String>, LoadError> {
         let files = &library.graph.library.files;
+        let active = self.library.graph.clone();
         let unchanged: std::collections::HashSet<(&std::path::Path, &str)> =
-            self.loaded.iter().map(|(path, source)| (path.as_path(), source.as_str())).collect();
+            active.library.files.iter().map(|file| (file.path.as_path(), file.source.as_str())).collect();
         let edited: Vec<&graph::SourceFile> =
             files.iter().filter(|file| !unchanged.contains(&(file.path.as_path(), file.source.as_str()))).collect();
         // A name defined in several files is the last one's (as in Voyager's evaluator), so
@@ -208,7 +204,7 @@ impl SkillHost {
         let mut changed_skills: std::collections::BTreeSet<String> =
             edited.iter().flat_map(|file| file.functions.iter().cloned()).collect();
         changed_skills
-            .extend(winners.iter().filter(|(name, file)| self.skills.get(**name).map(PathBuf::as_path) != Some(**file)).map(|(name, _)| name.to_string()));
+            .extend(winners.iter().filter(|(name, file)| active.skill(name).map(|skill| skill.file.as_path()) != Some(**file)).map(|(name, _)| name.to_string()));
         // Every file defining a changed name is evaluated again, in load order, so the
         // winner's definition is the one left in the global scope.
         let changed: Vec<&graph::SourceFile> =
@@ -226,13 +222,11 @@ impl SkillHost {
             }
             return Err(err);
         }
-        let gone: Vec<String> = self.skills.keys().filter(|name| !winners.contains_key(name.as_str())).cloned().collect();
+        let gone: Vec<String> = active.library.names().filter(|name| !winners.contains_key(name)).map(str::to_string).collect();
         for name in &gone {
             self.set_global(name, None);
         }
         changed_skills.extend(gone);
-        self.skills = winners.iter().map(|(name, file)| (name.to_string(), file.to_path_buf())).collect();
-        self.loaded = files.iter().map(|file| (file.path.clone(), file.source.clone())).collect();
         for skill in library.graph.library.skills.values() {
             self.attach_meta(&skill.name, &skill.meta);
         }
@@ -301,7 +295,7 @@ impl SkillHost {
             let RunScope { chat, log, .. } = scope;
             RunOutcome { skill: skill.to_string(), success: error.is_none(), result, error, chat, log, elapsed: started.elapsed() }
         };
-        if !self.skills.contains_key(skill) {
+        if self.library.graph.skill(skill).is_none() {
             return finish(Err(self.unknown_skill(skill)), RunScope::default());
         }
 
@@ -382,9 +376,9 @@ impl SkillHost {
         if let Some(problem) = self.library.left_out(skill) {
             return SkillError::new(SkillErrorKind::UnknownSkill, format!("no skill named {skill}: its file was left out for its errors: {problem}"));
         }
-        let closest = graph::closest_names(skill, self.skills.keys().map(String::as_str));
+        let closest = graph::closest_names(skill, self.library.names());
         let hint = if closest.is_empty() {
-            format!("{} skills are loaded", self.skills.len())
+            format!("{} skills are loaded", self.library.graph.library.skills.len())
         } else {
             format!("did you mean {}?", closest.join(", "))
         };
@@ -394,7 +388,7 @@ impl SkillHost {
     /// Places a thrown error at the innermost frame that lies in a skill file.
     fn skill_error(&self, js: &JsError) -> SkillError {
         let frame = js.frames.iter().find(|frame| {
-            frame.file_name.as_deref().is_some_and(|file| self.skills.values().any(|path| path.as_os_str() == file))
+            frame.file_name.as_deref().is_some_and(|file| self.library.graph.library.skills.values().any(|skill| skill.file.as_os_str() == file))
         });
         SkillError {
             kind: SkillErrorKind::Threw,

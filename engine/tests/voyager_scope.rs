@@ -25,7 +25,12 @@ async function failTwice(bot) {
     let (_bot, engine, _dir) = start(&[("failTwice", skill)]);
     for _ in 0..2 {
         let outcome = block_on(engine.run("failTwice", vec![], LIMIT)).unwrap();
-        assert_eq!(outcome.result, json!([2, 0, 0, 0, 0]), "{:?}", outcome.error);
+        assert_eq!(
+            outcome.result,
+            json!([2, 0, 0, 0, 0]),
+            "{:?}",
+            outcome.error
+        );
     }
 }
 
@@ -43,7 +48,20 @@ async function readWorld(bot) {
     let (bot, engine, _dir) = start(&[("readWorld", skill)]);
     bot.set_block(BlockPos { x: 2, y: 0, z: 0 }, "oak_log");
     let outcome = block_on(engine.run("readWorld", vec![], LIMIT)).unwrap();
-    assert_eq!(outcome.result, json!(["oak_log", "oak_log", true, 1, "number", "air", "lookAtBlock"]), "{:?}", outcome.error);
+    assert_eq!(
+        outcome.result,
+        json!([
+            "oak_log",
+            "oak_log",
+            true,
+            1,
+            "number",
+            "air",
+            "lookAtBlock"
+        ]),
+        "{:?}",
+        outcome.error
+    );
 }
 
 #[test]
@@ -52,8 +70,15 @@ fn a_goal_of_the_skills_own_is_refused_with_why() {
 class GoalAnywhere extends Goal { isEnd() { return true; } }
 async function walkAnywhere(bot) { await bot.pathfinder.goto(new GoalAnywhere()); }"#;
     let (_bot, engine, _dir) = start(&[("walkAnywhere", skill)]);
-    let error = block_on(engine.run("walkAnywhere", vec![], LIMIT)).unwrap().error.unwrap();
-    assert!(error.message.contains("cannot follow GoalAnywhere"), "{}", error.message);
+    let error = block_on(engine.run("walkAnywhere", vec![], LIMIT))
+        .unwrap()
+        .error
+        .unwrap();
+    assert!(
+        error.message.contains("cannot follow GoalAnywhere"),
+        "{}",
+        error.message
+    );
 }
 
 #[test]
@@ -70,7 +95,12 @@ async function saveAndCount(bot) {
     bot.give(10, "dirt", 1);
     bot.give(5, "iron_helmet", 1);
     let outcome = block_on(engine.run("saveAndCount", vec![], LIMIT)).unwrap();
-    assert_eq!(outcome.result, json!({ "saved": ["oak_log_mined"], "used": 2 }), "{:?}", outcome.error);
+    assert_eq!(
+        outcome.result,
+        json!({ "saved": ["oak_log_mined"], "used": 2 }),
+        "{:?}",
+        outcome.error
+    );
 }
 
 #[test]
@@ -81,9 +111,16 @@ fn voyager_format_skills_get_skill_loaders_reach_limit_and_odyssey_format_ones_d
     bot.add_entity(mob(7, "cow", 9.0));
     let outcome = block_on(engine.run("milkFar", vec![], LIMIT)).unwrap();
     assert!(outcome.success, "{:?}", outcome.error);
-    assert_eq!(outcome.chat, ["cow is 9.0 blocks away, too far to use (6 at most)"]);
+    assert_eq!(
+        outcome.chat,
+        ["cow is 9.0 blocks away, too far to use (6 at most)"]
+    );
     assert!(bot.uses().is_empty(), "{:?}", bot.uses());
-    assert!(block_on(engine.run("milkAnyway", vec![], LIMIT)).unwrap().success);
+    assert!(
+        block_on(engine.run("milkAnyway", vec![], LIMIT))
+            .unwrap()
+            .success
+    );
     assert_eq!(bot.uses().len(), 1, "{:?}", bot.uses());
 }
 
@@ -108,7 +145,14 @@ async function chatty(bot) {
 }"#;
     let (_bot, engine, _dir) = start(&[("chatty", skill)]);
     let outcome = block_on(engine.run("chatty", vec![], LIMIT)).unwrap();
-    assert_eq!(outcome.log, ["blocks: [{\"name\":\"stone\",\"count\":2}] 3", "warn: careful", "error: bad thing"]);
+    assert_eq!(
+        outcome.log,
+        [
+            "blocks: [{\"name\":\"stone\",\"count\":2}] 3",
+            "warn: careful",
+            "error: bad thing"
+        ]
+    );
     assert!(outcome.chat.is_empty());
 }
 
@@ -118,10 +162,19 @@ fn a_missing_skill_called_in_voyager_format_throws_a_reference_error_at_that_lin
     let (_bot, engine, dir) = start(&[("smeltOres", skill)]);
     let fine = block_on(engine.run("smeltOres", vec![json!(false)], LIMIT)).unwrap();
     assert_eq!(fine.result, json!("iron"), "{:?}", fine.error);
-    let error = block_on(engine.run("smeltOres", vec![json!(true)], LIMIT)).unwrap().error.unwrap();
+    let error = block_on(engine.run("smeltOres", vec![json!(true)], LIMIT))
+        .unwrap()
+        .error
+        .unwrap();
     assert_eq!(error.kind, SkillErrorKind::Threw);
-    assert!(error.message.contains("smeltAllRawgold"), "{}", error.message);
-    let file = std::fs::canonicalize(dir.path()).unwrap().join("smeltOres.js");
+    assert!(
+        error.message.contains("smeltAllRawgold"),
+        "{}",
+        error.message
+    );
+    let file = std::fs::canonicalize(dir.path())
+        .unwrap()
+        .join("smeltOres.js");
     assert_eq!(error.file.as_deref(), Some(file.to_str().unwrap()));
     assert_eq!(error.line, Some(3));
 }
@@ -132,35 +185,86 @@ fn the_newest_version_of_a_name_runs_and_a_reload_keeps_it_that_way() {
     let code = dir.path().join("skill/code");
     std::fs::create_dir_all(&code).unwrap();
     let version = |n: u32| format!("async function craftAxe(bot) {{ return {n}; }}\n");
-    write_skills(&code, &[("craftAxe", &version(1)), ("craftAxeV2", &version(2)), ("craftAxeV10", &version(10))]);
+    write_skills(
+        &code,
+        &[
+            ("craftAxe", &version(1)),
+            ("craftAxeV2", &version(2)),
+            ("craftAxeV10", &version(10)),
+        ],
+    );
     let library = SkillLibrary::load_dir(dir.path()).unwrap();
     assert_eq!(library.sources[0].skills, 1);
     let engine = Engine::start(Arc::new(FakeBot::new()), library).unwrap();
-    assert_eq!(block_on(engine.run("craftAxe", vec![], LIMIT)).unwrap().result, json!(10));
+    assert_eq!(
+        block_on(engine.run("craftAxe", vec![], LIMIT))
+            .unwrap()
+            .result,
+        json!(10)
+    );
 
     // Editing an older version does not bring it back over the newest.
     write_skills(&code, &[("craftAxeV2", &version(20))]);
-    let changed = block_on(engine.swap(SkillLibrary::reload(&[dir.path().into()], &engine.library()).unwrap())).unwrap();
+    let changed = block_on(
+        engine.swap(SkillLibrary::reload(&[dir.path().into()], &engine.library()).unwrap()),
+    )
+    .unwrap();
     assert_eq!(changed, ["craftAxe"]);
-    assert_eq!(block_on(engine.run("craftAxe", vec![], LIMIT)).unwrap().result, json!(10));
+    assert_eq!(
+        block_on(engine.run("craftAxe", vec![], LIMIT))
+            .unwrap()
+            .result,
+        json!(10)
+    );
     // Deleting the newest makes the one before it active.
     std::fs::remove_file(code.join("craftAxeV10.js")).unwrap();
-    block_on(engine.swap(SkillLibrary::reload(&[dir.path().into()], &engine.library()).unwrap())).unwrap();
-    assert_eq!(block_on(engine.run("craftAxe", vec![], LIMIT)).unwrap().result, json!(20));
+    block_on(engine.swap(SkillLibrary::reload(&[dir.path().into()], &engine.library()).unwrap()))
+        .unwrap();
+    assert_eq!(
+        block_on(engine.run("craftAxe", vec![], LIMIT))
+            .unwrap()
+            .result,
+        json!(20)
+    );
 }
 
 #[test]
 fn a_file_broken_by_an_edit_keeps_its_last_good_version() {
     let dir = tempfile::tempdir().unwrap();
-    write_skills(dir.path(), &[("one", "async function one(bot) { return 1; }\n"), ("two", "async function two(bot) { return 2; }\n")]);
-    let engine = Engine::start(Arc::new(FakeBot::new()), SkillLibrary::load_dir(dir.path()).unwrap()).unwrap();
-    write_skills(dir.path(), &[("one", "async function one(bot) {\n  return (;\n}\n"), ("two", "async function two(bot) { return 22; }\n")]);
+    write_skills(
+        dir.path(),
+        &[
+            ("one", "async function one(bot) { return 1; }\n"),
+            ("two", "async function two(bot) { return 2; }\n"),
+        ],
+    );
+    let engine = Engine::start(
+        Arc::new(FakeBot::new()),
+        SkillLibrary::load_dir(dir.path()).unwrap(),
+    )
+    .unwrap();
+    write_skills(
+        dir.path(),
+        &[
+            ("one", "async function one(bot) {\n  return (;\n}\n"),
+            ("two", "async function two(bot) { return 22; }\n"),
+        ],
+    );
     let library = SkillLibrary::reload(&[dir.path().into()], &engine.library()).unwrap();
     let errors: Vec<String> = library.errors().map(ToString::to_string).collect();
-    assert!(errors.len() == 1 && errors[0].contains("one.js:2: error:"), "{errors:?}");
+    assert!(
+        errors.len() == 1 && errors[0].contains("one.js:2: error:"),
+        "{errors:?}"
+    );
     assert_eq!(block_on(engine.swap(library)).unwrap(), ["two"]);
-    assert_eq!(block_on(engine.run("one", vec![], LIMIT)).unwrap().result, json!(1));
-    assert_eq!(block_on(engine.run("two", vec![], LIMIT)).unwrap().result, json!(22));
+    assert_eq!(
+        block_on(engine.run("one", vec![], LIMIT)).unwrap().result,
+        json!(1)
+    );
+    assert_eq!(
+        block_on(engine.run("two", vec![], LIMIT)).unwrap().result,
+        json!(22)
+    );
 }
 
 #[test]
@@ -178,11 +282,19 @@ async function watchCow(bot) {
     let pusher = bot.clone();
     let feeder = std::thread::spawn(move || {
         std::thread::sleep(std::time::Duration::from_millis(200));
-        pusher.push_event(protocol::BotEvent::EntityGone { id: 7, name: "cow".into() });
+        pusher.push_event(protocol::BotEvent::EntityGone {
+            id: 7,
+            name: "cow".into(),
+        });
     });
     let outcome = block_on(engine.run("watchCow", vec![], LIMIT)).unwrap();
     feeder.join().unwrap();
-    assert_eq!(outcome.result, json!({ "same": true, "goneIsTheSame": true }), "{:?}", outcome.error);
+    assert_eq!(
+        outcome.result,
+        json!({ "same": true, "goneIsTheSame": true }),
+        "{:?}",
+        outcome.error
+    );
 }
 
 #[test]
@@ -198,7 +310,12 @@ async function startFight(bot) {
     let (bot, engine, _dir) = start(&[("startFight", skill)]);
     bot.add_entity(mob(9, "zombie", 2.0));
     let outcome = block_on(engine.run("startFight", vec![], LIMIT)).unwrap();
-    assert_eq!(outcome.result, json!({ "attacking": true, "after": null }), "{:?}", outcome.error);
+    assert_eq!(
+        outcome.result,
+        json!({ "attacking": true, "after": null }),
+        "{:?}",
+        outcome.error
+    );
 }
 
 #[test]
@@ -222,5 +339,10 @@ async function pickUp(bot) {
     });
     let outcome = block_on(engine.run("pickUp", vec![], LIMIT)).unwrap();
     pickup.join().unwrap();
-    assert_eq!(outcome.result, json!({ "at": [5, 0, 0], "stillThere": false }), "{:?}", outcome.error);
+    assert_eq!(
+        outcome.result,
+        json!({ "at": [5, 0, 0], "stillThere": false }),
+        "{:?}",
+        outcome.error
+    );
 }

@@ -50,7 +50,10 @@ pub struct Layout {
 #[derive(Debug, thiserror::Error)]
 pub enum LayoutError {
     #[error("cannot read skill folder {path}: {source}")]
-    Read { path: PathBuf, source: std::io::Error },
+    Read {
+        path: PathBuf,
+        source: std::io::Error,
+    },
     #[error(
         "{path}: no skills found: no *.js files in it, and none of the folders a Voyager or Odyssey library keeps its code in \
          (primitive/, compositional/, code/, or one of those under skill/)"
@@ -64,19 +67,38 @@ impl Layout {
     /// Finds the layout of `dir`.
     pub fn find(dir: &Path) -> Result<Layout, LayoutError> {
         // Absolute paths make error locations usable from any working directory.
-        let root = std::fs::canonicalize(dir).map_err(|source| LayoutError::Read { path: dir.to_path_buf(), source })?;
+        let root = std::fs::canonicalize(dir).map_err(|source| LayoutError::Read {
+            path: dir.to_path_buf(),
+            source,
+        })?;
         if !js_files(&root)?.is_empty() {
-            return Ok(Layout::with_extras(root.clone(), LayoutKind::Folder, vec![root]));
+            return Ok(Layout::with_extras(
+                root.clone(),
+                LayoutKind::Folder,
+                vec![root],
+            ));
         }
-        let odyssey: Vec<PathBuf> = ODYSSEY_CODE_DIRS.iter().map(|name| root.join(name)).filter(|dir| dir.is_dir()).collect();
+        let odyssey: Vec<PathBuf> = ODYSSEY_CODE_DIRS
+            .iter()
+            .map(|name| root.join(name))
+            .filter(|dir| dir.is_dir())
+            .collect();
         if !odyssey.is_empty() {
             return Ok(Layout::with_extras(root, LayoutKind::OdysseyRoot, odyssey));
         }
         let code = root.join(VOYAGER_CODE_DIR);
         if code.is_dir() {
-            return Ok(Layout::with_extras(root, LayoutKind::VoyagerRoot, vec![code]));
+            return Ok(Layout::with_extras(
+                root,
+                LayoutKind::VoyagerRoot,
+                vec![code],
+            ));
         }
-        for nested in NESTED_ROOTS.iter().map(|name| root.join(name)).filter(|dir| dir.is_dir()) {
+        for nested in NESTED_ROOTS
+            .iter()
+            .map(|name| root.join(name))
+            .filter(|dir| dir.is_dir())
+        {
             if let Ok(layout) = Layout::find(&nested) {
                 return Ok(layout);
             }
@@ -87,7 +109,13 @@ impl Layout {
     fn with_extras(root: PathBuf, kind: LayoutKind, code_dirs: Vec<PathBuf>) -> Layout {
         let description_dir = Some(root.join("description")).filter(|dir| dir.is_dir());
         let skills_json = Some(root.join("skills.json")).filter(|file| file.is_file());
-        Layout { root, kind, code_dirs, description_dir, skills_json }
+        Layout {
+            root,
+            kind,
+            code_dirs,
+            description_dir,
+            skills_json,
+        }
     }
 
     /// The skill files, in load order: folder by folder, and within a folder by name with
@@ -108,9 +136,15 @@ impl Layout {
     pub fn descriptions(&self) -> Result<BTreeMap<String, String>, LayoutError> {
         let mut descriptions = BTreeMap::new();
         if let Some(path) = &self.skills_json {
-            let text = std::fs::read_to_string(path).map_err(|source| LayoutError::Read { path: path.clone(), source })?;
-            let entries: BTreeMap<String, SkillsJsonEntry> = serde_json::from_str(&text)
-                .map_err(|err| LayoutError::SkillsJson { path: path.clone(), message: format!("not a skills.json ({err})") })?;
+            let text = std::fs::read_to_string(path).map_err(|source| LayoutError::Read {
+                path: path.clone(),
+                source,
+            })?;
+            let entries: BTreeMap<String, SkillsJsonEntry> =
+                serde_json::from_str(&text).map_err(|err| LayoutError::SkillsJson {
+                    path: path.clone(),
+                    message: format!("not a skills.json ({err})"),
+                })?;
             for (name, entry) in entries {
                 let text = description_text(&entry.description);
                 if !text.is_empty() {
@@ -119,13 +153,20 @@ impl Layout {
             }
         }
         if let Some(dir) = &self.description_dir {
-            let entries = std::fs::read_dir(dir).map_err(|source| LayoutError::Read { path: dir.clone(), source })?;
+            let entries = std::fs::read_dir(dir).map_err(|source| LayoutError::Read {
+                path: dir.clone(),
+                source,
+            })?;
             for path in entries.filter_map(|entry| entry.ok().map(|entry| entry.path())) {
-                let (Some(name), true) = (path.file_stem().and_then(|stem| stem.to_str()), path.extension().is_some_and(|ext| ext == "txt"))
-                else {
+                let (Some(name), true) = (
+                    path.file_stem().and_then(|stem| stem.to_str()),
+                    path.extension().is_some_and(|ext| ext == "txt"),
+                ) else {
                     continue;
                 };
-                let text = std::fs::read_to_string(&path).map(|text| description_text(&text)).unwrap_or_default();
+                let text = std::fs::read_to_string(&path)
+                    .map(|text| description_text(&text))
+                    .unwrap_or_default();
                 if !text.is_empty() {
                     descriptions.insert(name.to_string(), text);
                 }
@@ -169,17 +210,25 @@ pub fn description_text(raw: &str) -> String {
 
 /// `craftAxeV2.js` sorts as (`craftAxe`, 2), `craftAxe.js` as (`craftAxe`, 1).
 fn version_key(path: &Path) -> (String, u32) {
-    let stem = path.file_stem().and_then(|stem| stem.to_str()).unwrap_or_default();
+    let stem = path
+        .file_stem()
+        .and_then(|stem| stem.to_str())
+        .unwrap_or_default();
     let digits = stem.len() - stem.trim_end_matches(|c: char| c.is_ascii_digit()).len();
     let (base, number) = stem.split_at(stem.len() - digits);
     match (base.strip_suffix('V'), number.parse::<u32>()) {
-        (Some(base), Ok(version)) if !base.is_empty() && version >= 2 => (base.to_string(), version),
+        (Some(base), Ok(version)) if !base.is_empty() && version >= 2 => {
+            (base.to_string(), version)
+        }
         _ => (stem.to_string(), 1),
     }
 }
 
 fn js_files(dir: &Path) -> Result<Vec<PathBuf>, LayoutError> {
-    let entries = std::fs::read_dir(dir).map_err(|source| LayoutError::Read { path: dir.to_path_buf(), source })?;
+    let entries = std::fs::read_dir(dir).map_err(|source| LayoutError::Read {
+        path: dir.to_path_buf(),
+        source,
+    })?;
     let mut found: Vec<PathBuf> = entries
         .filter_map(|entry| entry.ok().map(|entry| entry.path()))
         .filter(|path| path.extension().is_some_and(|ext| ext == "js") && path.is_file())
@@ -204,16 +253,42 @@ mod tests {
 
     #[test]
     fn rewrites_sort_after_the_skill_they_rewrite() {
-        let mut names = vec!["craftAxeV10.js", "craftAxeV2.js", "craftAxe.js", "craftAxeHead.js", "mineV.js", "craftItem.js"];
+        let mut names = vec![
+            "craftAxeV10.js",
+            "craftAxeV2.js",
+            "craftAxe.js",
+            "craftAxeHead.js",
+            "mineV.js",
+            "craftItem.js",
+        ];
         names.sort_by_key(|name| version_key(Path::new(name)));
-        assert_eq!(names, ["craftAxe.js", "craftAxeV2.js", "craftAxeV10.js", "craftAxeHead.js", "craftItem.js", "mineV.js"]);
+        assert_eq!(
+            names,
+            [
+                "craftAxe.js",
+                "craftAxeV2.js",
+                "craftAxeV10.js",
+                "craftAxeHead.js",
+                "craftItem.js",
+                "mineV.js"
+            ]
+        );
     }
 
     #[test]
     fn descriptions_in_each_style_come_out_as_words() {
         let stub = "async function craftAxe(bot) {\n    // The function crafts a wooden axe.\n    // It needs planks and sticks.\n}";
-        assert_eq!(description_text(stub), "The function crafts a wooden axe. It needs planks and sticks.");
-        assert_eq!(description_text("Name: mineDiamond; Description: Mine one diamond.\n"), "Mine one diamond.");
-        assert_eq!(description_text("  Craft a stone pickaxe.\n"), "Craft a stone pickaxe.");
+        assert_eq!(
+            description_text(stub),
+            "The function crafts a wooden axe. It needs planks and sticks."
+        );
+        assert_eq!(
+            description_text("Name: mineDiamond; Description: Mine one diamond.\n"),
+            "Mine one diamond."
+        );
+        assert_eq!(
+            description_text("  Craft a stone pickaxe.\n"),
+            "Craft a stone pickaxe."
+        );
     }
 }

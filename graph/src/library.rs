@@ -1,7 +1,7 @@
 //! Skill folders read statically: every top-level function of every `*.js` file is a skill.
 //! A file with `skill({ ... })` is in odyssey's format (its metadata belongs to the function
 //! named like the file); one without is in Voyager/Odyssey format, described by the library's
-//! `description/NAME.txt` or `skills.json` ([`Layout`]).
+//! `description/NAME.txt` or `skills.json` ([`crate::Layout`]).
 
 use std::collections::BTreeMap;
 use std::fmt;
@@ -9,7 +9,7 @@ use std::path::PathBuf;
 
 use serde::Serialize;
 
-use crate::layout::{Layout, LayoutError};
+use crate::layout::LayoutError;
 use crate::scan::{self, BotMember, FreeName, ScanError};
 use crate::{Problem, SkillMeta};
 
@@ -56,19 +56,16 @@ pub struct Library {
 }
 
 impl Library {
-    /// Reads the skill files of each folder, in order (see [`Layout`]). Files that do not parse
+    /// Reads the skill files of each folder, in order (see [`crate::Layout`]). Files that do not parse
     /// are left out and reported as problems; see [`crate::load`] for the checked library.
     pub fn load(dirs: &[PathBuf]) -> Result<(Library, Vec<Problem>), LayoutError> {
+        let sources = crate::load::read(dirs)?;
         let mut library = Library::default();
         let mut problems = Vec::new();
-        for dir in dirs {
-            let layout = Layout::find(dir)?;
-            let descriptions = layout.descriptions()?;
-            for path in layout.files()? {
-                match std::fs::read_to_string(&path) {
-                    Ok(source) => library.add_file(path, source, &descriptions, &mut problems),
-                    Err(err) => problems.push(Problem::error(&path, 0, format!("cannot read: {err}"))),
-                }
+        for (path, text, layout) in sources.files {
+            match text {
+                Ok(source) => library.add_file(path, source, &sources.descriptions[layout], &mut problems),
+                Err(err) => problems.push(Problem::error(&path, 0, err)),
             }
         }
         Ok((library, problems))

@@ -66,43 +66,91 @@ impl Input {
     /// Moves to the next version worth trying after this one had errors.
     fn fall_back(&mut self) {
         self.version = match (self.version, &self.previous) {
-            (Version::Current, Some(previous)) if self.current.as_deref().ok() != Some(previous.as_str()) => Version::Previous,
+            (Version::Current, Some(previous))
+                if self.current.as_deref().ok() != Some(previous.as_str()) =>
+            {
+                Version::Previous
+            }
             _ => Version::LeftOut,
         };
     }
 }
 
-/// Reads and checks the library of `dirs`. `previous` gives the last good source of a file
-/// (the active library's, on a reload), used in place of a current version with errors.
-pub fn load(dirs: &[PathBuf], previous: &dyn Fn(&Path) -> Option<String>) -> Result<Loaded, LayoutError> {
-    let mut layouts = Vec::new();
-    let mut descriptions = Vec::new();
-    let mut inputs = Vec::new();
+/// What the folders given hold, read once: their layouts, their descriptions, and each
+/// skill file in load order with its text (or why it cannot be read) and its folder's index.
+pub(crate) struct Sources {
+    pub layouts: Vec<Layout>,
+    pub descriptions: Vec<BTreeMap<String, String>>,
+    pub files: Vec<(PathBuf, Result<String, String>, usize)>,
+}
+
+pub(crate) fn read(dirs: &[PathBuf]) -> Result<Sources, LayoutError> {
+    let mut sources = Sources {
+        layouts: Vec::new(),
+        descriptions: Vec::new(),
+        files: Vec::new(),
+    };
     for dir in dirs {
         let layout = Layout::find(dir)?;
-        descriptions.push(layout.descriptions()?);
+        sources.descriptions.push(layout.descriptions()?);
         for path in layout.files()? {
-            let current = std::fs::read_to_string(&path).map_err(|err| format!("cannot read: {err}"));
-            let version = if current.is_ok() { Version::Current } else { Version::Previous };
-            let previous = previous(&path);
-            let mut input = Input { path, current, previous, layout: layouts.len(), version };
-            if input.previous.is_none() && version == Version::Previous {
-                input.version = Version::LeftOut;
-            }
-            inputs.push(input);
+            let text = std::fs::read_to_string(&path).map_err(|err| format!("cannot read: {err}"));
+            sources.files.push((path, text, sources.layouts.len()));
         }
-        layouts.push(layout);
+        sources.layouts.push(layout);
     }
+    Ok(sources)
+}
+
+/// Reads and checks the library of `dirs`. `previous` gives the last good source of a file
+/// (the active library's, on a reload), used in place of a current version with errors.
+pub fn load(
+    dirs: &[PathBuf],
+    previous: &dyn Fn(&Path) -> Option<String>,
+) -> Result<Loaded, LayoutError> {
+    let Sources {
+        layouts,
+        descriptions,
+        files,
+    } = read(dirs)?;
+    let mut inputs: Vec<Input> = files
+        .into_iter()
+        .map(|(path, current, layout)| {
+            let previous = previous(&path);
+            let mut input = Input {
+                path,
+                current,
+                previous,
+                layout,
+                version: Version::Current,
+            };
+            if input.current.is_err() {
+                input.fall_back();
+            }
+            input
+        })
+        .collect();
     let mut errors: Vec<Problem> = inputs
         .iter()
-        .filter_map(|input| input.current.as_ref().err().map(|err| Problem::error(&input.path, 0, err.clone())))
+        .filter_map(|input| {
+            input
+                .current
+                .as_ref()
+                .err()
+                .map(|err| Problem::error(&input.path, 0, err.clone()))
+        })
         .collect();
     loop {
         let mut library = Library::default();
         let mut problems = Vec::new();
         for input in &inputs {
             if let Some(source) = input.source() {
-                library.add_file(input.path.clone(), source.to_string(), &descriptions[input.layout], &mut problems);
+                library.add_file(
+                    input.path.clone(),
+                    source.to_string(),
+                    &descriptions[input.layout],
+                    &mut problems,
+                );
             }
         }
         // A file's own errors first: a skill that calls one in a file that does not parse is
@@ -112,9 +160,16 @@ pub fn load(dirs: &[PathBuf], previous: &dyn Fn(&Path) -> Option<String>) -> Res
         if !own_errors {
             problems.extend(more);
         }
-        let bad: BTreeSet<PathBuf> = problems.iter().filter(|p| p.is_error()).map(|p| p.file.clone()).collect();
+        let bad: BTreeSet<PathBuf> = problems
+            .iter()
+            .filter(|p| p.is_error())
+            .map(|p| p.file.clone())
+            .collect();
         let mut fell_back = false;
-        for input in inputs.iter_mut().filter(|input| input.version != Version::LeftOut && bad.contains(&input.path)) {
+        for input in inputs
+            .iter_mut()
+            .filter(|input| input.version != Version::LeftOut && bad.contains(&input.path))
+        {
             input.fall_back();
             fell_back = true;
         }
@@ -127,16 +182,28 @@ pub fn load(dirs: &[PathBuf], previous: &dyn Fn(&Path) -> Option<String>) -> Res
             continue;
         }
         // What is left checks clean (or its errors name no file of the library).
-        let kept_previous: Vec<PathBuf> =
-            inputs.iter().filter(|input| input.version == Version::Previous).map(|input| input.path.clone()).collect();
+        let kept_previous: Vec<PathBuf> = inputs
+            .iter()
+            .filter(|input| input.version == Version::Previous)
+            .map(|input| input.path.clone())
+            .collect();
         let mut all: Vec<Problem> = errors;
         all.extend(problems.into_iter().filter(|p| !p.is_error()));
         for path in &kept_previous {
-            all.push(Problem::note(path, 0, "has errors: its last good version stays active until they are fixed".to_string()));
+            all.push(Problem::note(
+                path,
+                0,
+                "has errors: its last good version stays active until they are fixed".to_string(),
+            ));
         }
         sort(&mut all);
         let sources = reports(&layouts, &inputs, &graph);
-        return Ok(Loaded { graph, problems: all, sources, kept_previous });
+        return Ok(Loaded {
+            graph,
+            problems: all,
+            sources,
+            kept_previous,
+        });
     }
 }
 
@@ -146,7 +213,10 @@ pub fn sort(problems: &mut [Problem]) {
 }
 
 fn reports(layouts: &[Layout], inputs: &[Input], graph: &SkillGraph) -> Vec<SourceReport> {
-    let layout_of: HashMap<&Path, usize> = inputs.iter().map(|input| (input.path.as_path(), input.layout)).collect();
+    let layout_of: HashMap<&Path, usize> = inputs
+        .iter()
+        .map(|input| (input.path.as_path(), input.layout))
+        .collect();
     let mut reports: Vec<SourceReport> = layouts
         .iter()
         .enumerate()
@@ -155,11 +225,16 @@ fn reports(layouts: &[Layout], inputs: &[Input], graph: &SkillGraph) -> Vec<Sour
             skills: 0,
             described: 0,
             formats: BTreeSet::new(),
-            left_out: inputs.iter().filter(|input| input.layout == index && input.version == Version::LeftOut).count(),
+            left_out: inputs
+                .iter()
+                .filter(|input| input.layout == index && input.version == Version::LeftOut)
+                .count(),
         })
         .collect();
     for skill in graph.library.skills.values() {
-        let Some(&index) = layout_of.get(skill.file.as_path()) else { continue };
+        let Some(&index) = layout_of.get(skill.file.as_path()) else {
+            continue;
+        };
         let report = &mut reports[index];
         report.skills += 1;
         report.described += usize::from(!skill.meta.description.is_empty());
@@ -175,10 +250,21 @@ impl fmt::Display for SourceReport {
             .layout
             .code_dirs
             .iter()
-            .map(|dir| dir.strip_prefix(&self.layout.root).map_or_else(|_| dir.display().to_string(), |rel| format!("{}/", rel.display())))
+            .map(|dir| {
+                dir.strip_prefix(&self.layout.root).map_or_else(
+                    |_| dir.display().to_string(),
+                    |rel| format!("{}/", rel.display()),
+                )
+            })
             .filter(|dir| dir != "/")
             .collect();
-        write!(f, "{} skills from {} ({}", self.skills, self.layout.root.display(), self.layout.kind)?;
+        write!(
+            f,
+            "{} skills from {} ({}",
+            self.skills,
+            self.layout.root.display(),
+            self.layout.kind
+        )?;
         if !dirs.is_empty() {
             write!(f, ": {}", dirs.join(", "))?;
         }
@@ -195,5 +281,9 @@ impl fmt::Display for SourceReport {
 
 /// The sources, the last good source of each file, by path.
 pub fn sources_by_path(library: &Library) -> BTreeMap<PathBuf, String> {
-    library.files.iter().map(|file| (file.path.clone(), file.source.clone())).collect()
+    library
+        .files
+        .iter()
+        .map(|file| (file.path.clone(), file.source.clone()))
+        .collect()
 }

@@ -26,7 +26,11 @@ pub fn start(skills: &[(&str, &str)]) -> (Arc<FakeBot>, Engine, tempfile::TempDi
 }
 
 pub fn block_on<T>(future: impl std::future::Future<Output = T>) -> T {
-    tokio::runtime::Builder::new_current_thread().enable_all().build().unwrap().block_on(future)
+    tokio::runtime::Builder::new_current_thread()
+        .enable_all()
+        .build()
+        .unwrap()
+        .block_on(future)
 }
 
 /// A living entity on the x axis with 20 health, as the fake bot's world holds them.
@@ -43,4 +47,3 @@ pub fn mob(id: i32, name: &str, x: f64) -> protocol::EntityInfo {
         biting: None,
     }
 }
-
