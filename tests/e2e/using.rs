@@ -15,7 +15,11 @@ async function useThings(bot) {
   const walkTo = (entity) => bot.pathfinder.goto(new GoalNear(entity.position.x, entity.position.y, entity.position.z, 2));
   const wool = () => bot.inventory.count("white_wool");
   for (const give of ["bucket 2", "shears 1", "wooden_hoe 1", "wheat_seeds 1", "wheat 2", "fishing_rod 1"]) bot.chat(`/give @s ${give}`);
-  await bot.waitForTicks(10);
+  // A loaded machine may take a moment to answer (the herds' spawn packets too): poll, as for
+  // everything below.
+  const until = async (done, ticks = 60) => { for (let tick = 0; tick < ticks && !done(); tick++) await bot.waitForTicks(1); };
+  const cows = () => Object.values(bot.entities).filter((entity) => entity.name === "cow");
+  await until(() => cows().length >= 2 && nearest("sheep") && bot.inventory.count("fishing_rod") > 0, 400);
   const seen = {};
 
   // useOn: a bucket on a cow gives one milk bucket (the client's double interact counts once).
@@ -23,14 +27,11 @@ async function useThings(bot) {
   await walkTo(cow);
   await bot.equip("bucket", "hand");
   await bot.useOn(cow);
-  // A loaded machine may take a moment to answer: poll, as for everything below.
-  const until = async (done) => { for (let tick = 0; tick < 60 && !done(); tick++) await bot.waitForTicks(1); };
   await until(() => bot.inventory.count("milk_bucket") > 0);
   await bot.waitForTicks(5);
   seen.milk = [bot.inventory.count("milk_bucket"), bot.inventory.count("bucket")];
 
   // activateEntity: wheat on two cows makes a calf.
-  const cows = () => Object.values(bot.entities).filter((entity) => entity.name === "cow");
   const before = cows().length;
   const [first, second] = cows().sort((a, b) => a.position.distanceTo(bot.entity.position) - b.position.distanceTo(bot.entity.position));
   await bot.equip("wheat", "hand");

@@ -10,7 +10,7 @@
 const fs = require('fs')
 const os = require('os')
 const path = require('path')
-const { liftVersionCheck, registerChunkCodec } = require('./lib/compat')
+const { liftVersionCheck, registerChunkCodec, cacheFluidLookups } = require('./lib/compat')
 
 const READY_LINE = 'odyssey-test-server ready'
 
@@ -39,6 +39,7 @@ function main () {
   const args = parseArgs(process.argv.slice(2))
   liftVersionCheck(args.version)
   registerChunkCodec(args.version)
+  cacheFluidLookups()
   const { createMCServer } = require('flying-squid')
 
   // A fresh world folder per start: flying-squid otherwise keeps players' positions and

@@ -30,4 +30,28 @@ function registerChunkCodec (version) {
   require.cache[modulePath].exports = patched
 }
 
-module.exports = { liftVersionCheck, registerChunkCodec }
+/**
+ * 26.1 chunk sections count their fluid blocks, and prismarine-chunk finds out whether a state
+ * is a fluid by building a whole Block (and its Biome) on every set: most of the test server's
+ * time went there, generating the chunks a bot sees. The answer depends on the state alone, so
+ * it is asked once per state; the section uses its Block for nothing else.
+ */
+function cacheFluidLookups () {
+  const modulePath = require.resolve('prismarine-chunk/src/pc/common/PaletteChunkSection.js')
+  const original = require(modulePath)
+  require.cache[modulePath].exports = (Block) => {
+    const known = new Map()
+    const fromStateId = (stateId) => {
+      let block = known.get(stateId)
+      if (block === undefined) {
+        const { name, isWaterlogged } = Block.fromStateId(stateId)
+        block = { name, isWaterlogged }
+        known.set(stateId, block)
+      }
+      return block
+    }
+    return original({ fromStateId })
+  }
+}
+
+module.exports = { liftVersionCheck, registerChunkCodec, cacheFluidLookups }
