@@ -15,7 +15,10 @@ const READY_TIMEOUT: Duration = Duration::from_secs(60);
 
 #[derive(Debug, thiserror::Error)]
 pub enum ServerError {
-    #[error("the bundled test server is not at {0} (set ODYSSEY_TEST_SERVER_DIR)")]
+    #[error(
+        "no server given, and the bundled test server is not at {0}: it is a development aid that lives in a checkout of odyssey \
+         (tests/server, found above the binary or named by ODYSSEY_TEST_SERVER_DIR); give --server HOST:PORT"
+    )]
     Missing(PathBuf),
     #[error("`npm ci` in {dir} failed ({status}); is Node.js with npm installed?")]
     Install { dir: PathBuf, status: String },
@@ -50,11 +53,19 @@ pub struct BundledServer {
 }
 
 impl BundledServer {
-    /// The server folder: `ODYSSEY_TEST_SERVER_DIR`, else `tests/server` of this source tree.
+    /// The server folder: `ODYSSEY_TEST_SERVER_DIR`, else `tests/server` of the checkout the
+    /// binary sits in (found in the folders above it, as for `target/debug/odyssey`); no path
+    /// of the build machine is compiled in, so a binary copied elsewhere says it has none.
     pub fn default_dir() -> PathBuf {
-        std::env::var_os("ODYSSEY_TEST_SERVER_DIR")
-            .map(PathBuf::from)
-            .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/server"))
+        if let Some(dir) = std::env::var_os("ODYSSEY_TEST_SERVER_DIR") {
+            return PathBuf::from(dir);
+        }
+        let exe_dir = std::env::current_exe().ok().and_then(|exe| exe.parent().map(Path::to_path_buf)).unwrap_or_default();
+        exe_dir
+            .ancestors()
+            .map(|dir| dir.join("tests/server"))
+            .find(|dir| dir.join("start.js").is_file())
+            .unwrap_or_else(|| exe_dir.join("tests/server"))
     }
 
     /// Installs the server's npm packages when missing, starts it on a free port and waits for

@@ -12,9 +12,9 @@ use tokenizers::{PaddingParams, Tokenizer, TruncationParams};
 
 use crate::retrieval::{Ranked, split_camel_case};
 
-/// Where `scripts/setup` puts the model in this source tree.
-pub const DEFAULT_MODEL_DIR: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../models/all-MiniLM-L6-v2");
-/// Names another model folder instead.
+/// The model's folder name wherever it is looked for.
+pub const MODEL_NAME: &str = "all-MiniLM-L6-v2";
+/// Names the model folder, after `--embedding-model` and before the places searched.
 pub const MODEL_DIR_VARIABLE: &str = "ODYSSEY_EMBEDDING_MODEL";
 /// The model was trained on sequences up to this long.
 const MAX_TOKENS: usize = 256;
@@ -25,6 +25,11 @@ const BATCH: usize = 32;
 pub enum EmbeddingError {
     #[error("no embedding model in {0} (scripts/setup installs it)")]
     Missing(PathBuf),
+    #[error(
+        "no embedding model found (looked in {}); put {MODEL_NAME} in the first of those, or give --embedding-model or ${MODEL_DIR_VARIABLE} (scripts/setup installs it in a checkout)",
+        .0.iter().map(|dir| dir.display().to_string()).collect::<Vec<_>>().join(", ")
+    )]
+    NotFound(Vec<PathBuf>),
     #[error("the embedding model in {dir}: {message}")]
     Model { dir: PathBuf, message: String },
 }
@@ -37,9 +42,32 @@ pub struct Embedder {
 }
 
 impl Embedder {
-    /// The folder named by `ODYSSEY_EMBEDDING_MODEL`, or the one `scripts/setup` fills.
+    /// Where the model is, in this order: `given` (`--embedding-model`), `$ODYSSEY_EMBEDDING_MODEL`,
+    /// the user's data folder (`~/.local/share/odyssey/models/`), then a `models/` folder next to
+    /// the binary or in a folder above it (a checkout's `models/`, where `scripts/setup` puts it,
+    /// for `target/debug/odyssey`). Nothing of the build machine is compiled in. A folder named
+    /// by the flag or the variable is taken as the answer even if it is empty, so a wrong one
+    /// is reported rather than passed over.
+    pub fn locate(given: Option<&Path>) -> Result<PathBuf, EmbeddingError> {
+        if let Some(dir) = given.map(Path::to_path_buf).or_else(|| std::env::var_os(MODEL_DIR_VARIABLE).map(PathBuf::from)) {
+            return Ok(dir);
+        }
+        let searched = Self::search_path();
+        searched.iter().find(|dir| dir.join("model.safetensors").is_file()).cloned().ok_or(EmbeddingError::NotFound(searched))
+    }
+
+    /// The folders `locate` searches when neither the flag nor the variable names one.
+    pub fn search_path() -> Vec<PathBuf> {
+        let mut dirs: Vec<PathBuf> = dirs::data_dir().map(|data| data.join("odyssey/models").join(MODEL_NAME)).into_iter().collect();
+        if let Some(exe_dir) = std::env::current_exe().ok().and_then(|exe| exe.parent().map(Path::to_path_buf)) {
+            dirs.extend(exe_dir.ancestors().map(|dir| dir.join("models").join(MODEL_NAME)));
+        }
+        dirs
+    }
+
+    /// `locate`'s answer, or the first place searched (for loading to report as missing).
     pub fn default_dir() -> PathBuf {
-        std::env::var_os(MODEL_DIR_VARIABLE).map(PathBuf::from).unwrap_or_else(|| PathBuf::from(DEFAULT_MODEL_DIR))
+        Self::locate(None).unwrap_or_else(|_| Self::search_path().into_iter().next().unwrap_or_else(|| PathBuf::from(MODEL_NAME)))
     }
 
     /// Loads `config.json`, `tokenizer.json` and `model.safetensors` from `dir`.
@@ -102,10 +130,10 @@ impl Embedder {
     }
 }
 
-/// Where skill vectors are kept between runs: `$XDG_CACHE_HOME/odyssey` or `~/.cache/odyssey`.
+/// Where skill vectors are kept between runs: the user's cache folder (`$XDG_CACHE_HOME/odyssey`
+/// or `~/.cache/odyssey` on Linux).
 pub fn default_cache() -> Option<PathBuf> {
-    let base = std::env::var_os("XDG_CACHE_HOME").map(PathBuf::from).or_else(|| std::env::home_dir().map(|home| home.join(".cache")))?;
-    Some(base.join("odyssey").join("skill-vectors.json"))
+    Some(dirs::cache_dir()?.join("odyssey").join("skill-vectors.json"))
 }
 
 /// Vectors by the text they embed, for one model.
@@ -204,7 +232,7 @@ mod tests {
 
     /// Needs the model `scripts/setup` installs.
     fn bundled() -> EmbeddingIndex {
-        let (library, _) = graph::Library::load(&[PathBuf::from(crate::DEFAULT_SKILLS_DIR)]).unwrap();
+        let (library, _) = graph::Library::load(&[PathBuf::from(graph::builtin::DIR)]).unwrap();
         let embedder = Embedder::load(&Embedder::default_dir()).unwrap_or_else(|err| panic!("{err}"));
         EmbeddingIndex::new(embedder, &graph::SkillGraph::build(library).0, None).unwrap()
     }
@@ -231,7 +259,7 @@ mod tests {
 
     #[test]
     fn cached_vectors_are_those_embedded_and_follow_edits() {
-        let (library, _) = graph::Library::load(&[PathBuf::from(crate::DEFAULT_SKILLS_DIR)]).unwrap();
+        let (library, _) = graph::Library::load(&[PathBuf::from(graph::builtin::DIR)]).unwrap();
         let graph = graph::SkillGraph::build(library.clone()).0;
         let dir = tempfile::tempdir().unwrap();
         let cache = dir.path().join("vectors.json");

@@ -21,6 +21,7 @@ pub struct ExecRequest {
     /// The bundled server's world, when it is started.
     pub world: World,
     pub username: String,
+    pub auth: protocol::Auth,
     pub skills_dirs: Vec<PathBuf>,
     pub time_limit: Duration,
     /// Run the skill's unmet prerequisites first, as the graph plans them.
@@ -71,6 +72,7 @@ pub async fn connect(
     server: Option<&str>,
     world: World,
     username: &str,
+    auth: &protocol::Auth,
 ) -> Result<(Option<BundledServer>, String, Arc<Bot>), ExecError> {
     let bundled = match server {
         Some(_) => None,
@@ -80,7 +82,8 @@ pub async fn connect(
         }
     };
     let address = server.map(str::to_string).unwrap_or_else(|| bundled.as_ref().expect("started").address());
-    let bot = Arc::new(Bot::connect(ConnectOptions::new(&address, username)).await?);
+    let options = ConnectOptions { auth: auth.clone(), ..ConnectOptions::new(&address, username) };
+    let bot = Arc::new(Bot::connect(options).await?);
     Ok((bundled, address, bot))
 }
 
@@ -88,7 +91,7 @@ pub async fn connect(
 pub async fn exec(request: ExecRequest) -> Result<ExecReport, ExecError> {
     let started = Instant::now();
     let library = crate::library::load(&request.skills_dirs)?;
-    let (_bundled, address, bot) = connect(request.server.as_deref(), request.world, &request.username).await?;
+    let (_bundled, address, bot) = connect(request.server.as_deref(), request.world, &request.username, &request.auth).await?;
     let engine = Arc::new(Engine::start(bot.clone(), library)?);
     let _inspector = inspect(request.inspect.as_ref(), InspectedMode::Exec, &request.username, &address, &engine, &bot).await?;
     let inventory_before = bot.inventory()?;

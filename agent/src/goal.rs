@@ -125,7 +125,7 @@ mod tests {
     use super::*;
 
     fn bundled() -> SkillGraph {
-        let (library, _) = graph::Library::load(&[std::path::PathBuf::from(crate::DEFAULT_SKILLS_DIR)]).unwrap();
+        let (library, _) = graph::Library::load(&[std::path::PathBuf::from(graph::builtin::DIR)]).unwrap();
         SkillGraph::build(library).0
     }
 

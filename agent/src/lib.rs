@@ -4,6 +4,7 @@ pub mod actor;
 pub mod perf;
 pub mod benchmark;
 pub mod bundled_server;
+pub mod config;
 pub mod critic;
 pub mod embedding;
 pub mod exec;
@@ -12,8 +13,10 @@ pub mod inspect;
 pub mod inspector;
 pub mod library;
 pub mod llm;
+pub mod logging;
 pub mod observation;
 pub mod planner;
+pub mod progress;
 pub mod prompts;
 pub mod reload;
 pub mod retrieval;
@@ -21,5 +24,8 @@ pub mod run;
 pub mod serve;
 pub mod trace;
 
-/// The bundled skill library of this source tree.
-pub const DEFAULT_SKILLS_DIR: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../skills-js");
+/// Where Microsoft accounts' tokens are cached: the user's cache folder
+/// (`~/.cache/odyssey/microsoft-accounts.json` on Linux), private to its owner.
+pub fn accounts_cache() -> std::path::PathBuf {
+    dirs::cache_dir().unwrap_or_else(std::env::temp_dir).join("odyssey").join("microsoft-accounts.json")
+}

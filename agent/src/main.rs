@@ -6,11 +6,27 @@ use std::time::Duration;
 
 use agent::bundled_server::World;
 use agent::exec::{ExecRequest, exec, parse_skill_arg};
-use clap::{Parser, Subcommand};
+use agent::progress::Progress;
+use clap::{CommandFactory, FromArgMatches, Parser, Subcommand};
 
 #[derive(Parser)]
-#[command(name = "odyssey", version, about = "Plays Minecraft through a library of JavaScript skills")]
+#[command(name = "odyssey", about = "Plays Minecraft through a library of JavaScript skills")]
 struct Cli {
+    /// A config file (TOML) whose values stand in for flags not given; without it, $ODYSSEY_CONFIG
+    /// or ./odyssey.toml when there is one. `odyssey config` shows what each key comes to.
+    // Read before the rest of the command line, by `agent::config::ConfigFile::find`.
+    #[arg(long = "config", global = true, value_name = "FILE")]
+    _config: Option<PathBuf>,
+    /// Say more on stderr: odyssey's debug events and its dependencies' info (twice: trace and
+    /// debug). RUST_LOG, when set, says exactly what to show instead.
+    #[arg(short, long, global = true, action = clap::ArgAction::Count)]
+    verbose: u8,
+    /// Say less on stderr: only warnings (twice: only errors).
+    #[arg(short, long, global = true, action = clap::ArgAction::Count, conflicts_with = "verbose")]
+    quiet: u8,
+    /// How stderr's log lines are written: text for a person, json for a log collector.
+    #[arg(long, global = true, value_enum, default_value = "text")]
+    log_format: agent::logging::LogFormat,
     #[command(subcommand)]
     command: Command,
 }
@@ -148,6 +164,9 @@ enum Command {
         #[command(flatten)]
         skills: SkillDirs,
     },
+    /// Print the effective configuration, key by key, with where each value came from (an
+    /// environment variable, the config file and its line, or odyssey's default); secrets masked.
+    Config,
     /// Print benchmark numbers: op round trips, engine and process start-up; `bench tasks`,
     /// `bench farming` and `bench explore` run the paper's agent benchmark.
     Bench {
@@ -259,7 +278,7 @@ impl BenchArgs {
             server: self.server.clone(),
             llm: self.llm.config()?,
             skills_dirs: self.skills.dirs.clone(),
-            embedding_model: self.embedding_model.clone().unwrap_or_else(agent::embedding::Embedder::default_dir),
+            embedding_model: self.embedding_model.clone(),
         })
     }
 }
@@ -302,6 +321,14 @@ enum SkillsCommand {
         #[command(flatten)]
         skills: SkillDirs,
     },
+    /// Write the library built into the binary to DIR as files to edit, then load them with
+    /// `--skills DIR` (hot reload watches them under `serve --watch` and `exec --watch`).
+    Export {
+        dir: PathBuf,
+        /// Overwrite files of the same names already in DIR.
+        #[arg(long)]
+        force: bool,
+    },
 }
 
 /// The language model, when there is one.
@@ -341,9 +368,14 @@ struct Connection {
     /// The server as HOST:PORT; without it the bundled test server is started.
     #[arg(long)]
     server: Option<String>,
-    /// Offline-mode username.
-    #[arg(long, default_value = "odyssey")]
+    /// The account: an offline-mode username, or with --auth microsoft the Microsoft account's
+    /// e-mail.
+    #[arg(long = "account", visible_alias = "username", default_value = "odyssey")]
     username: String,
+    /// offline for servers in offline mode; microsoft to sign in (a device code, printed on
+    /// stderr, the first time; the tokens are then cached in the user's cache folder).
+    #[arg(long, default_value = "offline", value_parser = ["offline", "microsoft"])]
+    auth: String,
     /// The bundled server's world: flat, or generated from --seed.
     #[arg(long, default_value = "flat", value_parser = ["flat", "generated"])]
     world: String,
@@ -357,9 +389,17 @@ impl Connection {
         if self.world == "generated" { World::Generated { seed: self.seed } } else { World::Flat }
     }
 
+    fn auth(&self) -> protocol::Auth {
+        match self.auth.as_str() {
+            "microsoft" => protocol::Auth::Microsoft { cache_file: agent::accounts_cache() },
+            _ => protocol::Auth::Offline,
+        }
+    }
+
     fn serve_options(self, skills: SkillDirs, timeout: f64) -> agent::serve::ServeOptions {
         agent::serve::ServeOptions {
             world: self.world(),
+            auth: self.auth(),
             server: self.server,
             username: self.username,
             skills_dirs: skills.dirs,
@@ -380,7 +420,7 @@ struct InspectArgs {
     #[arg(long, value_name = "HOST:PORT")]
     inspect: Option<std::net::SocketAddr>,
     /// The token viewers must give as ?token=...; needed to bind beyond loopback.
-    #[arg(long, env = "ODYSSEY_INSPECT_TOKEN", requires = "inspect", hide_env_values = true)]
+    #[arg(long, requires = "inspect")]
     inspect_token: Option<String>,
 }
 
@@ -392,22 +432,41 @@ impl InspectArgs {
 
 #[derive(clap::Args)]
 struct SkillDirs {
-    /// A skill folder, in odyssey's or Voyager's format; repeat it to load several side by side.
-    #[arg(long = "skills", default_value = agent::DEFAULT_SKILLS_DIR)]
+    /// A skill folder, in odyssey's or Voyager's format, in place of the library built into the
+    /// binary; repeat it to load several side by side, and name `builtin` among them to keep
+    /// the built-in library too (`--skills builtin --skills ./mine`).
+    #[arg(long = "skills", default_value = "builtin", value_parser = skill_dir)]
     dirs: Vec<PathBuf>,
+}
+
+/// A `--skills` value: a folder, or `builtin` for the library inside the binary.
+fn skill_dir(raw: &str) -> Result<PathBuf, String> {
+    match raw {
+        "" => Err("give a skill folder, or builtin".into()),
+        "builtin" | graph::builtin::DIR => Ok(PathBuf::from(graph::builtin::DIR)),
+        _ => Ok(PathBuf::from(raw)),
+    }
 }
 
 
 
 fn main() -> ExitCode {
-    tracing_subscriber::fmt()
-        .with_env_filter(
-            // Skills' console output is theirs to see: on stderr unless RUST_LOG says otherwise.
-            tracing_subscriber::EnvFilter::try_from_default_env().unwrap_or_else(|_| "warn,odyssey::skill=info".into()),
-        )
-        .with_writer(std::io::stderr)
-        .init();
-    let cli = Cli::parse();
+    let args: Vec<std::ffi::OsString> = std::env::args_os().collect();
+    let file = match agent::config::ConfigFile::find(&args).map(|path| agent::config::ConfigFile::read(&path)).transpose() {
+        Ok(file) => file,
+        Err(err) => {
+            eprintln!("odyssey: {err}");
+            return ExitCode::from(2);
+        }
+    };
+    // The built-in library's version is part of odyssey's.
+    let version: &'static str = Box::leak(format!("{} (built-in library: {})", env!("CARGO_PKG_VERSION"), graph::builtin::version()).into_boxed_str());
+    let command = agent::config::apply(Cli::command().version(version), file.as_ref());
+    let cli = match Cli::from_arg_matches(&command.clone().get_matches_from(&args)) {
+        Ok(cli) => cli,
+        Err(err) => err.exit(),
+    };
+    agent::logging::init(cli.verbose.min(8) as i8 - cli.quiet.min(8) as i8, cli.log_format);
     let runtime = tokio::runtime::Runtime::new().expect("tokio runtime");
     let code = match cli.command {
         Command::Exec { skill, args, connection, skills, timeout, watch: true, inspect, .. } => {
@@ -422,6 +481,7 @@ fn main() -> ExitCode {
                 skill,
                 args: args.iter().map(|arg| parse_skill_arg(arg)).collect(),
                 world: connection.world(),
+                auth: connection.auth(),
                 server: connection.server,
                 username: connection.username,
                 skills_dirs: skills.dirs,
@@ -470,10 +530,11 @@ fn main() -> ExitCode {
                 reconnect_tries,
                 reconnect_backoff: Duration::from_secs_f64(reconnect_backoff),
                 world: connection.world(),
+                auth: connection.auth(),
                 server: connection.server,
                 username: connection.username,
                 skills_dirs: skills.dirs,
-                embedding_model: embedding_model.unwrap_or_else(agent::embedding::Embedder::default_dir),
+                embedding_model,
                 reset_first: false,
                 finale: Vec::new(),
                 inspect,
@@ -493,7 +554,7 @@ fn main() -> ExitCode {
             let retriever = if bm25 {
                 agent::retrieval::Retriever::bm25_only(graph)
             } else {
-                let (retriever, note) = agent::retrieval::Retriever::new(graph, &embedding_model.unwrap_or_else(agent::embedding::Embedder::default_dir));
+                let (retriever, note) = agent::retrieval::Retriever::new(graph, embedding_model.as_deref());
                 if let Some(note) = note {
                     eprintln!("{note}");
                 }
@@ -509,6 +570,16 @@ fn main() -> ExitCode {
             }
             Ok(!ranked.is_empty())
         }),
+        Command::Skills { command: SkillsCommand::Export { dir, force } } => match graph::builtin::export(&dir, force) {
+            Ok(count) => {
+                eprintln!("wrote {count} skill files of the built-in library ({}) to {}", graph::builtin::version(), dir.display());
+                ExitCode::SUCCESS
+            }
+            Err(err) => {
+                eprintln!("odyssey skills export: {err}");
+                ExitCode::from(2)
+            }
+        },
         Command::Check { skills } => inspect(&skills, |graph, problems| {
             let (report, ok) = agent::inspect::check_report(graph, problems)?;
             print!("{report}");
@@ -533,6 +604,15 @@ fn main() -> ExitCode {
             }
             Ok(true)
         }),
+        Command::Config => {
+            match &file {
+                Some(file) => println!("# config file: {}", file.path.display()),
+                None => println!("# no config file (--config FILE, ${}, or ./{} when there is one)", agent::config::CONFIG_VARIABLE, agent::config::FILE_NAME),
+            }
+            println!("# flags given to a command override all of these");
+            print!("{}", agent::config::render(&agent::config::effective(&command, file.as_ref(), |name| std::env::var(name).ok())));
+            ExitCode::SUCCESS
+        }
         Command::Bench { suite: Some(suite), .. } => runtime.block_on(bench_suite(suite)),
         Command::Bench { process_runs, suite: None } => match runtime.block_on(agent::perf::run(process_runs)) {
             Ok(()) => ExitCode::SUCCESS,
@@ -554,30 +634,40 @@ async fn bench_suite(suite: BenchSuite) -> ExitCode {
         match suite {
             BenchSuite::Tasks { tasks, limit_minutes, common } => {
                 let options = common.options(tasks, &programmatic::TASKS, limit_minutes)?;
-                let progress = |run: &programmatic::TaskRun| {
-                    eprintln!("{} (seed {}): {:.1} s, {}", run.task, run.seed, run.seconds, run.error.as_deref().unwrap_or("done"));
-                };
-                let results = programmatic::run(&options, progress).await?;
+                let bar = Progress::new(options.tasks.len() * options.runs, "runs");
+                let results = programmatic::run(&options, |step| {
+                    bar.step(step, |run| format!("{} (seed {}): {:.1} s, {}", run.task, run.seed, run.seconds, run.error.as_deref().unwrap_or("done")))
+                })
+                .await?;
+                drop(bar);
                 print!("{}", programmatic::markdown(&results));
                 write_json(common.json.as_deref(), &results)
             }
             BenchSuite::Farming { tasks, limit_minutes, common } => {
                 let options = common.options(tasks, &farming::TASKS, limit_minutes)?;
-                let progress = |run: &farming::TaskRun| {
-                    let outcome = if run.success { "done" } else { "failed" };
-                    eprintln!("{} (seed {}): {:.1} s, {outcome}: {}", run.task, run.seed, run.seconds, run.ended);
-                };
-                let results = farming::run(&options, progress).await?;
+                let bar = Progress::new(options.tasks.len() * options.runs, "runs");
+                let results = farming::run(&options, |step| {
+                    bar.step(step, |run| {
+                        let outcome = if run.success { "done" } else { "failed" };
+                        format!("{} (seed {}): {:.1} s, {outcome}: {}", run.task, run.seed, run.seconds, run.ended)
+                    })
+                })
+                .await?;
+                drop(bar);
                 print!("{}", farming::markdown(&results));
                 write_json(common.json.as_deref(), &results)
             }
             BenchSuite::Combat { tasks, rounds, limit_minutes, common } => {
                 let options = combat::Options { suite: common.options(tasks, &combat::TASKS, limit_minutes)?, rounds };
-                let progress = |run: &combat::TaskRun| {
-                    let outcome = if run.success { "won" } else { "lost" };
-                    eprintln!("{} (seed {}): {outcome} in {} round(s)", run.task, run.seed, run.rounds.len());
-                };
-                let results = combat::run(&options, progress).await?;
+                let bar = Progress::new(options.suite.tasks.len() * options.suite.runs, "runs");
+                let results = combat::run(&options, |step| {
+                    bar.step(step, |run| {
+                        let outcome = if run.success { "won" } else { "lost" };
+                        format!("{} (seed {}): {outcome} in {} round(s)", run.task, run.seed, run.rounds.len())
+                    })
+                })
+                .await?;
+                drop(bar);
                 print!("{}", combat::markdown(&results));
                 write_json(common.json.as_deref(), &results)
             }
@@ -589,11 +679,13 @@ async fn bench_suite(suite: BenchSuite) -> ExitCode {
                     task_limit: Duration::from_secs_f64(task_minutes * 60.0),
                     setup: common.setup()?,
                 };
+                let bar = Progress::new(options.runs, "runs");
                 let report = |run: &exploration::Run| {
                     let items = run.progress.last().map_or(0, |last| last.distinct_items);
-                    eprintln!("seed {}: {} iterations, {items} distinct items; {}", run.seed, run.progress.len(), run.ended);
+                    bar.finished(&format!("seed {}: {} iterations, {items} distinct items; {}", run.seed, run.progress.len(), run.ended));
                 };
                 let results = exploration::run(&options, report).await?;
+                drop(bar);
                 print!("{}", exploration::markdown(&results));
                 if let Some(path) = &plot {
                     exploration::plot(&results, path).map_err(|err| anyhow::anyhow!("cannot draw {}: {err:#}", path.display()))?;

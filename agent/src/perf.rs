@@ -170,7 +170,7 @@ const PLAN_RUNS: u32 = 10_000;
 
 /// Building and checking the bundled library, and planning mineDiamond from nothing.
 fn skill_graph() -> anyhow::Result<()> {
-    let dirs = [std::path::PathBuf::from(crate::DEFAULT_SKILLS_DIR)];
+    let dirs = [std::path::PathBuf::from(graph::builtin::DIR)];
     let mut builds = Vec::new();
     let mut built = None;
     for _ in 0..GRAPH_RUNS {
@@ -199,7 +199,7 @@ fn skill_graph() -> anyhow::Result<()> {
 /// Top-1 and top-5 accuracy of skill retrieval over the labelled subgoals, for BM25 and for
 /// the sentence embeddings (when the model is installed).
 fn retrieval() -> anyhow::Result<()> {
-    let (graph, _) = crate::inspect::load(&[std::path::PathBuf::from(crate::DEFAULT_SKILLS_DIR)])?;
+    let (graph, _) = crate::inspect::load(&[std::path::PathBuf::from(graph::builtin::DIR)])?;
     let labelled = crate::retrieval::labelled_subgoals();
     let print = |retriever: &crate::retrieval::Retriever| {
         let started = Instant::now();
@@ -214,7 +214,7 @@ fn retrieval() -> anyhow::Result<()> {
         );
     };
     print(&crate::retrieval::Retriever::bm25_only(&graph));
-    match crate::retrieval::Retriever::new(&graph, &crate::embedding::Embedder::default_dir()) {
+    match crate::retrieval::Retriever::new(&graph, None) {
         (embeddings, None) => print(&embeddings),
         (_, Some(note)) => println!("skill retrieval, embeddings: not measured: {note}"),
     }
@@ -227,12 +227,7 @@ const RELOADS: usize = 10;
 /// watcher: one skill edited, and every file of the library rewritten at once.
 async fn hot_reload() -> anyhow::Result<()> {
     let dir = tempfile::tempdir()?;
-    for entry in std::fs::read_dir(crate::DEFAULT_SKILLS_DIR)? {
-        let path = entry?.path();
-        if path.extension().is_some_and(|ext| ext == "js") {
-            std::fs::copy(&path, dir.path().join(path.file_name().expect("a file")))?;
-        }
-    }
+    graph::builtin::export(dir.path(), false)?;
     let dirs = vec![dir.path().to_path_buf()];
     let engine = Arc::new(Engine::start(Arc::new(FakeBot::new()), SkillLibrary::load(&dirs)?)?);
     let reloader = Arc::new(crate::reload::Reloader::new(engine, dirs.clone()));

@@ -193,7 +193,7 @@ mod tests {
     use super::*;
 
     fn embedded_next(goal: &str, failed: &[String]) -> Decision {
-        let (library, _) = graph::Library::load(&[std::path::PathBuf::from(crate::DEFAULT_SKILLS_DIR)]).unwrap();
+        let (library, _) = graph::Library::load(&[std::path::PathBuf::from(graph::builtin::DIR)]).unwrap();
         let graph = SkillGraph::build(library).0;
         let mut observation = Observation::for_tests(&["grass_block"]);
         observation.inventory.clear();

@@ -87,7 +87,8 @@ pub fn watch(
         }
     })
     .map_err(|err| format!("cannot watch the skill folders: {err}"))?;
-    for dir in dirs {
+    // The built-in library is inside the binary: nothing on disk to watch.
+    for dir in dirs.iter().filter(|dir| !graph::builtin::is_builtin(dir)) {
         debouncer
             .watch(dir, RecursiveMode::Recursive)
             .map_err(|err| format!("cannot watch {}: {err}", dir.display()))?;

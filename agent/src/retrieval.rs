@@ -104,10 +104,11 @@ pub struct Retriever {
 }
 
 impl Retriever {
-    /// Embeddings from the model in `model_dir` when it loads; otherwise BM25 alone, with
-    /// the reason it stands in.
-    pub fn new(graph: &SkillGraph, model_dir: &std::path::Path) -> (Retriever, Option<String>) {
-        let embeddings = crate::embedding::Embedder::load(model_dir)
+    /// Embeddings from the model (in `model_dir`, or where `Embedder::locate` finds it) when
+    /// it loads; otherwise BM25 alone, with the reason it stands in.
+    pub fn new(graph: &SkillGraph, model_dir: Option<&std::path::Path>) -> (Retriever, Option<String>) {
+        let embeddings = crate::embedding::Embedder::locate(model_dir)
+            .and_then(|dir| crate::embedding::Embedder::load(&dir))
             .and_then(|embedder| crate::embedding::EmbeddingIndex::new(embedder, graph, crate::embedding::default_cache().as_deref()));
         let bm25 = Bm25::new(graph);
         match embeddings {
@@ -196,7 +197,7 @@ mod tests {
     use super::*;
 
     fn bundled() -> Bm25 {
-        let (library, _) = graph::Library::load(&[std::path::PathBuf::from(crate::DEFAULT_SKILLS_DIR)]).unwrap();
+        let (library, _) = graph::Library::load(&[std::path::PathBuf::from(graph::builtin::DIR)]).unwrap();
         Bm25::new(&SkillGraph::build(library).0)
     }
 

@@ -46,8 +46,9 @@ pub struct RunOptions {
     pub server: Option<String>,
     pub world: World,
     pub username: String,
+    pub auth: protocol::Auth,
     pub skills_dirs: Vec<PathBuf>,
-    pub embedding_model: PathBuf,
+    pub embedding_model: Option<PathBuf>,
     /// Run `respawnAndClear` before the first iteration: a clean start on a shared server.
     pub reset_first: bool,
     /// Skills run in order once the loop has ended, whatever its outcome (a benchmark's
@@ -207,8 +208,9 @@ impl Session {
         Ok(Session { bot, engine })
     }
 
-    async fn open(address: &str, username: &str, library: SkillLibrary, watchers: &Watchers) -> Result<Session, ExecError> {
-        Session::new(Arc::new(Bot::connect(ConnectOptions::new(address, username)).await?), library, watchers)
+    async fn open(address: &str, options: &RunOptions, library: SkillLibrary, watchers: &Watchers) -> Result<Session, ExecError> {
+        let connect = ConnectOptions { auth: options.auth.clone(), ..ConnectOptions::new(address, &options.username) };
+        Session::new(Arc::new(Bot::connect(connect).await?), library, watchers)
     }
 }
 
@@ -217,16 +219,18 @@ pub async fn run(options: RunOptions) -> Result<Summary, ExecError> {
     let library = crate::library::load(&options.skills_dirs)?;
     let graph = library.graph.clone();
     let (retriever, retriever_note) = match options.llm {
-        Some(_) => Retriever::new(&graph, &options.embedding_model),
+        Some(_) => Retriever::new(&graph, options.embedding_model.as_deref()),
         None => (Retriever::bm25_only(&graph), None),
     };
+    // Once per process: a benchmark starts a run per task and seed.
+    static SAID: std::sync::Once = std::sync::Once::new();
     if let Some(note) = &retriever_note {
-        tracing::warn!("{note}");
+        SAID.call_once(|| tracing::warn!("{note}"));
     }
     let llm = options.llm.clone().map(LlmClient::new);
     let model = llm.as_ref().map(|llm| llm.model().to_string()).unwrap_or_else(|| "none: the embedded planner".into());
     let mut trace = Trace::create(options.trace.as_deref()).map_err(ExecError::Trace)?;
-    let (_bundled, address, bot) = crate::exec::connect(options.server.as_deref(), options.world, &options.username).await?;
+    let (_bundled, address, bot) = crate::exec::connect(options.server.as_deref(), options.world, &options.username, &options.auth).await?;
     let inspector = match &options.inspect {
         Some(inspect) => Some(Inspector::start(inspect, InspectedMode::Run, &options.username, &address).await?),
         None => None,
@@ -500,7 +504,7 @@ async fn observe_or_reconnect(
     for tries in 1..=options.reconnect_tries {
         tokio::time::sleep(wait).await;
         wait = (wait * 2).min(MAX_BACKOFF);
-        match Session::open(address, &options.username, session.engine.library(), watchers).await {
+        match Session::open(address, options, session.engine.library(), watchers).await {
             Ok(fresh) => {
                 *deaths += session.bot.deaths();
                 *session = fresh;

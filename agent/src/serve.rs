@@ -26,6 +26,7 @@ pub struct ServeOptions {
     pub server: Option<String>,
     pub world: World,
     pub username: String,
+    pub auth: protocol::Auth,
     pub skills_dirs: Vec<PathBuf>,
     /// Reload when a file in the skill folders changes.
     pub watch: bool,
@@ -71,7 +72,7 @@ fn parse(line: &str, cause: &str) -> Option<Request> {
 
 pub async fn serve(options: ServeOptions) -> Result<(), ExecError> {
     let library = crate::library::load(&options.skills_dirs)?;
-    let (_bundled, address, bot) = crate::exec::connect(options.server.as_deref(), options.world, &options.username).await?;
+    let (_bundled, address, bot) = crate::exec::connect(options.server.as_deref(), options.world, &options.username, &options.auth).await?;
     let skills = library.graph.library.skills.len();
     let engine = Arc::new(Engine::start(bot.clone(), library)?);
     let reloader = Reloader::new(engine.clone(), options.skills_dirs.clone());

@@ -31,6 +31,8 @@ pub enum LayoutKind {
     OdysseyRoot,
     /// A Voyager learned library: `code/`.
     VoyagerRoot,
+    /// odyssey's own library, inside the binary (`crate::builtin`).
+    BuiltIn,
 }
 
 /// One folder given to `--skills`, and what was found in it.
@@ -66,6 +68,16 @@ pub enum LayoutError {
 impl Layout {
     /// Finds the layout of `dir`.
     pub fn find(dir: &Path) -> Result<Layout, LayoutError> {
+        if crate::builtin::is_builtin(dir) {
+            let root = dir.to_path_buf();
+            return Ok(Layout {
+                root: root.clone(),
+                kind: LayoutKind::BuiltIn,
+                code_dirs: vec![root],
+                description_dir: None,
+                skills_json: None,
+            });
+        }
         // Absolute paths make error locations usable from any working directory.
         let root = std::fs::canonicalize(dir).map_err(|source| LayoutError::Read {
             path: dir.to_path_buf(),
@@ -122,6 +134,9 @@ impl Layout {
     /// Voyager's rewrites after the skill they rewrite (`craftAxe.js`, `craftAxeV2.js`, ...,
     /// `craftAxeV10.js`), so the newest definition of a name is the one that stays.
     pub fn files(&self) -> Result<Vec<PathBuf>, LayoutError> {
+        if self.kind == LayoutKind::BuiltIn {
+            return Ok(crate::builtin::files().map(|(path, _)| path).collect());
+        }
         let mut files = Vec::new();
         for dir in &self.code_dirs {
             let mut found = js_files(dir)?;
@@ -243,6 +258,7 @@ impl fmt::Display for LayoutKind {
             LayoutKind::Folder => "a folder of skill files",
             LayoutKind::OdysseyRoot => "an Odyssey skill/ root",
             LayoutKind::VoyagerRoot => "a Voyager learned library",
+            LayoutKind::BuiltIn => "odyssey's own library, inside the binary",
         })
     }
 }

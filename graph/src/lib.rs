@@ -3,6 +3,7 @@
 //! unknown functions), prerequisite plans against an inventory, and exports.
 
 mod bot_api;
+pub mod builtin;
 mod dag;
 mod export;
 mod item_pattern;

@@ -10,7 +10,7 @@ use std::path::{Path, PathBuf};
 
 use serde::Serialize;
 
-use crate::layout::{Layout, LayoutError};
+use crate::layout::{Layout, LayoutError, LayoutKind};
 use crate::{Format, Library, Problem, SkillGraph};
 
 /// The checked library and everything said about it.
@@ -94,7 +94,10 @@ pub(crate) fn read(dirs: &[PathBuf]) -> Result<Sources, LayoutError> {
         let layout = Layout::find(dir)?;
         sources.descriptions.push(layout.descriptions()?);
         for path in layout.files()? {
-            let text = std::fs::read_to_string(&path).map_err(|err| format!("cannot read: {err}"));
+            let text = match crate::builtin::text(&path) {
+                Some(text) if layout.kind == LayoutKind::BuiltIn => Ok(text.to_string()),
+                _ => std::fs::read_to_string(&path).map_err(|err| format!("cannot read: {err}")),
+            };
             sources.files.push((path, text, sources.layouts.len()));
         }
         sources.layouts.push(layout);

@@ -1,4 +1,5 @@
-//! Connecting an offline account, tracking whether the connection is alive, disconnecting.
+//! Connecting an account (offline, or Microsoft through `account`), tracking whether the
+//! connection is alive, disconnecting.
 
 use std::sync::{Arc, Mutex};
 use std::time::Duration;
@@ -24,8 +25,9 @@ const CHUNK_WAIT: Duration = Duration::from_secs(5);
 pub struct ConnectOptions {
     /// `host:port`.
     pub address: String,
-    /// Offline-mode username.
+    /// The offline-mode username, or the Microsoft account's e-mail.
     pub username: String,
+    pub auth: crate::account::Auth,
     /// How long to wait from connecting to standing in a loaded chunk.
     pub spawn_timeout: Duration,
 }
@@ -35,6 +37,7 @@ impl ConnectOptions {
         ConnectOptions {
             address: address.into(),
             username: username.into(),
+            auth: crate::account::Auth::Offline,
             spawn_timeout: Duration::from_secs(30),
         }
     }
@@ -76,10 +79,15 @@ impl Bot {
         let (link_tx, mut link) = watch::channel(LinkState::default());
         let events = Arc::new(crate::events::EventHub::default());
         let event_sink = events.clone();
-        let (address, username) = (opts.address.clone(), opts.username.clone());
+        let account = match &opts.auth {
+            crate::account::Auth::Offline => Account::offline(&opts.username),
+            crate::account::Auth::Microsoft { cache_file } => crate::account::microsoft(&opts.username, cache_file).await?,
+        };
+        let username = account.username().to_string();
+        let address = opts.address.clone();
         std::thread::Builder::new()
             .name(format!("azalea {username}@{address}"))
-            .spawn(move || run_client(address, username, client_tx, link_tx, event_sink))
+            .spawn(move || run_client(address, account, client_tx, link_tx, event_sink))
             .map_err(|err| connect_error(&opts.address, err))?;
 
         let client = client_rx
@@ -106,7 +114,7 @@ impl Bot {
         let bot = Bot {
             client,
             address: opts.address,
-            username: opts.username,
+            username,
             link,
             events,
             open_window: Mutex::new(None),
@@ -219,7 +227,7 @@ fn connect_error(address: &str, reason: impl std::fmt::Display) -> ProtocolError
 /// Owns the azalea client: its ECS runs on this thread's LocalSet until the client exits.
 fn run_client(
     address: String,
-    username: String,
+    account: Account,
     client_tx: oneshot::Sender<Result<Client, String>>,
     link_tx: watch::Sender<LinkState>,
     events: Arc<crate::events::EventHub>,
@@ -233,7 +241,7 @@ fn run_client(
     };
     let local = tokio::task::LocalSet::new();
     local.block_on(&runtime, async move {
-        let (client, mut client_events) = match Client::join(Account::offline(&username), address.as_str()).await {
+        let (client, mut client_events) = match Client::join(account, address.as_str()).await {
             Ok(joined) => joined,
             Err(err) => {
                 let _ = client_tx.send(Err(err.to_string()));

@@ -7,6 +7,8 @@ use crate::BlockPos;
 pub enum ProtocolError {
     #[error("cannot connect to {address}: {reason}")]
     Connect { address: String, reason: String },
+    #[error(transparent)]
+    Account(#[from] crate::account::AccountError),
     #[error("connected to {address} but did not spawn within {timeout:?}")]
     SpawnTimeout { address: String, timeout: Duration },
     #[error("the connection to {address} was lost: {reason}")]

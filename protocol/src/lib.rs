@@ -2,6 +2,7 @@
 //! and the actions it takes. Nothing else in odyssey imports azalea; the rest of the
 //! project sees the plain types of this crate.
 
+pub mod account;
 mod chat;
 mod connection;
 mod containers;
@@ -21,6 +22,7 @@ mod unlocks;
 mod using;
 mod world;
 
+pub use account::Auth;
 pub use connection::{Bot, ConnectOptions};
 pub use containers::Transfer;
 pub use crafting::{CraftRecipe, CraftResult};

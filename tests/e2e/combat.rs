@@ -102,7 +102,7 @@ async function bowFight(bot) {
 fn a_bow_kills_a_skeleton_from_a_distance() {
     let dir = tempfile::tempdir().unwrap();
     std::fs::write(dir.path().join("bowFight.js"), BOW_FIGHT).unwrap();
-    let dirs = [std::path::PathBuf::from(agent::DEFAULT_SKILLS_DIR), dir.path().to_path_buf()];
+    let dirs = [std::path::PathBuf::from(graph::builtin::DIR), dir.path().to_path_buf()];
     let server = agent::bundled_server::BundledServer::start().unwrap();
     let runtime = crate::support::runtime();
     let bot = std::sync::Arc::new(crate::support::connect(&runtime, &server.address(), "archer"));
@@ -139,7 +139,7 @@ async function arenaRound(bot) {
 fn an_arena_round_builds_the_arena_summons_into_it_and_resets_the_bot() {
     let skills = tempfile::tempdir().unwrap();
     std::fs::write(skills.path().join("arenaRound.js"), ARENA_ROUND).unwrap();
-    let dirs = [std::path::PathBuf::from(agent::DEFAULT_SKILLS_DIR), skills.path().to_path_buf()];
+    let dirs = [std::path::PathBuf::from(graph::builtin::DIR), skills.path().to_path_buf()];
     let server = agent::bundled_server::BundledServer::start().unwrap();
     let runtime = crate::support::runtime();
     let bot = std::sync::Arc::new(crate::support::connect(&runtime, &server.address(), "gladiator"));

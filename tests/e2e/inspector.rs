@@ -194,7 +194,7 @@ fn inspector_page_shows_the_graph_a_finished_skill_and_a_selected_skills_closure
         "the browser test needs Chromium and playwright-core: run scripts/setup"
     );
     let server = BundledServer::start().unwrap();
-    let skills = Path::new(agent::DEFAULT_SKILLS_DIR);
+    let skills = Path::new(graph::builtin::DIR);
     let mut serve = Serve::start(&["serve"], &server, skills, &["--username", "Odysseus", "--inspect", "127.0.0.1:0"]);
     let page = serve.ready["inspector"].as_str().unwrap().to_string();
     let run = serve.run("collectDirt 2");

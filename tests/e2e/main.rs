@@ -8,6 +8,7 @@ mod combat;
 mod connection;
 mod containers;
 mod crafting;
+mod deploy;
 mod docs;
 mod exec_cli;
 mod hot_reload;

@@ -119,14 +119,14 @@ fn voyager_folder() -> String {
 
 #[test]
 fn a_voyager_folder_loads_beside_ours_and_runs_unchanged() {
-    let list = stdout(&odyssey(&["skills", "list", "--skills", agent::DEFAULT_SKILLS_DIR, "--skills", &voyager_folder()]));
+    let list = stdout(&odyssey(&["skills", "list", "--skills", graph::builtin::DIR, "--skills", &voyager_folder()]));
     let line = list.lines().find(|line| line.starts_with("digTwoAndMineOne ")).expect("listed");
     assert!(line.contains("voyager") && line.contains("Digs the two blocks under"), "{line}");
 
     let server = BundledServer::start().unwrap();
     let output = odyssey(&[
         "exec", "digTwoAndMineOne", "--server", &server.address(), "--username", "voyager",
-        "--skills", agent::DEFAULT_SKILLS_DIR, "--skills", &voyager_folder(),
+        "--skills", graph::builtin::DIR, "--skills", &voyager_folder(),
     ]);
     let report = exec_report(&output);
     assert!(output.status.success(), "{report:#}");

@@ -19,7 +19,7 @@ fn run_on(seed: &str, skill: &str, extra: Option<&Path>) -> serde_json::Value {
     let extra_dir;
     if let Some(dir) = extra {
         extra_dir = dir.display().to_string();
-        args.extend(["--skills", agent::DEFAULT_SKILLS_DIR, "--skills", &extra_dir]);
+        args.extend(["--skills", graph::builtin::DIR, "--skills", &extra_dir]);
     }
     let output = odyssey(&args);
     let report = exec_report(&output);

@@ -167,9 +167,9 @@ async fn round(options: &Options, task: &Task, seed: i64, number: usize, last: O
     })
 }
 
-pub async fn run(options: &Options, progress: impl FnMut(&TaskRun)) -> anyhow::Result<Results> {
+pub async fn run(options: &Options, progress: impl FnMut(super::Step<'_, TaskRun>)) -> anyhow::Result<Results> {
     let seeds = options.suite.seeds();
-    let runs = super::each_run(&options.suite.tasks, &seeds, |task, seed| rounds(options, task, seed), progress).await?;
+    let runs = super::each_run(&options.suite.tasks, &seeds, |task: Task| task.name, |task, seed| rounds(options, task, seed), progress).await?;
     let summary = options.suite.tasks.iter().map(|task| summarize(task.name, &runs)).collect();
     Ok(Results {
         provenance: options.suite.setup.provenance("long-term planning: combat tasks (Odyssey)", seeds, &NOT_EMULATED),
@@ -242,7 +242,7 @@ mod tests {
 
     #[test]
     fn a_lost_round_tells_the_next_plan_its_equipment_and_critique() {
-        let setup = Setup { server: None, llm: None, skills_dirs: vec![], embedding_model: "none".into() };
+        let setup = Setup { server: None, llm: None, skills_dirs: vec![], embedding_model: None };
         let lost = Round {
             round: 1,
             success: false,

@@ -78,9 +78,9 @@ pub struct Results {
     pub summary: Vec<TaskSummary>,
 }
 
-pub async fn run(options: &Options, progress: impl FnMut(&TaskRun)) -> anyhow::Result<Results> {
+pub async fn run(options: &Options, progress: impl FnMut(super::Step<'_, TaskRun>)) -> anyhow::Result<Results> {
     let seeds = options.seeds();
-    let runs = super::each_run(&options.tasks, &seeds, |task, seed| run_once(task, seed, options), progress).await?;
+    let runs = super::each_run(&options.tasks, &seeds, |task: Task| task.name, |task, seed| run_once(task, seed, options), progress).await?;
     let summary = options.tasks.iter().map(|task| summarize(task.name, &runs)).collect();
     Ok(Results {
         provenance: options.setup.provenance("dynamic-immediate planning: farming tasks (Odyssey)", seeds, &NOT_EMULATED),
@@ -143,7 +143,7 @@ mod tests {
 
     #[test]
     fn every_goal_is_planned_to_a_skill_of_the_library() {
-        let (library, _) = graph::Library::load(&[std::path::PathBuf::from(crate::DEFAULT_SKILLS_DIR)]).unwrap();
+        let (library, _) = graph::Library::load(&[std::path::PathBuf::from(graph::builtin::DIR)]).unwrap();
         let graph = graph::SkillGraph::build(library).0;
         let retriever = crate::retrieval::Retriever::bm25_only(&graph);
         let mut empty = crate::observation::Observation::for_tests(&["grass_block"]);

@@ -64,7 +64,7 @@ pub struct Setup {
     pub server: Option<String>,
     pub llm: Option<LlmConfig>,
     pub skills_dirs: Vec<PathBuf>,
-    pub embedding_model: PathBuf,
+    pub embedding_model: Option<PathBuf>,
 }
 
 impl Setup {
@@ -106,19 +106,28 @@ impl Setup {
             server: self.server.clone(),
             world: World::Generated { seed },
             username: "benchmark".into(),
+            auth: protocol::Auth::Offline,
             skills_dirs: self.skills_dirs.clone(),
             embedding_model: self.embedding_model.clone(),
         }
     }
 }
 
+/// Where a suite is, for a progress bar or log lines.
+pub enum Step<'a, R> {
+    /// A run of the task of this name on the world of this seed starts.
+    Starting { task: &'static str, seed: i64 },
+    Finished(&'a R),
+}
+
 /// Runs `one` for every task on every seed, one run at a time, telling `progress` of each as
-/// it ends.
+/// it starts and ends.
 pub async fn each_run<T: Copy, R, F>(
     tasks: &[T],
     seeds: &[i64],
+    name: impl Fn(T) -> &'static str,
     mut one: impl FnMut(T, i64) -> F,
-    mut progress: impl FnMut(&R),
+    mut progress: impl FnMut(Step<'_, R>),
 ) -> anyhow::Result<Vec<R>>
 where
     F: std::future::Future<Output = anyhow::Result<R>>,
@@ -126,8 +135,9 @@ where
     let mut runs = Vec::new();
     for &task in tasks {
         for &seed in seeds {
+            progress(Step::Starting { task: name(task), seed });
             let run = one(task, seed).await?;
-            progress(&run);
+            progress(Step::Finished(&run));
             runs.push(run);
         }
     }
@@ -182,10 +192,16 @@ pub fn footnote(provenance: &Provenance) -> String {
     out
 }
 
-/// The commit of the source tree the binary was built from, when git can tell.
+/// The commit of the checkout the binary sits in (`target/debug/odyssey`), when git can tell;
+/// `unknown` for a binary copied out of one.
 fn commit() -> String {
+    let Some(exe_dir) = std::env::current_exe().ok().and_then(|exe| exe.parent().map(PathBuf::from)) else {
+        return "unknown".into();
+    };
     std::process::Command::new("git")
-        .args(["-C", env!("CARGO_MANIFEST_DIR"), "rev-parse", "--short", "HEAD"])
+        .arg("-C")
+        .arg(exe_dir)
+        .args(["rev-parse", "--short", "HEAD"])
         .output()
         .ok()
         .filter(|output| output.status.success())

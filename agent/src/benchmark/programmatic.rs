@@ -72,9 +72,9 @@ pub fn task_named(name: &str) -> Option<Task> {
 }
 
 /// Runs every task `runs` times, one at a time, each on a world of its own.
-pub async fn run(options: &Options, progress: impl FnMut(&TaskRun)) -> anyhow::Result<Results> {
+pub async fn run(options: &Options, progress: impl FnMut(super::Step<'_, TaskRun>)) -> anyhow::Result<Results> {
     let seeds = options.seeds();
-    let runs = super::each_run(&options.tasks, &seeds, |task, seed| run_once(task, seed, options), progress).await?;
+    let runs = super::each_run(&options.tasks, &seeds, |task: Task| task.name, |task, seed| run_once(task, seed, options), progress).await?;
     let summary = options.tasks.iter().map(|task| summarize(task.name, &runs)).collect();
     Ok(Results {
         provenance: options.setup.provenance("programmatic tasks (Odyssey, Table 1)", seeds, &[]),

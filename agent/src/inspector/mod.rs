@@ -123,9 +123,9 @@ impl Inspector {
         });
         let inspector = Inspector { shared, address };
         server::spawn(listener, inspector.clone());
-        let query = options.token.as_ref().map(|token| format!("?token={token}")).unwrap_or_default();
+        // The token is the viewer's to add: it is never written to a log.
+        let query = if options.token.is_some() { "?token=<the token>" } else { "" };
         tracing::info!("inspect the bot at http://{address}/{query}");
-        eprintln!("inspector: http://{address}/");
         Ok(inspector)
     }
 

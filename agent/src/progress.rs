@@ -1,0 +1,60 @@
+//! Progress of a long command (a benchmark suite's runs): a bar with what finished last and an
+//! estimate of the time left when stderr is a terminal, one plain line per finished step when
+//! it is not (a log file, a CI job, a test reading stderr).
+
+use std::io::IsTerminal;
+
+use indicatif::{ProgressBar, ProgressStyle};
+
+pub struct Progress {
+    bar: Option<ProgressBar>,
+}
+
+impl Progress {
+    /// `total` steps of `what` ("runs").
+    pub fn new(total: usize, what: &str) -> Progress {
+        let bar = std::io::stderr().is_terminal().then(|| {
+            let bar = ProgressBar::new(total as u64);
+            let template = format!("{{bar:30}} {{pos}}/{{len}} {what}, {{elapsed}} so far, about {{eta}} left: {{msg}}");
+            bar.set_style(ProgressStyle::with_template(&template).unwrap_or_else(|_| ProgressStyle::default_bar()));
+            bar.enable_steady_tick(std::time::Duration::from_secs(1));
+            bar
+        });
+        Progress { bar }
+    }
+
+    /// Says what is starting now (the bar's message; nothing on a plain stderr).
+    pub fn starting(&self, what: &str) {
+        if let Some(bar) = &self.bar {
+            bar.set_message(what.to_string());
+        }
+    }
+
+    /// A benchmark suite's step: its start names the task and seed on the bar, its end is the
+    /// line `describe` makes of the run.
+    pub fn step<R>(&self, step: crate::benchmark::Step<'_, R>, describe: impl Fn(&R) -> String) {
+        match step {
+            crate::benchmark::Step::Starting { task, seed } => self.starting(&format!("{task} (seed {seed})")),
+            crate::benchmark::Step::Finished(run) => self.finished(&describe(run)),
+        }
+    }
+
+    /// One step finished: `line` says how.
+    pub fn finished(&self, line: &str) {
+        match &self.bar {
+            Some(bar) => {
+                bar.println(line);
+                bar.inc(1);
+            }
+            None => eprintln!("{line}"),
+        }
+    }
+}
+
+impl Drop for Progress {
+    fn drop(&mut self) {
+        if let Some(bar) = &self.bar {
+            bar.finish_and_clear();
+        }
+    }
+}
