@@ -455,6 +455,22 @@ mod tests {
     }
 
     #[test]
+    fn the_readme_s_example_sets_every_key_and_config_s_output_reads_back_as_a_file() {
+        let readme = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("../README.md")).unwrap();
+        let example = readme.split("```toml\n").nth(1).and_then(|rest| rest.split("```").next()).expect("a toml block in the README");
+        let file = parse(example).unwrap_or_else(|err| panic!("the README's example: {err}"));
+        for key in KEYS {
+            assert!(file.get(key.key).is_some(), "the README's example leaves out {}", key.key);
+            assert!(example.contains(key.env), "the README's example does not name ${}", key.env);
+        }
+        let printed = render(&effective(&apply(cli(), Some(&file)), Some(&file), |_| None));
+        let again = parse(&printed).unwrap_or_else(|err| panic!("{err}\n{printed}"));
+        for key in KEYS.iter().filter(|key| !key.secret) {
+            assert_eq!(again.get(key.key).map(|value| &value.values), file.get(key.key).map(|value| &value.values), "{}", key.key);
+        }
+    }
+
+    #[test]
     fn the_file_is_found_from_the_flag_either_way_of_writing_it() {
         let args = |list: &[&str]| list.iter().map(std::ffi::OsString::from).collect::<Vec<_>>();
         assert_eq!(ConfigFile::find(&args(&["odyssey", "serve", "--config", "/x.toml"])), Some("/x.toml".into()));

@@ -370,7 +370,7 @@ struct Connection {
     server: Option<String>,
     /// The account: an offline-mode username, or with --auth microsoft the Microsoft account's
     /// e-mail.
-    #[arg(long = "account", visible_alias = "username", default_value = "odyssey")]
+    #[arg(long = "account", visible_alias = "username", value_name = "NAME", default_value = "odyssey")]
     username: String,
     /// offline for servers in offline mode; microsoft to sign in (a device code, printed on
     /// stderr, the first time; the tokens are then cached in the user's cache folder).

@@ -1,26 +1,44 @@
-//! Progress of a long command (a benchmark suite's runs): a bar with what finished last and an
-//! estimate of the time left when stderr is a terminal, one plain line per finished step when
-//! it is not (a log file, a CI job, a test reading stderr).
+//! Progress of a long command (a benchmark suite's runs, `run`'s iterations): a bar with what
+//! finished last and an estimate of the time left when stderr is a terminal, one plain line
+//! per finished step when it is not (a log file, a CI job, a test reading stderr).
+//!
+//! One bar at a time: a `run` inside a benchmark run prints its lines above the suite's bar
+//! rather than drawing a second one.
 
 use std::io::IsTerminal;
 
 use indicatif::{ProgressBar, ProgressStyle};
+use parking_lot::Mutex;
+
+/// The bar on screen, if any: lines said while it is drawn go above it.
+static ACTIVE: Mutex<Option<ProgressBar>> = Mutex::new(None);
+
+/// Writes `line` to stderr, above the bar when one is drawn.
+pub fn say(line: &str) {
+    match ACTIVE.lock().as_ref() {
+        Some(bar) => bar.println(line),
+        None => eprintln!("{line}"),
+    }
+}
 
 pub struct Progress {
+    /// This one's bar, when it drew one.
     bar: Option<ProgressBar>,
 }
 
 impl Progress {
     /// `total` steps of `what` ("runs").
     pub fn new(total: usize, what: &str) -> Progress {
-        let bar = std::io::stderr().is_terminal().then(|| {
-            let bar = ProgressBar::new(total as u64);
-            let template = format!("{{bar:30}} {{pos}}/{{len}} {what}, {{elapsed}} so far, about {{eta}} left: {{msg}}");
-            bar.set_style(ProgressStyle::with_template(&template).unwrap_or_else(|_| ProgressStyle::default_bar()));
-            bar.enable_steady_tick(std::time::Duration::from_secs(1));
-            bar
-        });
-        Progress { bar }
+        let mut active = ACTIVE.lock();
+        if active.is_some() || !std::io::stderr().is_terminal() {
+            return Progress { bar: None };
+        }
+        let bar = ProgressBar::new(total as u64);
+        let template = format!("{{bar:30}} {{pos}}/{{len}} {what}, {{elapsed}} so far, about {{eta}} left: {{msg}}");
+        bar.set_style(ProgressStyle::with_template(&template).unwrap_or_else(|_| ProgressStyle::default_bar()));
+        bar.enable_steady_tick(std::time::Duration::from_secs(1));
+        *active = Some(bar.clone());
+        Progress { bar: Some(bar) }
     }
 
     /// Says what is starting now (the bar's message; nothing on a plain stderr).
@@ -41,20 +59,18 @@ impl Progress {
 
     /// One step finished: `line` says how.
     pub fn finished(&self, line: &str) {
-        match &self.bar {
-            Some(bar) => {
-                bar.println(line);
-                bar.inc(1);
-            }
-            None => eprintln!("{line}"),
+        say(line);
+        if let Some(bar) = &self.bar {
+            bar.inc(1);
         }
     }
 }
 
 impl Drop for Progress {
     fn drop(&mut self) {
-        if let Some(bar) = &self.bar {
+        if let Some(bar) = self.bar.take() {
             bar.finish_and_clear();
+            *ACTIVE.lock() = None;
         }
     }
 }

@@ -264,6 +264,7 @@ pub async fn run(options: RunOptions) -> Result<Summary, ExecError> {
     let (mut held_ever, mut crafted) = (std::collections::BTreeSet::<String>::new(), std::collections::BTreeSet::<String>::new());
     let mut progress = Vec::new();
     let mut iteration = 0;
+    let bar = crate::progress::Progress::new(options.max_iterations, "iterations");
     let ended = loop {
         if iteration >= options.max_iterations {
             break format!("the budget of {} iterations is spent", options.max_iterations);
@@ -311,7 +312,7 @@ pub async fn run(options: RunOptions) -> Result<Summary, ExecError> {
             Decision::Skip { reason } => {
                 idle += 1;
                 record.skipped = Some(reason.clone());
-                eprintln!("iteration {iteration}: {reason}");
+                crate::progress::say(&format!("iteration {iteration}: {reason}"));
                 emit(&mut trace, &mut llm_calls, record);
                 if idle >= IDLE_ITERATIONS {
                     break format!("no task for {IDLE_ITERATIONS} iterations in a row; the last time: {reason}");
@@ -328,7 +329,7 @@ pub async fn run(options: RunOptions) -> Result<Summary, ExecError> {
         let choice = match choice {
             Ok(choice) => choice,
             Err(reason) => {
-                eprintln!("iteration {iteration}: {}: {reason}", task.text);
+                crate::progress::say(&format!("iteration {iteration}: {}: {reason}", task.text));
                 tasks.failed(&task, reason.clone(), &mut planner);
                 record.skipped = Some(reason);
                 emit(&mut trace, &mut llm_calls, record);
@@ -354,7 +355,7 @@ pub async fn run(options: RunOptions) -> Result<Summary, ExecError> {
             // The server went away during the skill: the next iteration reconnects.
             Err(err) => {
                 let reason = format!("{}: {err}", choice.skill);
-                eprintln!("iteration {iteration}: {reason}");
+                crate::progress::say(&format!("iteration {iteration}: {reason}"));
                 tasks.failed(&task, reason, &mut planner);
                 record.choice = Some(choice);
                 record.run = Some(outcome);
@@ -379,7 +380,7 @@ pub async fn run(options: RunOptions) -> Result<Summary, ExecError> {
         record.timings.critique = clock.elapsed().as_secs_f64();
         watchers.publish(&AgentEvent::Verdict { iteration, task: &task.text, success: verdict.success, critique: &verdict.critique });
         let done = if verdict.success { "done" } else { "failed" };
-        eprintln!("iteration {iteration}: {} -> {} {done} ({:.1} s) {}", task.text, choice.skill, record.timings.run, diff.describe());
+        bar.finished(&format!("iteration {iteration}: {} -> {} {done} ({:.1} s) {}", task.text, choice.skill, record.timings.run, diff.describe()));
         if verdict.success {
             tasks.done(&task);
         } else {
@@ -494,7 +495,7 @@ async fn observe_or_reconnect(
         Ok(observation) => return Ok(observation),
         Err(err) if session.bot.is_connected() => return Err(format!("cannot observe the bot: {err}")),
         Err(err) => {
-            eprintln!("iteration {iteration}: the connection is lost ({err}); reconnecting");
+            crate::progress::say(&format!("iteration {iteration}: the connection is lost ({err}); reconnecting"));
             trace.write(&Line::Disconnected { iteration, reason: err.to_string() });
         }
     }
@@ -509,7 +510,7 @@ async fn observe_or_reconnect(
                 *deaths += session.bot.deaths();
                 *session = fresh;
                 *reconnects += 1;
-                eprintln!("iteration {iteration}: reconnected after {tries} tries");
+                crate::progress::say(&format!("iteration {iteration}: reconnected after {tries} tries"));
                 trace.write(&Line::Reconnected { iteration, tries, seconds: started.elapsed().as_secs_f64() });
                 return observer.observe(&session.bot).map_err(|err| format!("cannot observe the bot: {err}"));
             }

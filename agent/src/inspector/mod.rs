@@ -123,9 +123,10 @@ impl Inspector {
         });
         let inspector = Inspector { shared, address };
         server::spawn(listener, inspector.clone());
-        // The token is the viewer's to add: it is never written to a log.
+        // Where to look, for a person and for scripts (the e2e tests read it); the token is
+        // the viewer's to add, never written out.
         let query = if options.token.is_some() { "?token=<the token>" } else { "" };
-        tracing::info!("inspect the bot at http://{address}/{query}");
+        eprintln!("inspector: http://{address}/{query}");
         Ok(inspector)
     }
 
