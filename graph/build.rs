@@ -27,10 +27,20 @@ fn main() {
         digest.update(name.as_bytes());
         digest.update([0]);
         digest.update(&text);
-        writeln!(out, "    ({name:?}, include_str!({:?})),", path.display().to_string()).unwrap();
+        writeln!(
+            out,
+            "    ({name:?}, include_str!({:?})),",
+            path.display().to_string()
+        )
+        .unwrap();
     }
     out.push_str("];\n");
-    let hex: String = digest.finalize().iter().take(6).map(|byte| format!("{byte:02x}")).collect();
+    let hex: String = digest
+        .finalize()
+        .iter()
+        .take(6)
+        .map(|byte| format!("{byte:02x}"))
+        .collect();
     writeln!(out, "pub(crate) const DIGEST: &str = {hex:?};").unwrap();
     let target = Path::new(&std::env::var("OUT_DIR").unwrap()).join("builtin_skills.rs");
     std::fs::write(target, out).unwrap();

@@ -45,12 +45,24 @@ impl Actor<'_> {
         exchanges: &mut Vec<Exchange>,
     ) -> Result<Choice, String> {
         if let Some(skill) = &task.skill {
-            return Ok(Choice { skill: skill.clone(), args: Vec::new(), chosen_by: "planner", candidates: Vec::new() });
+            return Ok(Choice {
+                skill: skill.clone(),
+                args: Vec::new(),
+                chosen_by: "planner",
+                candidates: Vec::new(),
+            });
         }
         let candidates = self.retriever.search(&task.text, self.top_k.max(1));
         let Some(llm) = self.llm else {
-            let best = candidates.first().ok_or_else(|| format!("no skill matches the task {:?}", task.text))?;
-            return Ok(Choice { skill: best.skill.clone(), args: Vec::new(), chosen_by: "retrieval", candidates: candidates.clone() });
+            let best = candidates
+                .first()
+                .ok_or_else(|| format!("no skill matches the task {:?}", task.text))?;
+            return Ok(Choice {
+                skill: best.skill.clone(),
+                args: Vec::new(),
+                chosen_by: "retrieval",
+                candidates: candidates.clone(),
+            });
         };
         if candidates.is_empty() {
             return Err(format!("no skill matches the task {:?}", task.text));
@@ -58,7 +70,11 @@ impl Actor<'_> {
         let described: Vec<_> = candidates
             .iter()
             .map(|ranked| {
-                let description = self.graph.skill(&ranked.skill).map(|skill| skill.meta.description.clone()).unwrap_or_default();
+                let description = self
+                    .graph
+                    .skill(&ranked.skill)
+                    .map(|skill| skill.meta.description.clone())
+                    .unwrap_or_default();
                 (ranked.clone(), description)
             })
             .collect();
@@ -66,16 +82,28 @@ impl Actor<'_> {
         let mut asked = 0;
         loop {
             asked += 1;
-            let answer: Answer = ask(llm, "actor", prompt.clone(), exchanges).await.map_err(|err| format!("the actor's answer: {err}"))?;
+            let answer: Answer = ask(llm, "actor", prompt.clone(), exchanges)
+                .await
+                .map_err(|err| format!("the actor's answer: {err}"))?;
             let skill = answer.skill.trim().to_string();
             if self.graph.skill(&skill).is_some() {
-                return Ok(Choice { skill, args: answer.args, chosen_by: "model", candidates });
+                return Ok(Choice {
+                    skill,
+                    args: answer.args,
+                    chosen_by: "model",
+                    candidates,
+                });
             }
             if asked == 2 {
                 let hint = graph::did_you_mean(&skill, self.graph.library.names());
-                return Err(format!("the model chose {skill:?}, which is not a skill{hint}"));
+                return Err(format!(
+                    "the model chose {skill:?}, which is not a skill{hint}"
+                ));
             }
-            let raw = exchanges.last().and_then(|exchange| exchange.answers.last().cloned()).unwrap_or_default();
+            let raw = exchanges
+                .last()
+                .and_then(|exchange| exchange.answers.last().cloned())
+                .unwrap_or_default();
             prompt.extend(crate::prompts::actor_correction(&raw, &skill, &described));
         }
     }

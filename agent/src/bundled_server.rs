@@ -23,7 +23,10 @@ pub enum ServerError {
     #[error("`npm ci` in {dir} failed ({status}); is Node.js with npm installed?")]
     Install { dir: PathBuf, status: String },
     #[error("could not start `node {script}`: {source}")]
-    Spawn { script: PathBuf, source: std::io::Error },
+    Spawn {
+        script: PathBuf,
+        source: std::io::Error,
+    },
     #[error("no free port on 127.0.0.1: {0}")]
     NoPort(std::io::Error),
     #[error("the test server did not print its ready line within {timeout:?}; its log:\n{log}")]
@@ -60,7 +63,10 @@ impl BundledServer {
         if let Some(dir) = std::env::var_os("ODYSSEY_TEST_SERVER_DIR") {
             return PathBuf::from(dir);
         }
-        let exe_dir = std::env::current_exe().ok().and_then(|exe| exe.parent().map(Path::to_path_buf)).unwrap_or_default();
+        let exe_dir = std::env::current_exe()
+            .ok()
+            .and_then(|exe| exe.parent().map(Path::to_path_buf))
+            .unwrap_or_default();
         exe_dir
             .ancestors()
             .map(|dir| dir.join("tests/server"))
@@ -95,14 +101,22 @@ impl BundledServer {
             .args(["--port", &port.to_string()])
             .args(match world {
                 World::Flat => vec!["--world".to_string(), "flat".to_string()],
-                World::Generated { seed } => vec!["--world".into(), "generated".into(), "--seed".into(), seed.to_string()],
+                World::Generated { seed } => vec![
+                    "--world".into(),
+                    "generated".into(),
+                    "--seed".into(),
+                    seed.to_string(),
+                ],
             })
             .current_dir(dir)
             .stdin(Stdio::piped())
             .stdout(Stdio::piped())
             .stderr(Stdio::piped())
             .spawn()
-            .map_err(|source| ServerError::Spawn { script: script.clone(), source })?;
+            .map_err(|source| ServerError::Spawn {
+                script: script.clone(),
+                source,
+            })?;
         let stdin = child.stdin.take().expect("stdin is piped");
         let log = Arc::new(Mutex::new(String::new()));
         let (ready_tx, ready_rx) = mpsc::channel();
@@ -111,12 +125,20 @@ impl BundledServer {
         collect_lines(stdout, log.clone(), Some(ready_tx));
         collect_lines(stderr, log.clone(), None);
 
-        let mut server = BundledServer { child, _stdin: stdin, port, log };
+        let mut server = BundledServer {
+            child,
+            _stdin: stdin,
+            port,
+            log,
+        };
         match ready_rx.recv_timeout(READY_TIMEOUT) {
             Ok(()) => Ok(server),
             Err(mpsc::RecvTimeoutError::Timeout) => {
                 server.stop();
-                Err(ServerError::NotReady { timeout: READY_TIMEOUT, log: server.log() })
+                Err(ServerError::NotReady {
+                    timeout: READY_TIMEOUT,
+                    log: server.log(),
+                })
             }
             Err(mpsc::RecvTimeoutError::Disconnected) => {
                 server.stop();
@@ -165,8 +187,14 @@ fn install_packages(dir: &Path) -> Result<(), ServerError> {
         .status();
     match status {
         Ok(status) if status.success() => Ok(()),
-        Ok(status) => Err(ServerError::Install { dir: dir.to_path_buf(), status: status.to_string() }),
-        Err(err) => Err(ServerError::Install { dir: dir.to_path_buf(), status: err.to_string() }),
+        Ok(status) => Err(ServerError::Install {
+            dir: dir.to_path_buf(),
+            status: status.to_string(),
+        }),
+        Err(err) => Err(ServerError::Install {
+            dir: dir.to_path_buf(),
+            status: err.to_string(),
+        }),
     }
 }
 

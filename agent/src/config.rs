@@ -33,21 +33,111 @@ const AT_THE_BOT: &[&str] = &["exec", "serve", "run"];
 
 /// Every key the file may hold.
 pub const KEYS: &[Key] = &[
-    Key { key: "server", arg: "server", env: "ODYSSEY_SERVER", commands: AT_THE_BOT, secret: false },
-    Key { key: "account", arg: "username", env: "ODYSSEY_ACCOUNT", commands: AT_THE_BOT, secret: false },
-    Key { key: "auth", arg: "auth", env: "ODYSSEY_AUTH", commands: AT_THE_BOT, secret: false },
-    Key { key: "skills", arg: "dirs", env: "ODYSSEY_SKILLS", commands: &[], secret: false },
-    Key { key: "operators", arg: "operators", env: "ODYSSEY_OPERATORS", commands: &["serve"], secret: false },
-    Key { key: "inspector.address", arg: "inspect", env: "ODYSSEY_INSPECT", commands: AT_THE_BOT, secret: false },
-    Key { key: "inspector.token", arg: "inspect_token", env: "ODYSSEY_INSPECT_TOKEN", commands: AT_THE_BOT, secret: true },
-    Key { key: "llm.url", arg: "llm_url", env: "ODYSSEY_LLM_URL", commands: &[], secret: false },
-    Key { key: "llm.model", arg: "model", env: "ODYSSEY_LLM_MODEL", commands: &[], secret: false },
-    Key { key: "llm.api_key_env", arg: "api_key_env", env: "ODYSSEY_LLM_API_KEY_ENV", commands: &[], secret: false },
-    Key { key: "llm.timeout", arg: "llm_timeout", env: "ODYSSEY_LLM_TIMEOUT", commands: &[], secret: false },
-    Key { key: "llm.retries", arg: "llm_retries", env: "ODYSSEY_LLM_RETRIES", commands: &[], secret: false },
-    Key { key: "timeouts.exec", arg: "timeout", env: "ODYSSEY_EXEC_TIMEOUT", commands: &["exec"], secret: false },
-    Key { key: "timeouts.serve", arg: "timeout", env: "ODYSSEY_SERVE_TIMEOUT", commands: &["serve"], secret: false },
-    Key { key: "timeouts.task", arg: "task_timeout", env: "ODYSSEY_TASK_TIMEOUT", commands: &["run"], secret: false },
+    Key {
+        key: "server",
+        arg: "server",
+        env: "ODYSSEY_SERVER",
+        commands: AT_THE_BOT,
+        secret: false,
+    },
+    Key {
+        key: "account",
+        arg: "username",
+        env: "ODYSSEY_ACCOUNT",
+        commands: AT_THE_BOT,
+        secret: false,
+    },
+    Key {
+        key: "auth",
+        arg: "auth",
+        env: "ODYSSEY_AUTH",
+        commands: AT_THE_BOT,
+        secret: false,
+    },
+    Key {
+        key: "skills",
+        arg: "dirs",
+        env: "ODYSSEY_SKILLS",
+        commands: &[],
+        secret: false,
+    },
+    Key {
+        key: "operators",
+        arg: "operators",
+        env: "ODYSSEY_OPERATORS",
+        commands: &["serve"],
+        secret: false,
+    },
+    Key {
+        key: "inspector.address",
+        arg: "inspect",
+        env: "ODYSSEY_INSPECT",
+        commands: AT_THE_BOT,
+        secret: false,
+    },
+    Key {
+        key: "inspector.token",
+        arg: "inspect_token",
+        env: "ODYSSEY_INSPECT_TOKEN",
+        commands: AT_THE_BOT,
+        secret: true,
+    },
+    Key {
+        key: "llm.url",
+        arg: "llm_url",
+        env: "ODYSSEY_LLM_URL",
+        commands: &[],
+        secret: false,
+    },
+    Key {
+        key: "llm.model",
+        arg: "model",
+        env: "ODYSSEY_LLM_MODEL",
+        commands: &[],
+        secret: false,
+    },
+    Key {
+        key: "llm.api_key_env",
+        arg: "api_key_env",
+        env: "ODYSSEY_LLM_API_KEY_ENV",
+        commands: &[],
+        secret: false,
+    },
+    Key {
+        key: "llm.timeout",
+        arg: "llm_timeout",
+        env: "ODYSSEY_LLM_TIMEOUT",
+        commands: &[],
+        secret: false,
+    },
+    Key {
+        key: "llm.retries",
+        arg: "llm_retries",
+        env: "ODYSSEY_LLM_RETRIES",
+        commands: &[],
+        secret: false,
+    },
+    Key {
+        key: "timeouts.exec",
+        arg: "timeout",
+        env: "ODYSSEY_EXEC_TIMEOUT",
+        commands: &["exec"],
+        secret: false,
+    },
+    Key {
+        key: "timeouts.serve",
+        arg: "timeout",
+        env: "ODYSSEY_SERVE_TIMEOUT",
+        commands: &["serve"],
+        secret: false,
+    },
+    Key {
+        key: "timeouts.task",
+        arg: "task_timeout",
+        env: "ODYSSEY_TASK_TIMEOUT",
+        commands: &["run"],
+        secret: false,
+    },
 ];
 
 /// A bad config file: where, and what is wrong.
@@ -147,46 +237,86 @@ impl ConfigFile {
     }
 
     pub fn read(path: &Path) -> Result<ConfigFile, ConfigError> {
-        let text = std::fs::read_to_string(path).map_err(|err| ConfigError { path: path.to_path_buf(), line: 0, message: format!("cannot read: {err}") })?;
+        let text = std::fs::read_to_string(path).map_err(|err| ConfigError {
+            path: path.to_path_buf(),
+            line: 0,
+            message: format!("cannot read: {err}"),
+        })?;
         ConfigFile::parse(path, &text)
     }
 
     /// Checks `text` as the file at `path` (relative skill folders are taken from its folder).
     pub fn parse(path: &Path, text: &str) -> Result<ConfigFile, ConfigError> {
         let line_of = |offset: usize| text[..offset.min(text.len())].matches('\n').count() + 1;
-        let fail = |line: usize, message: String| ConfigError { path: path.to_path_buf(), line, message };
+        let fail = |line: usize, message: String| ConfigError {
+            path: path.to_path_buf(),
+            line,
+            message,
+        };
         let raw: Raw = toml::from_str(text).map_err(|err| {
             let message = err.message().trim().replace("unknown field", "unknown key");
             fail(err.span().map_or(0, |span| line_of(span.start)), message)
         })?;
-        let base = path.parent().filter(|dir| !dir.as_os_str().is_empty()).unwrap_or(Path::new("."));
-        let mut file = ConfigFile { path: path.to_path_buf(), values: Vec::new() };
-        let mut put = |key: &'static str, line: usize, values: Vec<String>| file.values.push((key, FileValue { values, line }));
+        let base = path
+            .parent()
+            .filter(|dir| !dir.as_os_str().is_empty())
+            .unwrap_or(Path::new("."));
+        let mut file = ConfigFile {
+            path: path.to_path_buf(),
+            values: Vec::new(),
+        };
+        let mut put = |key: &'static str, line: usize, values: Vec<String>| {
+            file.values.push((key, FileValue { values, line }))
+        };
 
-        let text_value = |key: &'static str, value: &Spanned<String>| -> Result<(usize, Vec<String>), ConfigError> {
+        let text_value = |key: &'static str,
+                          value: &Spanned<String>|
+         -> Result<(usize, Vec<String>), ConfigError> {
             let line = line_of(value.span().start);
             if value.get_ref().trim().is_empty() {
-                return Err(fail(line, format!("{key}: empty; leave the key out instead")));
+                return Err(fail(
+                    line,
+                    format!("{key}: empty; leave the key out instead"),
+                ));
             }
             Ok((line, vec![value.get_ref().clone()]))
         };
-        let seconds = |key: &'static str, value: &Spanned<f64>| -> Result<(usize, Vec<String>), ConfigError> {
+        let seconds = |key: &'static str,
+                       value: &Spanned<f64>|
+         -> Result<(usize, Vec<String>), ConfigError> {
             let line = line_of(value.span().start);
             let seconds = *value.get_ref();
             if !(seconds.is_finite() && seconds > 0.0 && seconds < 1e9) {
-                return Err(fail(line, format!("{key}: {seconds} is not a duration: give a number of seconds above 0")));
+                return Err(fail(
+                    line,
+                    format!("{key}: {seconds} is not a duration: give a number of seconds above 0"),
+                ));
             }
             Ok((line, vec![seconds.to_string()]))
         };
-        let list = |key: &'static str, value: &Spanned<Vec<String>>| -> Result<(usize, Vec<String>), ConfigError> {
+        let list = |key: &'static str,
+                    value: &Spanned<Vec<String>>|
+         -> Result<(usize, Vec<String>), ConfigError> {
             let line = line_of(value.span().start);
-            if value.get_ref().is_empty() || value.get_ref().iter().any(|item| item.trim().is_empty()) {
-                return Err(fail(line, format!("{key}: give a list of names, none of them empty")));
+            if value.get_ref().is_empty()
+                || value.get_ref().iter().any(|item| item.trim().is_empty())
+            {
+                return Err(fail(
+                    line,
+                    format!("{key}: give a list of names, none of them empty"),
+                ));
             }
             Ok((line, value.get_ref().clone()))
         };
 
-        for (key, value) in [("server", &raw.server), ("account", &raw.account), ("llm.url", &raw.llm.url), ("llm.model", &raw.llm.model), ("llm.api_key_env", &raw.llm.api_key_env), ("inspector.token", &raw.inspector.token)] {
+        for (key, value) in [
+            ("server", &raw.server),
+            ("account", &raw.account),
+            ("llm.url", &raw.llm.url),
+            ("llm.model", &raw.llm.model),
+            ("llm.api_key_env", &raw.llm.api_key_env),
+            ("inspector.token", &raw.inspector.token),
+        ] {
             if let Some(value) = value {
                 let (line, values) = text_value(key, value)?;
                 put(key, line, values);
@@ -195,14 +325,23 @@ impl ConfigFile {
         if let Some(auth) = &raw.auth {
             let (line, values) = text_value("auth", auth)?;
             if !["offline", "microsoft"].contains(&values[0].as_str()) {
-                return Err(fail(line, format!("auth: {:?} is neither offline nor microsoft", values[0])));
+                return Err(fail(
+                    line,
+                    format!("auth: {:?} is neither offline nor microsoft", values[0]),
+                ));
             }
             put("auth", line, values);
         }
         if let Some(address) = &raw.inspector.address {
             let (line, values) = text_value("inspector.address", address)?;
             if values[0].parse::<std::net::SocketAddr>().is_err() {
-                return Err(fail(line, format!("inspector.address: {:?} is not HOST:PORT with an IP address, e.g. 127.0.0.1:8080", values[0])));
+                return Err(fail(
+                    line,
+                    format!(
+                        "inspector.address: {:?} is not HOST:PORT with an IP address, e.g. 127.0.0.1:8080",
+                        values[0]
+                    ),
+                ));
             }
             put("inspector.address", line, values);
         }
@@ -210,7 +349,13 @@ impl ConfigFile {
             let (line, values) = list("skills", skills)?;
             let resolved = values
                 .into_iter()
-                .map(|dir| if dir == "builtin" || Path::new(&dir).is_absolute() { dir } else { base.join(dir).display().to_string() })
+                .map(|dir| {
+                    if dir == "builtin" || Path::new(&dir).is_absolute() {
+                        dir
+                    } else {
+                        base.join(dir).display().to_string()
+                    }
+                })
                 .collect();
             put("skills", line, resolved);
         }
@@ -218,7 +363,12 @@ impl ConfigFile {
             let (line, values) = list("operators", operators)?;
             put("operators", line, values);
         }
-        for (key, value) in [("llm.timeout", &raw.llm.timeout), ("timeouts.exec", &raw.timeouts.exec), ("timeouts.serve", &raw.timeouts.serve), ("timeouts.task", &raw.timeouts.task)] {
+        for (key, value) in [
+            ("llm.timeout", &raw.llm.timeout),
+            ("timeouts.exec", &raw.timeouts.exec),
+            ("timeouts.serve", &raw.timeouts.serve),
+            ("timeouts.task", &raw.timeouts.task),
+        ] {
             if let Some(value) = value {
                 let (line, values) = seconds(key, value)?;
                 put(key, line, values);
@@ -228,7 +378,10 @@ impl ConfigFile {
             let line = line_of(retries.span().start);
             let count = *retries.get_ref();
             if !(0..=100).contains(&count) {
-                return Err(fail(line, format!("llm.retries: {count} is not a number of tries from 0 to 100")));
+                return Err(fail(
+                    line,
+                    format!("llm.retries: {count} is not a number of tries from 0 to 100"),
+                ));
             }
             put("llm.retries", line, vec![count.to_string()]);
         }
@@ -236,7 +389,10 @@ impl ConfigFile {
     }
 
     pub fn get(&self, key: &str) -> Option<&FileValue> {
-        self.values.iter().find(|(name, _)| *name == key).map(|(_, value)| value)
+        self.values
+            .iter()
+            .find(|(name, _)| *name == key)
+            .map(|(_, value)| value)
     }
 }
 
@@ -245,7 +401,10 @@ impl ConfigFile {
 pub fn apply(command: clap::Command, file: Option<&ConfigFile>) -> clap::Command {
     let name = command.get_name().to_string();
     let mut command = command;
-    for key in KEYS.iter().filter(|key| key.commands.is_empty() || key.commands.contains(&name.as_str())) {
+    for key in KEYS
+        .iter()
+        .filter(|key| key.commands.is_empty() || key.commands.contains(&name.as_str()))
+    {
         if !command.get_arguments().any(|arg| arg.get_id() == key.arg) {
             continue;
         }
@@ -264,7 +423,10 @@ pub fn apply(command: clap::Command, file: Option<&ConfigFile>) -> clap::Command
             }
         });
     }
-    let names: Vec<String> = command.get_subcommands().map(|sub| sub.get_name().to_string()).collect();
+    let names: Vec<String> = command
+        .get_subcommands()
+        .map(|sub| sub.get_name().to_string())
+        .collect();
     for name in names {
         command = command.mut_subcommand(name, |sub| apply(sub, file));
     }
@@ -291,20 +453,35 @@ pub struct Effective {
 
 /// What each key comes to with no flags given: the variable, else the file, else odyssey's
 /// default (the flag's, read from `command`).
-pub fn effective(command: &clap::Command, file: Option<&ConfigFile>, env: impl Fn(&str) -> Option<String>) -> Vec<Effective> {
+pub fn effective(
+    command: &clap::Command,
+    file: Option<&ConfigFile>,
+    env: impl Fn(&str) -> Option<String>,
+) -> Vec<Effective> {
     KEYS.iter()
         .map(|key| {
             let (values, source) = if let Some(value) = env(key.env) {
                 (vec![value], Source::Env(key.env))
             } else if let Some(value) = file.and_then(|file| file.get(key.key)) {
-                (value.values.clone(), Source::File { path: file.map(|file| file.path.clone()).unwrap_or_default(), line: value.line })
+                (
+                    value.values.clone(),
+                    Source::File {
+                        path: file.map(|file| file.path.clone()).unwrap_or_default(),
+                        line: value.line,
+                    },
+                )
             } else {
                 match default_of(command, key) {
                     Some(values) => (values, Source::Default),
                     None => (Vec::new(), Source::Unset),
                 }
             };
-            Effective { key: key.key, values, source, secret: key.secret }
+            Effective {
+                key: key.key,
+                values,
+                source,
+                secret: key.secret,
+            }
         })
         .collect()
 }
@@ -313,11 +490,17 @@ fn default_of(command: &clap::Command, key: &Key) -> Option<Vec<String>> {
     let applies = key.commands.is_empty() || key.commands.contains(&command.get_name());
     if applies {
         if let Some(arg) = command.get_arguments().find(|arg| arg.get_id() == key.arg) {
-            let values: Vec<String> = arg.get_default_values().iter().map(|value| value.to_string_lossy().into_owned()).collect();
+            let values: Vec<String> = arg
+                .get_default_values()
+                .iter()
+                .map(|value| value.to_string_lossy().into_owned())
+                .collect();
             return Some(values).filter(|values| !values.is_empty());
         }
     }
-    command.get_subcommands().find_map(|sub| default_of(sub, key))
+    command
+        .get_subcommands()
+        .find_map(|sub| default_of(sub, key))
 }
 
 /// `odyssey config`'s output: a file that would give the same values, each line saying where
@@ -327,7 +510,13 @@ pub fn render(lines: &[Effective]) -> String {
     for line in lines {
         let value = match (&line.source, line.secret) {
             (Source::Unset, _) => {
-                out.push_str(&format!("# {} is not set (variable {})\n", line.key, KEYS.iter().find(|key| key.key == line.key).map_or("", |key| key.env)));
+                out.push_str(&format!(
+                    "# {} is not set (variable {})\n",
+                    line.key,
+                    KEYS.iter()
+                        .find(|key| key.key == line.key)
+                        .map_or("", |key| key.env)
+                ));
                 continue;
             }
             (_, true) => "\"********\"".to_string(),
@@ -368,14 +557,22 @@ mod tests {
             Command::new("serve")
                 .arg(Arg::new("server").long("server"))
                 .arg(Arg::new("timeout").long("timeout").default_value("600"))
-                .arg(Arg::new("dirs").long("skills").action(clap::ArgAction::Append).default_value("builtin")),
+                .arg(
+                    Arg::new("dirs")
+                        .long("skills")
+                        .action(clap::ArgAction::Append)
+                        .default_value("builtin"),
+                ),
         )
     }
 
     fn serve_value(file: Option<&ConfigFile>, args: &[&str], id: &str) -> Vec<String> {
         let matches = apply(cli(), file).try_get_matches_from(args).unwrap();
         let (_, serve) = matches.subcommand().unwrap();
-        serve.get_many::<String>(id).map(|values| values.cloned().collect()).unwrap_or_default()
+        serve
+            .get_many::<String>(id)
+            .map(|values| values.cloned().collect())
+            .unwrap_or_default()
     }
 
     #[test]
@@ -386,32 +583,86 @@ mod tests {
              [timeouts]\nexec = 30\nserve = 90.5\ntask = 120\n",
         )
         .unwrap();
-        assert_eq!(file.get("server"), Some(&FileValue { values: vec!["mc.example.org:25565".into()], line: 1 }));
-        assert_eq!(file.get("skills").unwrap().values, ["builtin", "/etc/odyssey/mine", "/srv/skills"], "relative to the file's folder");
+        assert_eq!(
+            file.get("server"),
+            Some(&FileValue {
+                values: vec!["mc.example.org:25565".into()],
+                line: 1
+            })
+        );
+        assert_eq!(
+            file.get("skills").unwrap().values,
+            ["builtin", "/etc/odyssey/mine", "/srv/skills"],
+            "relative to the file's folder"
+        );
         assert_eq!(file.get("inspector.token").unwrap().line, 8);
         assert_eq!(file.get("llm.timeout").unwrap().values, ["60"]);
-        assert_eq!(file.get("llm.retries").unwrap(), &FileValue { values: vec!["2".into()], line: 14 });
+        assert_eq!(
+            file.get("llm.retries").unwrap(),
+            &FileValue {
+                values: vec!["2".into()],
+                line: 14
+            }
+        );
         assert_eq!(file.get("timeouts.serve").unwrap().values, ["90.5"]);
         assert_eq!(file.get("timeouts.task").unwrap().line, 18);
-        assert!(KEYS.iter().all(|key| file.get(key.key).is_some()), "the example sets every key");
+        assert!(
+            KEYS.iter().all(|key| file.get(key.key).is_some()),
+            "the example sets every key"
+        );
     }
 
     #[test]
     fn every_error_names_the_file_the_line_and_the_key() {
-        assert!(error("server = \"a:1\"\nsever = \"b:2\"\n").starts_with("/etc/odyssey/odyssey.toml:2: unknown key `sever`"), "{}", error("sever = 1"));
-        assert!(error("[llm]\nurll = \"x\"\n").starts_with("/etc/odyssey/odyssey.toml:2: unknown key `urll`"));
-        assert!(error("[llm]\ntimeout = -1\n").starts_with("/etc/odyssey/odyssey.toml:2: llm.timeout: -1 is not a duration"));
-        assert!(error("[timeouts]\nexec = \"soon\"\n").starts_with("/etc/odyssey/odyssey.toml:2:"), "{}", error("[timeouts]\nexec = \"soon\"\n"));
-        assert!(error("\n\nauth = \"mojang\"\n").starts_with("/etc/odyssey/odyssey.toml:3: auth: \"mojang\" is neither offline nor microsoft"));
-        assert!(error("[inspector]\naddress = \"localhost\"\n").contains(":2: inspector.address: \"localhost\" is not HOST:PORT"));
+        assert!(
+            error("server = \"a:1\"\nsever = \"b:2\"\n")
+                .starts_with("/etc/odyssey/odyssey.toml:2: unknown key `sever`"),
+            "{}",
+            error("sever = 1")
+        );
+        assert!(
+            error("[llm]\nurll = \"x\"\n")
+                .starts_with("/etc/odyssey/odyssey.toml:2: unknown key `urll`")
+        );
+        assert!(
+            error("[llm]\ntimeout = -1\n")
+                .starts_with("/etc/odyssey/odyssey.toml:2: llm.timeout: -1 is not a duration")
+        );
+        assert!(
+            error("[timeouts]\nexec = \"soon\"\n").starts_with("/etc/odyssey/odyssey.toml:2:"),
+            "{}",
+            error("[timeouts]\nexec = \"soon\"\n")
+        );
+        assert!(error("\n\nauth = \"mojang\"\n").starts_with(
+            "/etc/odyssey/odyssey.toml:3: auth: \"mojang\" is neither offline nor microsoft"
+        ));
+        assert!(
+            error("[inspector]\naddress = \"localhost\"\n")
+                .contains(":2: inspector.address: \"localhost\" is not HOST:PORT")
+        );
         assert!(error("operators = []\n").contains(":1: operators: give a list of names"));
         assert!(error("skills = [\"\"]\n").contains(":1: skills: give a list of names"));
         assert!(error("server = \" \"\n").contains(":1: server: empty"));
-        assert!(error("[llm]\nretries = 1000\n").contains(":2: llm.retries: 1000 is not a number of tries"));
-        assert!(error("server = \n").starts_with("/etc/odyssey/odyssey.toml:1:"), "not TOML: {}", error("server = \n"));
+        assert!(
+            error("[llm]\nretries = 1000\n")
+                .contains(":2: llm.retries: 1000 is not a number of tries")
+        );
+        assert!(
+            error("server = \n").starts_with("/etc/odyssey/odyssey.toml:1:"),
+            "not TOML: {}",
+            error("server = \n")
+        );
         let missing = ConfigFile::read(Path::new("/nonexistent/odyssey.toml")).unwrap_err();
-        assert_eq!((missing.line, missing.path.clone()), (0, PathBuf::from("/nonexistent/odyssey.toml")));
-        assert!(missing.to_string().starts_with("/nonexistent/odyssey.toml: cannot read:"), "{missing}");
+        assert_eq!(
+            (missing.line, missing.path.clone()),
+            (0, PathBuf::from("/nonexistent/odyssey.toml"))
+        );
+        assert!(
+            missing
+                .to_string()
+                .starts_with("/nonexistent/odyssey.toml: cannot read:"),
+            "{missing}"
+        );
     }
 
     // The variables' place in the order is clap's `env`, tried on the binary by the e2e tests
@@ -419,19 +670,54 @@ mod tests {
     #[test]
     fn a_flag_beats_the_file_which_beats_the_default() {
         let file = parse("server = \"from-file:1\"\n[timeouts]\nserve = 42\nexec = 7\n").unwrap();
-        assert_eq!(serve_value(None, &["odyssey", "serve"], "timeout"), ["600"], "odyssey's default");
-        assert_eq!(serve_value(Some(&file), &["odyssey", "serve"], "timeout"), ["42"], "the file's serve timeout, not exec's");
-        assert_eq!(serve_value(Some(&file), &["odyssey", "serve", "--timeout", "3"], "timeout"), ["3"], "the flag over the file");
-        assert_eq!(serve_value(Some(&file), &["odyssey", "serve"], "server"), ["from-file:1"]);
-        assert_eq!(serve_value(Some(&file), &["odyssey", "serve", "--server", "flag:2"], "server"), ["flag:2"]);
+        assert_eq!(
+            serve_value(None, &["odyssey", "serve"], "timeout"),
+            ["600"],
+            "odyssey's default"
+        );
+        assert_eq!(
+            serve_value(Some(&file), &["odyssey", "serve"], "timeout"),
+            ["42"],
+            "the file's serve timeout, not exec's"
+        );
+        assert_eq!(
+            serve_value(
+                Some(&file),
+                &["odyssey", "serve", "--timeout", "3"],
+                "timeout"
+            ),
+            ["3"],
+            "the flag over the file"
+        );
+        assert_eq!(
+            serve_value(Some(&file), &["odyssey", "serve"], "server"),
+            ["from-file:1"]
+        );
+        assert_eq!(
+            serve_value(
+                Some(&file),
+                &["odyssey", "serve", "--server", "flag:2"],
+                "server"
+            ),
+            ["flag:2"]
+        );
     }
 
     #[test]
     fn a_list_from_the_file_replaces_the_default_and_a_flag_replaces_it() {
         let file = parse("skills = [\"builtin\", \"/srv/mine\"]\n").unwrap();
-        assert_eq!(serve_value(None, &["odyssey", "serve"], "dirs"), ["builtin"]);
-        assert_eq!(serve_value(Some(&file), &["odyssey", "serve"], "dirs"), ["builtin", "/srv/mine"]);
-        assert_eq!(serve_value(Some(&file), &["odyssey", "serve", "--skills", "/c"], "dirs"), ["/c"]);
+        assert_eq!(
+            serve_value(None, &["odyssey", "serve"], "dirs"),
+            ["builtin"]
+        );
+        assert_eq!(
+            serve_value(Some(&file), &["odyssey", "serve"], "dirs"),
+            ["builtin", "/srv/mine"]
+        );
+        assert_eq!(
+            serve_value(Some(&file), &["odyssey", "serve", "--skills", "/c"], "dirs"),
+            ["/c"]
+        );
     }
 
     #[test]
@@ -441,39 +727,91 @@ mod tests {
         let env = |name: &str| (name == "ODYSSEY_SERVE_TIMEOUT").then(|| "5".to_string());
         let lines = effective(&command, Some(&file), env);
         let find = |key: &str| lines.iter().find(|line| line.key == key).unwrap();
-        assert_eq!(find("server").source, Source::File { path: "/etc/odyssey/odyssey.toml".into(), line: 1 });
-        assert_eq!(find("timeouts.serve").source, Source::Env("ODYSSEY_SERVE_TIMEOUT"));
+        assert_eq!(
+            find("server").source,
+            Source::File {
+                path: "/etc/odyssey/odyssey.toml".into(),
+                line: 1
+            }
+        );
+        assert_eq!(
+            find("timeouts.serve").source,
+            Source::Env("ODYSSEY_SERVE_TIMEOUT")
+        );
         assert_eq!(find("skills").source, Source::Default);
         assert_eq!(find("llm.url").source, Source::Unset);
         let text = render(&lines);
-        assert!(text.contains("server = \"mc:25565\"  # from /etc/odyssey/odyssey.toml:1\n"), "{text}");
-        assert!(text.contains("timeouts.serve = 5  # from $ODYSSEY_SERVE_TIMEOUT\n"), "{text}");
-        assert!(text.contains("skills = [\"builtin\"]  # odyssey's default\n"), "{text}");
+        assert!(
+            text.contains("server = \"mc:25565\"  # from /etc/odyssey/odyssey.toml:1\n"),
+            "{text}"
+        );
+        assert!(
+            text.contains("timeouts.serve = 5  # from $ODYSSEY_SERVE_TIMEOUT\n"),
+            "{text}"
+        );
+        assert!(
+            text.contains("skills = [\"builtin\"]  # odyssey's default\n"),
+            "{text}"
+        );
         assert!(text.contains("inspector.token = \"********\""), "{text}");
         assert!(!text.contains("s3cret"), "{text}");
-        assert!(text.contains("# llm.url is not set (variable ODYSSEY_LLM_URL)"), "{text}");
+        assert!(
+            text.contains("# llm.url is not set (variable ODYSSEY_LLM_URL)"),
+            "{text}"
+        );
     }
 
     #[test]
     fn the_readme_s_example_sets_every_key_and_config_s_output_reads_back_as_a_file() {
-        let readme = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("../README.md")).unwrap();
-        let example = readme.split("```toml\n").nth(1).and_then(|rest| rest.split("```").next()).expect("a toml block in the README");
+        let readme =
+            std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("../README.md"))
+                .unwrap();
+        let example = readme
+            .split("```toml\n")
+            .nth(1)
+            .and_then(|rest| rest.split("```").next())
+            .expect("a toml block in the README");
         let file = parse(example).unwrap_or_else(|err| panic!("the README's example: {err}"));
         for key in KEYS {
-            assert!(file.get(key.key).is_some(), "the README's example leaves out {}", key.key);
-            assert!(example.contains(key.env), "the README's example does not name ${}", key.env);
+            assert!(
+                file.get(key.key).is_some(),
+                "the README's example leaves out {}",
+                key.key
+            );
+            assert!(
+                example.contains(key.env),
+                "the README's example does not name ${}",
+                key.env
+            );
         }
-        let printed = render(&effective(&apply(cli(), Some(&file)), Some(&file), |_| None));
+        let printed = render(&effective(&apply(cli(), Some(&file)), Some(&file), |_| {
+            None
+        }));
         let again = parse(&printed).unwrap_or_else(|err| panic!("{err}\n{printed}"));
         for key in KEYS.iter().filter(|key| !key.secret) {
-            assert_eq!(again.get(key.key).map(|value| &value.values), file.get(key.key).map(|value| &value.values), "{}", key.key);
+            assert_eq!(
+                again.get(key.key).map(|value| &value.values),
+                file.get(key.key).map(|value| &value.values),
+                "{}",
+                key.key
+            );
         }
     }
 
     #[test]
     fn the_file_is_found_from_the_flag_either_way_of_writing_it() {
-        let args = |list: &[&str]| list.iter().map(std::ffi::OsString::from).collect::<Vec<_>>();
-        assert_eq!(ConfigFile::find(&args(&["odyssey", "serve", "--config", "/x.toml"])), Some("/x.toml".into()));
-        assert_eq!(ConfigFile::find(&args(&["odyssey", "--config=/y.toml", "serve"])), Some("/y.toml".into()));
+        let args = |list: &[&str]| {
+            list.iter()
+                .map(std::ffi::OsString::from)
+                .collect::<Vec<_>>()
+        };
+        assert_eq!(
+            ConfigFile::find(&args(&["odyssey", "serve", "--config", "/x.toml"])),
+            Some("/x.toml".into())
+        );
+        assert_eq!(
+            ConfigFile::find(&args(&["odyssey", "--config=/y.toml", "serve"])),
+            Some("/y.toml".into())
+        );
     }
 }

@@ -30,7 +30,12 @@ struct Answer {
 
 /// What the evidence says: `Some(false)` when the skill failed or lacks what it yields,
 /// `Some(true)` when it holds what it yields, `None` when the skill yields no item.
-pub fn evidence(graph: &SkillGraph, skill: &str, succeeded: bool, after: &crate::observation::Observation) -> Option<bool> {
+pub fn evidence(
+    graph: &SkillGraph,
+    skill: &str,
+    succeeded: bool,
+    after: &crate::observation::Observation,
+) -> Option<bool> {
     if !succeeded {
         return Some(false);
     }
@@ -38,7 +43,11 @@ pub fn evidence(graph: &SkillGraph, skill: &str, succeeded: bool, after: &crate:
     if yields.is_empty() {
         return None;
     }
-    Some(yields.iter().any(|made| after.inventory.keys().any(|name| made.matches(name))))
+    Some(
+        yields
+            .iter()
+            .any(|made| after.inventory.keys().any(|name| made.matches(name))),
+    )
 }
 
 pub async fn judge(
@@ -51,22 +60,35 @@ pub async fn judge(
 ) -> Verdict {
     let evidence = evidence(graph, input.skill, succeeded, input.after);
     let answer = match llm {
-        Some(llm) => match ask::<Answer>(llm, "critic", crate::prompts::critic(input), exchanges).await {
-            Ok(answer) => Some(answer),
-            Err(err) => {
-                tracing::warn!("the critic's answer: {err}; judging by the evidence alone");
-                None
+        Some(llm) => {
+            match ask::<Answer>(llm, "critic", crate::prompts::critic(input), exchanges).await {
+                Ok(answer) => Some(answer),
+                Err(err) => {
+                    tracing::warn!("the critic's answer: {err}; judging by the evidence alone");
+                    None
+                }
             }
-        },
+        }
         None => None,
     };
     let model = answer.as_ref().map(|answer| answer.success);
     let success = evidence.or(model).unwrap_or(succeeded);
     let critique = match (success, &answer, error) {
         (true, _, _) => String::new(),
-        (false, Some(answer), _) if !answer.critique.trim().is_empty() => answer.critique.trim().to_string(),
+        (false, Some(answer), _) if !answer.critique.trim().is_empty() => {
+            answer.critique.trim().to_string()
+        }
         (false, _, Some(error)) => error.to_string(),
-        (false, _, None) => format!("{} ended without what it yields ({})", input.skill, input.diff.describe()),
+        (false, _, None) => format!(
+            "{} ended without what it yields ({})",
+            input.skill,
+            input.diff.describe()
+        ),
     };
-    Verdict { success, evidence, model, critique }
+    Verdict {
+        success,
+        evidence,
+        model,
+        critique,
+    }
 }

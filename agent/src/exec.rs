@@ -78,11 +78,20 @@ pub async fn connect(
         Some(_) => None,
         None => {
             let start = move || BundledServer::start_in(&BundledServer::default_dir(), world);
-            Some(tokio::task::spawn_blocking(start).await.expect("server start task")?)
+            Some(
+                tokio::task::spawn_blocking(start)
+                    .await
+                    .expect("server start task")?,
+            )
         }
     };
-    let address = server.map(str::to_string).unwrap_or_else(|| bundled.as_ref().expect("started").address());
-    let options = ConnectOptions { auth: auth.clone(), ..ConnectOptions::new(&address, username) };
+    let address = server
+        .map(str::to_string)
+        .unwrap_or_else(|| bundled.as_ref().expect("started").address());
+    let options = ConnectOptions {
+        auth: auth.clone(),
+        ..ConnectOptions::new(&address, username)
+    };
     let bot = Arc::new(Bot::connect(options).await?);
     Ok((bundled, address, bot))
 }
@@ -91,16 +100,38 @@ pub async fn connect(
 pub async fn exec(request: ExecRequest) -> Result<ExecReport, ExecError> {
     let started = Instant::now();
     let library = crate::library::load(&request.skills_dirs)?;
-    let (_bundled, address, bot) = connect(request.server.as_deref(), request.world, &request.username, &request.auth).await?;
+    let (_bundled, address, bot) = connect(
+        request.server.as_deref(),
+        request.world,
+        &request.username,
+        &request.auth,
+    )
+    .await?;
     let engine = Arc::new(Engine::start(bot.clone(), library)?);
-    let _inspector = inspect(request.inspect.as_ref(), InspectedMode::Exec, &request.username, &address, &engine, &bot).await?;
+    let _inspector = inspect(
+        request.inspect.as_ref(),
+        InspectedMode::Exec,
+        &request.username,
+        &address,
+        &engine,
+        &bot,
+    )
+    .await?;
     let inventory_before = bot.inventory()?;
     let startup_seconds = started.elapsed().as_secs_f64();
     let run = if request.prerequisites {
-        engine.run_resolved(&request.skill, request.args.clone(), request.time_limit).await?
+        engine
+            .run_resolved(&request.skill, request.args.clone(), request.time_limit)
+            .await?
     } else {
-        let outcome = engine.run(&request.skill, request.args.clone(), request.time_limit).await?;
-        ResolvedRun { plan: None, prerequisites: Vec::new(), outcome }
+        let outcome = engine
+            .run(&request.skill, request.args.clone(), request.time_limit)
+            .await?;
+        ResolvedRun {
+            plan: None,
+            prerequisites: Vec::new(),
+            outcome,
+        }
     };
     let inventory_after = bot.inventory().unwrap_or_default();
     bot.disconnect();
@@ -123,7 +154,9 @@ pub async fn inspect(
     engine: &Arc<Engine>,
     bot: &Arc<Bot>,
 ) -> Result<Option<Inspector>, ExecError> {
-    let Some(options) = options else { return Ok(None) };
+    let Some(options) = options else {
+        return Ok(None);
+    };
     let inspector = Inspector::start(options, mode, username, address).await?;
     inspector.attach(engine.clone(), bot.clone());
     Ok(Some(inspector))
@@ -134,5 +167,8 @@ pub async fn remote_inventory(server: &str, username: &str) -> Result<graph::Inv
     let bot = Bot::connect(ConnectOptions::new(server, username)).await?;
     let inventory = bot.inventory();
     bot.disconnect();
-    Ok(inventory?.into_iter().map(|slot| (slot.name, slot.count)).collect())
+    Ok(inventory?
+        .into_iter()
+        .map(|slot| (slot.name, slot.count))
+        .collect())
 }

@@ -14,8 +14,18 @@ pub struct Target {
 
 /// Words that say "how many" as a number.
 const NUMBERS: [(&str, u32); 12] = [
-    ("a", 1), ("an", 1), ("one", 1), ("two", 2), ("three", 3), ("four", 4), ("five", 5),
-    ("six", 6), ("seven", 7), ("eight", 8), ("nine", 9), ("ten", 10),
+    ("a", 1),
+    ("an", 1),
+    ("one", 1),
+    ("two", 2),
+    ("three", 3),
+    ("four", 4),
+    ("five", 5),
+    ("six", 6),
+    ("seven", 7),
+    ("eight", 8),
+    ("nine", 9),
+    ("ten", 10),
 ];
 /// The longest item name, in words, looked for (`diamond_horse_armor`).
 const LONGEST_NAME: usize = 4;
@@ -32,15 +42,28 @@ pub fn target(text: &str) -> Option<Target> {
     for length in (1..=LONGEST_NAME).rev() {
         for start in 0..words.len().saturating_sub(length - 1) {
             let phrase = words[start..start + length].join("_");
-            let Some(item) = singulars(&phrase).into_iter().find(|name| registry.item(name).is_ok()) else { continue };
+            let Some(item) = singulars(&phrase)
+                .into_iter()
+                .find(|name| registry.item(name).is_ok())
+            else {
+                continue;
+            };
             let count = start
                 .checked_sub(1)
                 .and_then(|before| {
                     let word = words[before].as_str();
-                    word.parse().ok().or_else(|| NUMBERS.iter().find(|(name, _)| *name == word).map(|(_, n)| *n))
+                    word.parse().ok().or_else(|| {
+                        NUMBERS
+                            .iter()
+                            .find(|(name, _)| *name == word)
+                            .map(|(_, n)| *n)
+                    })
                 })
                 .unwrap_or(1);
-            return Some(Target { item, count: count.max(1) });
+            return Some(Target {
+                item,
+                count: count.max(1),
+            });
         }
     }
     None
@@ -70,7 +93,13 @@ pub fn yields(skill: &graph::Skill, item: &str) -> bool {
 /// How many steps `skill` takes from `inventory`, its prerequisites included; `None` when it
 /// cannot be planned.
 fn steps(graph: &SkillGraph, skill: &str, inventory: &Inventory) -> Option<usize> {
-    Some(graph.plan(skill, inventory, DEFAULT_MAX_DEPTH).ok()?.steps.len())
+    Some(
+        graph
+            .plan(skill, inventory, DEFAULT_MAX_DEPTH)
+            .ok()?
+            .steps
+            .len(),
+    )
 }
 
 /// The skill that yields `item` and needs the fewest steps from `inventory`, if any can.
@@ -96,14 +125,23 @@ impl Seen<'_> {
     /// Whether the skill's work is in sight: a block it yields, or a creature its name names.
     fn serves(&self, skill: &graph::Skill) -> bool {
         let name = skill.name.to_lowercase();
-        self.blocks.iter().any(|block| yields(skill, block)) || self.creatures.iter().any(|creature| name.contains(&creature.replace('_', "")))
+        self.blocks.iter().any(|block| yields(skill, block))
+            || self
+                .creatures
+                .iter()
+                .any(|creature| name.contains(&creature.replace('_', "")))
     }
 }
 
 /// The next skill to learn: of the skills not yet tried that yield something the bot lacks
 /// and can be planned from its inventory, one whose work is in sight first, then the one
 /// with the fewest steps (then by name).
-pub fn next_to_explore(graph: &SkillGraph, inventory: &Inventory, tried: &[String], seen: &Seen) -> Option<String> {
+pub fn next_to_explore(
+    graph: &SkillGraph,
+    inventory: &Inventory,
+    tried: &[String],
+    seen: &Seen,
+) -> Option<String> {
     graph
         .library
         .skills
@@ -111,10 +149,18 @@ pub fn next_to_explore(graph: &SkillGraph, inventory: &Inventory, tried: &[Strin
         .filter(|skill| skill.category != "primitive" && !tried.contains(&skill.name))
         .filter(|skill| {
             !skill.meta.yields.is_empty()
-                && skill.meta.yields.iter().all(|made| inventory.count(&graph::ItemPattern::One(made.item.clone())) == 0)
+                && skill
+                    .meta
+                    .yields
+                    .iter()
+                    .all(|made| inventory.count(&graph::ItemPattern::One(made.item.clone())) == 0)
         })
         .filter_map(|skill| {
-            Some((!seen.serves(skill), steps(graph, &skill.name, inventory)?, &skill.name))
+            Some((
+                !seen.serves(skill),
+                steps(graph, &skill.name, inventory)?,
+                &skill.name,
+            ))
         })
         .min()
         .map(|(_, _, name)| name.clone())
@@ -125,7 +171,8 @@ mod tests {
     use super::*;
 
     fn bundled() -> SkillGraph {
-        let (library, _) = graph::Library::load(&[std::path::PathBuf::from(graph::builtin::DIR)]).unwrap();
+        let (library, _) =
+            graph::Library::load(&[std::path::PathBuf::from(graph::builtin::DIR)]).unwrap();
         SkillGraph::build(library).0
     }
 
@@ -136,9 +183,15 @@ mod tests {
     #[test]
     fn goals_name_an_item_and_a_count() {
         assert_eq!(target_of("obtain a diamond"), Some(("diamond".into(), 1)));
-        assert_eq!(target_of("Craft an iron pickaxe"), Some(("iron_pickaxe".into(), 1)));
+        assert_eq!(
+            target_of("Craft an iron pickaxe"),
+            Some(("iron_pickaxe".into(), 1))
+        );
         assert_eq!(target_of("mine 3 diamonds"), Some(("diamond".into(), 3)));
-        assert_eq!(target_of("collect two milk buckets"), Some(("milk_bucket".into(), 2)));
+        assert_eq!(
+            target_of("collect two milk buckets"),
+            Some(("milk_bucket".into(), 2))
+        );
         assert_eq!(target_of("mine 3 iron ore"), Some(("iron_ore".into(), 3)));
         assert_eq!(target_of("get some sticks"), Some(("stick".into(), 1)));
         assert_eq!(target_of("be happy"), None);
@@ -148,9 +201,18 @@ mod tests {
     fn the_provider_is_the_cheapest_skill_that_yields_the_item() {
         let graph = bundled();
         let empty = Inventory::default();
-        assert_eq!(provider(&graph, "diamond", &empty).as_deref(), Some("mineDiamond"));
-        assert_eq!(provider(&graph, "iron_pickaxe", &empty).as_deref(), Some("craftIronPickaxe"));
-        assert_eq!(provider(&graph, "oak_log", &empty).as_deref(), Some("mineWoodLog"));
+        assert_eq!(
+            provider(&graph, "diamond", &empty).as_deref(),
+            Some("mineDiamond")
+        );
+        assert_eq!(
+            provider(&graph, "iron_pickaxe", &empty).as_deref(),
+            Some("craftIronPickaxe")
+        );
+        assert_eq!(
+            provider(&graph, "oak_log", &empty).as_deref(),
+            Some("mineWoodLog")
+        );
         assert_eq!(provider(&graph, "bedrock", &empty), None);
     }
 
@@ -159,16 +221,48 @@ mod tests {
         let graph = bundled();
         let nothing = Seen::default();
         let first = next_to_explore(&graph, &Inventory::default(), &[], &nothing).unwrap();
-        assert_eq!(graph.plan(&first, &Inventory::default(), DEFAULT_MAX_DEPTH).unwrap().steps.len(), 1, "{first}");
-        let second = next_to_explore(&graph, &Inventory::default(), std::slice::from_ref(&first), &nothing).unwrap();
+        assert_eq!(
+            graph
+                .plan(&first, &Inventory::default(), DEFAULT_MAX_DEPTH)
+                .unwrap()
+                .steps
+                .len(),
+            1,
+            "{first}"
+        );
+        let second = next_to_explore(
+            &graph,
+            &Inventory::default(),
+            std::slice::from_ref(&first),
+            &nothing,
+        )
+        .unwrap();
         assert_ne!(first, second);
         let logs: Inventory = [("oak_log", 4)].into_iter().collect();
         let with_logs = next_to_explore(&graph, &logs, &[], &nothing).unwrap();
-        assert!(graph.skill(&with_logs).unwrap().meta.yields.iter().all(|made| made.item != "*_log"), "{with_logs}");
+        assert!(
+            graph
+                .skill(&with_logs)
+                .unwrap()
+                .meta
+                .yields
+                .iter()
+                .all(|made| made.item != "*_log"),
+            "{with_logs}"
+        );
         // What is in sight comes first.
-        let trees = Seen { blocks: vec!["grass_block", "birch_log"], creatures: vec![] };
-        assert_eq!(next_to_explore(&graph, &Inventory::default(), &[], &trees).as_deref(), Some("mineWoodLog"));
-        let cows = Seen { blocks: vec![], creatures: vec!["cow"] };
+        let trees = Seen {
+            blocks: vec!["grass_block", "birch_log"],
+            creatures: vec![],
+        };
+        assert_eq!(
+            next_to_explore(&graph, &Inventory::default(), &[], &trees).as_deref(),
+            Some("mineWoodLog")
+        );
+        let cows = Seen {
+            blocks: vec![],
+            creatures: vec!["cow"],
+        };
         let for_cows = next_to_explore(&graph, &Inventory::default(), &[], &cows).unwrap();
         assert!(for_cows.to_lowercase().contains("cow"), "{for_cows}");
     }

@@ -25,9 +25,15 @@ pub struct LlmConfig {
 
 impl LlmConfig {
     /// Reads the key from `key_variable` when given (an unset variable is an error, named).
-    pub fn new(base_url: &str, model: &str, key_variable: Option<&str>) -> Result<LlmConfig, LlmError> {
+    pub fn new(
+        base_url: &str,
+        model: &str,
+        key_variable: Option<&str>,
+    ) -> Result<LlmConfig, LlmError> {
         let api_key = match key_variable {
-            Some(name) => Some(std::env::var(name).map_err(|_| LlmError::MissingKey(name.to_string()))?),
+            Some(name) => {
+                Some(std::env::var(name).map_err(|_| LlmError::MissingKey(name.to_string()))?)
+            }
             None => None,
         };
         Ok(LlmConfig {
@@ -49,13 +55,22 @@ pub struct Message {
 
 impl Message {
     pub fn system(content: impl Into<String>) -> Message {
-        Message { role: "system".into(), content: content.into() }
+        Message {
+            role: "system".into(),
+            content: content.into(),
+        }
     }
     pub fn user(content: impl Into<String>) -> Message {
-        Message { role: "user".into(), content: content.into() }
+        Message {
+            role: "user".into(),
+            content: content.into(),
+        }
     }
     pub fn assistant(content: impl Into<String>) -> Message {
-        Message { role: "assistant".into(), content: content.into() }
+        Message {
+            role: "assistant".into(),
+            content: content.into(),
+        }
     }
 }
 
@@ -64,14 +79,29 @@ pub enum LlmError {
     #[error("the API key variable {0} is not set")]
     MissingKey(String),
     #[error("{url}: no answer within {timeout:?} (after {tries} tries)")]
-    Timeout { url: String, timeout: Duration, tries: u32 },
+    Timeout {
+        url: String,
+        timeout: Duration,
+        tries: u32,
+    },
     #[error("{url}: HTTP {status} (after {tries} tries): {body}")]
-    Status { url: String, status: u16, body: String, tries: u32 },
+    Status {
+        url: String,
+        status: u16,
+        body: String,
+        tries: u32,
+    },
     #[error("{url}: {message} (after {tries} tries)")]
-    Transport { url: String, message: String, tries: u32 },
+    Transport {
+        url: String,
+        message: String,
+        tries: u32,
+    },
     #[error("{url}: the answer is not a chat completion: {message}")]
     Shape { url: String, message: String },
-    #[error("the model's answer is not the JSON asked for, twice: {message}; its last answer: {answer}")]
+    #[error(
+        "the model's answer is not the JSON asked for, twice: {message}; its last answer: {answer}"
+    )]
     NotJson { message: String, answer: String },
 }
 
@@ -99,7 +129,10 @@ struct Choice {
 
 impl LlmClient {
     pub fn new(config: LlmConfig) -> LlmClient {
-        LlmClient { http: reqwest::Client::new(), config }
+        LlmClient {
+            http: reqwest::Client::new(),
+            config,
+        }
     }
 
     pub fn model(&self) -> &str {
@@ -114,33 +147,60 @@ impl LlmClient {
         let mut tries = 0;
         loop {
             tries += 1;
-            let mut request = self.http.post(&url).timeout(self.config.timeout).json(&body);
+            let mut request = self
+                .http
+                .post(&url)
+                .timeout(self.config.timeout)
+                .json(&body);
             if let Some(key) = &self.config.api_key {
                 request = request.bearer_auth(key);
             }
             let failure = match request.send().await {
                 Ok(response) if response.status().is_success() => {
-                    let text = response.text().await.map_err(|err| LlmError::Transport { url: url.clone(), message: err.to_string(), tries })?;
+                    let text = response.text().await.map_err(|err| LlmError::Transport {
+                        url: url.clone(),
+                        message: err.to_string(),
+                        tries,
+                    })?;
                     let completion: Completion =
-                        serde_json::from_str(&text).map_err(|err| LlmError::Shape { url: url.clone(), message: err.to_string() })?;
+                        serde_json::from_str(&text).map_err(|err| LlmError::Shape {
+                            url: url.clone(),
+                            message: err.to_string(),
+                        })?;
                     return completion
                         .choices
                         .into_iter()
                         .next()
                         .map(|choice| choice.message.content)
-                        .ok_or_else(|| LlmError::Shape { url: url.clone(), message: "no choices".into() });
+                        .ok_or_else(|| LlmError::Shape {
+                            url: url.clone(),
+                            message: "no choices".into(),
+                        });
                 }
                 Ok(response) => {
                     let status = response.status().as_u16();
                     let body = response.text().await.unwrap_or_default();
-                    let error = LlmError::Status { url: url.clone(), status, body: body.chars().take(300).collect(), tries };
+                    let error = LlmError::Status {
+                        url: url.clone(),
+                        status,
+                        body: body.chars().take(300).collect(),
+                        tries,
+                    };
                     if status != 429 && status < 500 {
                         return Err(error);
                     }
                     error
                 }
-                Err(err) if err.is_timeout() => LlmError::Timeout { url: url.clone(), timeout: self.config.timeout, tries },
-                Err(err) => LlmError::Transport { url: url.clone(), message: err.to_string(), tries },
+                Err(err) if err.is_timeout() => LlmError::Timeout {
+                    url: url.clone(),
+                    timeout: self.config.timeout,
+                    tries,
+                },
+                Err(err) => LlmError::Transport {
+                    url: url.clone(),
+                    message: err.to_string(),
+                    tries,
+                },
             };
             if tries > self.config.retries {
                 return Err(failure);
@@ -153,10 +213,18 @@ impl LlmClient {
 
     /// The model's answer read as JSON of type `T`; when it does not parse, the model is told
     /// what was wrong and asked once more.
-    pub async fn chat_json<T: DeserializeOwned>(&self, messages: &[Message]) -> Result<JsonAnswer<T>, LlmError> {
+    pub async fn chat_json<T: DeserializeOwned>(
+        &self,
+        messages: &[Message],
+    ) -> Result<JsonAnswer<T>, LlmError> {
         let first = self.chat(messages).await?;
         let error = match parse_json(&first) {
-            Ok(value) => return Ok(JsonAnswer { value, answers: vec![first] }),
+            Ok(value) => {
+                return Ok(JsonAnswer {
+                    value,
+                    answers: vec![first],
+                });
+            }
             Err(err) => err,
         };
         let mut again = messages.to_vec();
@@ -166,8 +234,14 @@ impl LlmClient {
         )));
         let second = self.chat(&again).await?;
         match parse_json(&second) {
-            Ok(value) => Ok(JsonAnswer { value, answers: vec![first, second] }),
-            Err(err) => Err(LlmError::NotJson { message: err.to_string(), answer: second }),
+            Ok(value) => Ok(JsonAnswer {
+                value,
+                answers: vec![first, second],
+            }),
+            Err(err) => Err(LlmError::NotJson {
+                message: err.to_string(),
+                answer: second,
+            }),
         }
     }
 }
@@ -175,7 +249,9 @@ impl LlmClient {
 /// Reads JSON the way models write it: inside a code fence or prose, with trailing commas.
 pub fn parse_json<T: DeserializeOwned>(text: &str) -> Result<T, serde_json::Error> {
     let candidate = json_span(text).unwrap_or(text);
-    serde_json::from_str(candidate).or_else(|first| serde_json::from_str(&without_trailing_commas(candidate)).map_err(|_| first))
+    serde_json::from_str(candidate).or_else(|first| {
+        serde_json::from_str(&without_trailing_commas(candidate)).map_err(|_| first)
+    })
 }
 
 /// The first balanced `{...}` or `[...]` in `text`, strings respected.
@@ -219,7 +295,12 @@ fn without_trailing_commas(text: &str) -> String {
             }
         } else if c == '"' {
             in_string = true;
-        } else if c == ',' && chars[i + 1..].iter().find(|c| !c.is_whitespace()).is_some_and(|next| matches!(next, '}' | ']')) {
+        } else if c == ','
+            && chars[i + 1..]
+                .iter()
+                .find(|c| !c.is_whitespace())
+                .is_some_and(|next| matches!(next, '}' | ']'))
+        {
             continue;
         }
         out.push(c);
@@ -239,7 +320,10 @@ mod tests {
 
     #[test]
     fn json_is_found_in_fences_and_prose_and_forgiven_trailing_commas() {
-        let want = Verdict { success: true, critique: "a {brace}, in text".into() };
+        let want = Verdict {
+            success: true,
+            critique: "a {brace}, in text".into(),
+        };
         for answer in [
             r#"{"success": true, "critique": "a {brace}, in text"}"#,
             "```json\n{\"success\": true, \"critique\": \"a {brace}, in text\",}\n```",
@@ -247,9 +331,15 @@ mod tests {
         ] {
             assert_eq!(parse_json::<Verdict>(answer).unwrap(), want, "{answer}");
         }
-        assert_eq!(parse_json::<Vec<String>>("plan: [\"a\", \"b\",]").unwrap(), ["a", "b"]);
+        assert_eq!(
+            parse_json::<Vec<String>>("plan: [\"a\", \"b\",]").unwrap(),
+            ["a", "b"]
+        );
         assert!(parse_json::<Verdict>("I think it worked.").is_err());
-        assert_eq!(parse_json::<Vec<String>>(r#"["say \"hi,\"", "x",]"#).unwrap(), ["say \"hi,\"", "x"]);
+        assert_eq!(
+            parse_json::<Vec<String>>(r#"["say \"hi,\"", "x",]"#).unwrap(),
+            ["say \"hi,\"", "x"]
+        );
     }
 
     /// An endpoint on a free port that answers each request with the next of `answers`
@@ -260,7 +350,9 @@ mod tests {
         let url = format!("http://{}/v1", listener.local_addr().unwrap());
         std::thread::spawn(move || {
             for (status, body) in answers {
-                let Ok((mut stream, _)) = listener.accept() else { return };
+                let Ok((mut stream, _)) = listener.accept() else {
+                    return;
+                };
                 let mut request = [0u8; 65536];
                 let _ = stream.read(&mut request);
                 if body == "hang" {
@@ -271,7 +363,10 @@ mod tests {
                     });
                     continue;
                 }
-                let reply = format!("HTTP/1.1 {status} X\r\ncontent-type: application/json\r\ncontent-length: {}\r\nconnection: close\r\n\r\n{body}", body.len());
+                let reply = format!(
+                    "HTTP/1.1 {status} X\r\ncontent-type: application/json\r\ncontent-length: {}\r\nconnection: close\r\n\r\n{body}",
+                    body.len()
+                );
                 let _ = stream.write_all(reply.as_bytes());
             }
         });
@@ -291,28 +386,72 @@ mod tests {
     }
 
     fn block_on<T>(future: impl std::future::Future<Output = T>) -> T {
-        tokio::runtime::Builder::new_current_thread().enable_all().build().unwrap().block_on(future)
+        tokio::runtime::Builder::new_current_thread()
+            .enable_all()
+            .build()
+            .unwrap()
+            .block_on(future)
     }
 
     #[test]
     fn server_errors_and_timeouts_are_retried_then_reported() {
-        let url = scripted(vec![(500, "{}".into()), (200, "hang".into()), (200, completion("ok"))]);
-        assert_eq!(block_on(client(&url).chat(&[Message::user("hi")])).unwrap(), "ok");
+        let url = scripted(vec![
+            (500, "{}".into()),
+            (200, "hang".into()),
+            (200, completion("ok")),
+        ]);
+        assert_eq!(
+            block_on(client(&url).chat(&[Message::user("hi")])).unwrap(),
+            "ok"
+        );
         let url = scripted(vec![(503, "busy".into()); 3]);
         let error = block_on(client(&url).chat(&[Message::user("hi")])).unwrap_err();
-        assert!(matches!(error, LlmError::Status { status: 503, tries: 3, .. }), "{error}");
+        assert!(
+            matches!(
+                error,
+                LlmError::Status {
+                    status: 503,
+                    tries: 3,
+                    ..
+                }
+            ),
+            "{error}"
+        );
         let url = scripted(vec![(401, "no key".into())]);
-        assert!(matches!(block_on(client(&url).chat(&[])).unwrap_err(), LlmError::Status { status: 401, tries: 1, .. }));
+        assert!(matches!(
+            block_on(client(&url).chat(&[])).unwrap_err(),
+            LlmError::Status {
+                status: 401,
+                tries: 1,
+                ..
+            }
+        ));
     }
 
     #[test]
     fn an_answer_that_is_not_json_is_asked_for_once_more() {
-        let url = scripted(vec![(200, completion("Sure! It went well.")), (200, completion("{\"success\": false, \"critique\": \"no diamond\"}"))]);
-        let answer = block_on(client(&url).chat_json::<Verdict>(&[Message::user("judge")])).unwrap();
-        assert_eq!(answer.value, Verdict { success: false, critique: "no diamond".into() });
+        let url = scripted(vec![
+            (200, completion("Sure! It went well.")),
+            (
+                200,
+                completion("{\"success\": false, \"critique\": \"no diamond\"}"),
+            ),
+        ]);
+        let answer =
+            block_on(client(&url).chat_json::<Verdict>(&[Message::user("judge")])).unwrap();
+        assert_eq!(
+            answer.value,
+            Verdict {
+                success: false,
+                critique: "no diamond".into()
+            }
+        );
         assert_eq!(answer.answers.len(), 2);
         let url = scripted(vec![(200, completion("no")), (200, completion("still no"))]);
         let error = block_on(client(&url).chat_json::<Verdict>(&[])).unwrap_err();
-        assert!(matches!(&error, LlmError::NotJson { answer, .. } if answer == "still no"), "{error}");
+        assert!(
+            matches!(&error, LlmError::NotJson { answer, .. } if answer == "still no"),
+            "{error}"
+        );
     }
 }

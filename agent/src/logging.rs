@@ -36,8 +36,11 @@ pub fn filter(verbosity: i8) -> String {
 
 /// Installs the subscriber: `RUST_LOG` when set, else `filter(verbosity)`.
 pub fn init(verbosity: i8, format: LogFormat) {
-    let filter = EnvFilter::try_from_default_env().unwrap_or_else(|_| EnvFilter::new(filter(verbosity)));
-    let builder = tracing_subscriber::fmt().with_env_filter(filter).with_writer(std::io::stderr);
+    let filter =
+        EnvFilter::try_from_default_env().unwrap_or_else(|_| EnvFilter::new(filter(verbosity)));
+    let builder = tracing_subscriber::fmt()
+        .with_env_filter(filter)
+        .with_writer(std::io::stderr);
     match format {
         LogFormat::Text => builder.init(),
         LogFormat::Json => builder.json().init(),
@@ -51,14 +54,23 @@ mod tests {
     #[test]
     fn the_default_shows_odyssey_at_info_and_others_at_warn_without_the_pathfinder_s_fallbacks() {
         let default = filter(0);
-        assert!(default.starts_with("warn,agent=info,engine=info,protocol=info,graph=info,odyssey=info"), "{default}");
+        assert!(
+            default
+                .starts_with("warn,agent=info,engine=info,protocol=info,graph=info,odyssey=info"),
+            "{default}"
+        );
         assert!(default.ends_with("azalea::pathfinder=error"), "{default}");
-        assert!(filter(1).starts_with("info,agent=debug") && !filter(1).contains("pathfinder"), "{}", filter(1));
+        assert!(
+            filter(1).starts_with("info,agent=debug") && !filter(1).contains("pathfinder"),
+            "{}",
+            filter(1)
+        );
         assert!(filter(2).starts_with("debug,agent=trace"));
         assert!(filter(-1).starts_with("error,agent=warn"));
         assert_eq!(filter(-3), filter(-2));
         for verbosity in -2..=3 {
-            EnvFilter::try_new(filter(verbosity)).unwrap_or_else(|err| panic!("{verbosity}: {err}"));
+            EnvFilter::try_new(filter(verbosity))
+                .unwrap_or_else(|err| panic!("{verbosity}: {err}"));
         }
     }
 }

@@ -10,7 +10,10 @@ use agent::progress::Progress;
 use clap::{CommandFactory, FromArgMatches, Parser, Subcommand};
 
 #[derive(Parser)]
-#[command(name = "odyssey", about = "Plays Minecraft through a library of JavaScript skills")]
+#[command(
+    name = "odyssey",
+    about = "Plays Minecraft through a library of JavaScript skills"
+)]
 struct Cli {
     /// A config file (TOML) whose values stand in for flags not given; without it, $ODYSSEY_CONFIG
     /// or ./odyssey.toml when there is one. `odyssey config` shows what each key comes to.
@@ -263,9 +266,18 @@ struct BenchArgs {
 
 impl BenchArgs {
     /// The suite's options: the tasks asked for, or all of them.
-    fn options<T: Clone>(&self, tasks: Vec<T>, all: &[T], limit_minutes: f64) -> Result<agent::benchmark::Options<T>, agent::llm::LlmError> {
+    fn options<T: Clone>(
+        &self,
+        tasks: Vec<T>,
+        all: &[T],
+        limit_minutes: f64,
+    ) -> Result<agent::benchmark::Options<T>, agent::llm::LlmError> {
         Ok(agent::benchmark::Options {
-            tasks: if tasks.is_empty() { all.to_vec() } else { tasks },
+            tasks: if tasks.is_empty() {
+                all.to_vec()
+            } else {
+                tasks
+            },
             runs: self.runs.max(1),
             first_seed: self.first_seed,
             limit: Duration::from_secs_f64(limit_minutes * 60.0),
@@ -284,18 +296,27 @@ impl BenchArgs {
 }
 
 fn parse_task(name: &str) -> Result<agent::benchmark::programmatic::Task, String> {
-    agent::benchmark::programmatic::task_named(name)
-        .ok_or_else(|| format!("no task {name}: crafting-table, wooden-tool, stone-tool, iron-tool or diamond"))
+    agent::benchmark::programmatic::task_named(name).ok_or_else(|| {
+        format!("no task {name}: crafting-table, wooden-tool, stone-tool, iron-tool or diamond")
+    })
 }
 
 fn parse_combat_task(name: &str) -> Result<agent::benchmark::combat::Task, String> {
-    let names: Vec<String> = agent::benchmark::combat::TASKS.iter().map(|task| task.name.replace(", ", "+").replace(' ', "-")).collect();
-    agent::benchmark::combat::task_named(name).ok_or_else(|| format!("no task {name}: {}", names.join(", ")))
+    let names: Vec<String> = agent::benchmark::combat::TASKS
+        .iter()
+        .map(|task| task.name.replace(", ", "+").replace(' ', "-"))
+        .collect();
+    agent::benchmark::combat::task_named(name)
+        .ok_or_else(|| format!("no task {name}: {}", names.join(", ")))
 }
 
 fn parse_farming_task(name: &str) -> Result<agent::benchmark::farming::Task, String> {
-    let names: Vec<String> = agent::benchmark::farming::TASKS.iter().map(|task| task.name.replace(' ', "-")).collect();
-    agent::benchmark::farming::task_named(name).ok_or_else(|| format!("no task {name}: {}", names.join(", ")))
+    let names: Vec<String> = agent::benchmark::farming::TASKS
+        .iter()
+        .map(|task| task.name.replace(' ', "-"))
+        .collect();
+    agent::benchmark::farming::task_named(name)
+        .ok_or_else(|| format!("no task {name}: {}", names.join(", ")))
 }
 
 #[derive(Subcommand)]
@@ -354,7 +375,9 @@ struct LlmArgs {
 
 impl LlmArgs {
     fn config(&self) -> Result<Option<agent::llm::LlmConfig>, agent::llm::LlmError> {
-        let Some(url) = &self.llm_url else { return Ok(None) };
+        let Some(url) = &self.llm_url else {
+            return Ok(None);
+        };
         let mut config = agent::llm::LlmConfig::new(url, &self.model, self.api_key_env.as_deref())?;
         config.timeout = Duration::from_secs_f64(self.llm_timeout);
         config.retries = self.llm_retries;
@@ -370,7 +393,12 @@ struct Connection {
     server: Option<String>,
     /// The account: an offline-mode username, or with --auth microsoft the Microsoft account's
     /// e-mail.
-    #[arg(long = "account", visible_alias = "username", value_name = "NAME", default_value = "odyssey")]
+    #[arg(
+        long = "account",
+        visible_alias = "username",
+        value_name = "NAME",
+        default_value = "odyssey"
+    )]
     username: String,
     /// offline for servers in offline mode; microsoft to sign in (a device code, printed on
     /// stderr, the first time; the tokens are then cached in the user's cache folder).
@@ -386,12 +414,18 @@ struct Connection {
 
 impl Connection {
     fn world(&self) -> World {
-        if self.world == "generated" { World::Generated { seed: self.seed } } else { World::Flat }
+        if self.world == "generated" {
+            World::Generated { seed: self.seed }
+        } else {
+            World::Flat
+        }
     }
 
     fn auth(&self) -> protocol::Auth {
         match self.auth.as_str() {
-            "microsoft" => protocol::Auth::Microsoft { cache_file: agent::accounts_cache() },
+            "microsoft" => protocol::Auth::Microsoft {
+                cache_file: agent::accounts_cache(),
+            },
             _ => protocol::Auth::Offline,
         }
     }
@@ -426,7 +460,9 @@ struct InspectArgs {
 
 impl InspectArgs {
     fn options(self) -> Result<Option<agent::inspector::InspectOptions>, String> {
-        self.inspect.map(|address| agent::inspector::InspectOptions::new(address, self.inspect_token)).transpose()
+        self.inspect
+            .map(|address| agent::inspector::InspectOptions::new(address, self.inspect_token))
+            .transpose()
     }
 }
 
@@ -448,11 +484,12 @@ fn skill_dir(raw: &str) -> Result<PathBuf, String> {
     }
 }
 
-
-
 fn main() -> ExitCode {
     let args: Vec<std::ffi::OsString> = std::env::args_os().collect();
-    let file = match agent::config::ConfigFile::find(&args).map(|path| agent::config::ConfigFile::read(&path)).transpose() {
+    let file = match agent::config::ConfigFile::find(&args)
+        .map(|path| agent::config::ConfigFile::read(&path))
+        .transpose()
+    {
         Ok(file) => file,
         Err(err) => {
             eprintln!("odyssey: {err}");
@@ -460,23 +497,60 @@ fn main() -> ExitCode {
         }
     };
     // The built-in library's version is part of odyssey's.
-    let version: &'static str = Box::leak(format!("{} (built-in library: {})", env!("CARGO_PKG_VERSION"), graph::builtin::version()).into_boxed_str());
+    let version: &'static str = Box::leak(
+        format!(
+            "{} (built-in library: {})",
+            env!("CARGO_PKG_VERSION"),
+            graph::builtin::version()
+        )
+        .into_boxed_str(),
+    );
     let command = agent::config::apply(Cli::command().version(version), file.as_ref());
     let cli = match Cli::from_arg_matches(&command.clone().get_matches_from(&args)) {
         Ok(cli) => cli,
         Err(err) => err.exit(),
     };
-    agent::logging::init(cli.verbose.min(8) as i8 - cli.quiet.min(8) as i8, cli.log_format);
+    agent::logging::init(
+        cli.verbose.min(8) as i8 - cli.quiet.min(8) as i8,
+        cli.log_format,
+    );
     let runtime = tokio::runtime::Runtime::new().expect("tokio runtime");
     let code = match cli.command {
-        Command::Exec { skill, args, connection, skills, timeout, watch: true, inspect, .. } => {
-            let Some(inspect) = inspect_options(inspect) else { return ExitCode::from(2) };
+        Command::Exec {
+            skill,
+            args,
+            connection,
+            skills,
+            timeout,
+            watch: true,
+            inspect,
+            ..
+        } => {
+            let Some(inspect) = inspect_options(inspect) else {
+                return ExitCode::from(2);
+            };
             let rerun = Some((skill, args.iter().map(|arg| parse_skill_arg(arg)).collect()));
-            let options = agent::serve::ServeOptions { watch: true, rerun, inspect, ..connection.serve_options(skills, timeout) };
+            let options = agent::serve::ServeOptions {
+                watch: true,
+                rerun,
+                inspect,
+                ..connection.serve_options(skills, timeout)
+            };
             serve_exit(runtime.block_on(agent::serve::serve(options)))
         }
-        Command::Exec { skill, args, connection, skills, timeout, no_prerequisites, watch: false, inspect } => {
-            let Some(inspect) = inspect_options(inspect) else { return ExitCode::from(2) };
+        Command::Exec {
+            skill,
+            args,
+            connection,
+            skills,
+            timeout,
+            no_prerequisites,
+            watch: false,
+            inspect,
+        } => {
+            let Some(inspect) = inspect_options(inspect) else {
+                return ExitCode::from(2);
+            };
             let request = ExecRequest {
                 skill,
                 args: args.iter().map(|arg| parse_skill_arg(arg)).collect(),
@@ -491,8 +565,15 @@ fn main() -> ExitCode {
             };
             match runtime.block_on(exec(request)) {
                 Ok(report) => {
-                    println!("{}", serde_json::to_string_pretty(&report).expect("report serialises"));
-                    if report.run.outcome.success { ExitCode::SUCCESS } else { ExitCode::from(1) }
+                    println!(
+                        "{}",
+                        serde_json::to_string_pretty(&report).expect("report serialises")
+                    );
+                    if report.run.outcome.success {
+                        ExitCode::SUCCESS
+                    } else {
+                        ExitCode::from(1)
+                    }
                 }
                 Err(err) => {
                     eprintln!("odyssey exec: {err}");
@@ -500,17 +581,51 @@ fn main() -> ExitCode {
                 }
             }
         }
-        Command::Serve { connection, skills, watch, operators, timeout, inspect } => {
-            let Some(inspect) = inspect_options(inspect) else { return ExitCode::from(2) };
-            let options = agent::serve::ServeOptions { watch, operators, inspect, ..connection.serve_options(skills, timeout) };
+        Command::Serve {
+            connection,
+            skills,
+            watch,
+            operators,
+            timeout,
+            inspect,
+        } => {
+            let Some(inspect) = inspect_options(inspect) else {
+                return ExitCode::from(2);
+            };
+            let options = agent::serve::ServeOptions {
+                watch,
+                operators,
+                inspect,
+                ..connection.serve_options(skills, timeout)
+            };
             serve_exit(runtime.block_on(agent::serve::serve(options)))
         }
-        Command::Skills { command: SkillsCommand::List { skills } } => inspect(&skills, |graph, _| {
+        Command::Skills {
+            command: SkillsCommand::List { skills },
+        } => inspect(&skills, |graph, _| {
             print!("{}", agent::inspect::skills_list(graph));
             Ok(true)
         }),
-        Command::Run { goal, explore: _, mode, llm, top_k, max_iterations, max_ticks, task_timeout, trace, reconnect_tries, reconnect_backoff, embedding_model, connection, skills, inspect } => {
-            let Some(inspect) = inspect_options(inspect) else { return ExitCode::from(2) };
+        Command::Run {
+            goal,
+            explore: _,
+            mode,
+            llm,
+            top_k,
+            max_iterations,
+            max_ticks,
+            task_timeout,
+            trace,
+            reconnect_tries,
+            reconnect_backoff,
+            embedding_model,
+            connection,
+            skills,
+            inspect,
+        } => {
+            let Some(inspect) = inspect_options(inspect) else {
+                return ExitCode::from(2);
+            };
             let llm = match llm.config() {
                 Ok(llm) => llm,
                 Err(err) => {
@@ -519,7 +634,11 @@ fn main() -> ExitCode {
                 }
             };
             let options = agent::run::RunOptions {
-                mode: if goal.is_none() { agent::prompts::Mode::Explore } else { mode },
+                mode: if goal.is_none() {
+                    agent::prompts::Mode::Explore
+                } else {
+                    mode
+                },
                 goal,
                 llm,
                 top_k,
@@ -541,8 +660,15 @@ fn main() -> ExitCode {
             };
             match runtime.block_on(agent::run::run(options)) {
                 Ok(summary) => {
-                    println!("{}", serde_json::to_string_pretty(&summary).expect("the summary serialises"));
-                    if summary.goal_met || summary.goal.is_none() { ExitCode::SUCCESS } else { ExitCode::from(1) }
+                    println!(
+                        "{}",
+                        serde_json::to_string_pretty(&summary).expect("the summary serialises")
+                    );
+                    if summary.goal_met || summary.goal.is_none() {
+                        ExitCode::SUCCESS
+                    } else {
+                        ExitCode::from(1)
+                    }
                 }
                 Err(err) => {
                     eprintln!("odyssey run: {err}");
@@ -550,11 +676,21 @@ fn main() -> ExitCode {
                 }
             }
         }
-        Command::Skills { command: SkillsCommand::Search { query, top, bm25, embedding_model, skills } } => inspect(&skills, |graph, _| {
+        Command::Skills {
+            command:
+                SkillsCommand::Search {
+                    query,
+                    top,
+                    bm25,
+                    embedding_model,
+                    skills,
+                },
+        } => inspect(&skills, |graph, _| {
             let retriever = if bm25 {
                 agent::retrieval::Retriever::bm25_only(graph)
             } else {
-                let (retriever, note) = agent::retrieval::Retriever::new(graph, embedding_model.as_deref());
+                let (retriever, note) =
+                    agent::retrieval::Retriever::new(graph, embedding_model.as_deref());
                 if let Some(note) = note {
                     eprintln!("{note}");
                 }
@@ -570,9 +706,15 @@ fn main() -> ExitCode {
             }
             Ok(!ranked.is_empty())
         }),
-        Command::Skills { command: SkillsCommand::Export { dir, force } } => match graph::builtin::export(&dir, force) {
+        Command::Skills {
+            command: SkillsCommand::Export { dir, force },
+        } => match graph::builtin::export(&dir, force) {
             Ok(count) => {
-                eprintln!("wrote {count} skill files of the built-in library ({}) to {}", graph::builtin::version(), dir.display());
+                eprintln!(
+                    "wrote {count} skill files of the built-in library ({}) to {}",
+                    graph::builtin::version(),
+                    dir.display()
+                );
                 ExitCode::SUCCESS
             }
             Err(err) => {
@@ -585,16 +727,33 @@ fn main() -> ExitCode {
             print!("{report}");
             Ok(ok)
         }),
-        Command::Graph { skill, format, reverse, skills } => inspect(&skills, |graph, problems| {
+        Command::Graph {
+            skill,
+            format,
+            reverse,
+            skills,
+        } => inspect(&skills, |graph, problems| {
             warn_errors(problems);
-            print!("{}", agent::inspect::graph_output(graph, skill.as_deref(), format, reverse)?);
+            print!(
+                "{}",
+                agent::inspect::graph_output(graph, skill.as_deref(), format, reverse)?
+            );
             Ok(true)
         }),
-        Command::Plan { skill, inventory, server, username, json, skills } => inspect(&skills, |graph, problems| {
+        Command::Plan {
+            skill,
+            inventory,
+            server,
+            username,
+            json,
+            skills,
+        } => inspect(&skills, |graph, problems| {
             warn_errors(problems);
             let inventory = match (inventory, server) {
                 (Some(path), _) => agent::inspect::read_inventory(&path)?,
-                (None, Some(server)) => runtime.block_on(agent::exec::remote_inventory(&server, &username))?,
+                (None, Some(server)) => {
+                    runtime.block_on(agent::exec::remote_inventory(&server, &username))?
+                }
                 (None, None) => graph::Inventory::default(),
             };
             match graph.plan(&skill, &inventory, graph::DEFAULT_MAX_DEPTH) {
@@ -607,14 +766,28 @@ fn main() -> ExitCode {
         Command::Config => {
             match &file {
                 Some(file) => println!("# config file: {}", file.path.display()),
-                None => println!("# no config file (--config FILE, ${}, or ./{} when there is one)", agent::config::CONFIG_VARIABLE, agent::config::FILE_NAME),
+                None => println!(
+                    "# no config file (--config FILE, ${}, or ./{} when there is one)",
+                    agent::config::CONFIG_VARIABLE,
+                    agent::config::FILE_NAME
+                ),
             }
             println!("# flags given to a command override all of these");
-            print!("{}", agent::config::render(&agent::config::effective(&command, file.as_ref(), |name| std::env::var(name).ok())));
+            print!(
+                "{}",
+                agent::config::render(&agent::config::effective(&command, file.as_ref(), |name| {
+                    std::env::var(name).ok()
+                }))
+            );
             ExitCode::SUCCESS
         }
-        Command::Bench { suite: Some(suite), .. } => runtime.block_on(bench_suite(suite)),
-        Command::Bench { process_runs, suite: None } => match runtime.block_on(agent::perf::run(process_runs)) {
+        Command::Bench {
+            suite: Some(suite), ..
+        } => runtime.block_on(bench_suite(suite)),
+        Command::Bench {
+            process_runs,
+            suite: None,
+        } => match runtime.block_on(agent::perf::run(process_runs)) {
             Ok(()) => ExitCode::SUCCESS,
             Err(err) => {
                 eprintln!("odyssey bench: {err:#}");
@@ -632,24 +805,43 @@ async fn bench_suite(suite: BenchSuite) -> ExitCode {
     use agent::benchmark::{combat, exploration, farming, programmatic};
     let outcome: anyhow::Result<()> = async {
         match suite {
-            BenchSuite::Tasks { tasks, limit_minutes, common } => {
+            BenchSuite::Tasks {
+                tasks,
+                limit_minutes,
+                common,
+            } => {
                 let options = common.options(tasks, &programmatic::TASKS, limit_minutes)?;
                 let bar = Progress::new(options.tasks.len() * options.runs, "runs");
                 let results = programmatic::run(&options, |step| {
-                    bar.step(step, |run| format!("{} (seed {}): {:.1} s, {}", run.task, run.seed, run.seconds, run.error.as_deref().unwrap_or("done")))
+                    bar.step(step, |run| {
+                        format!(
+                            "{} (seed {}): {:.1} s, {}",
+                            run.task,
+                            run.seed,
+                            run.seconds,
+                            run.error.as_deref().unwrap_or("done")
+                        )
+                    })
                 })
                 .await?;
                 drop(bar);
                 print!("{}", programmatic::markdown(&results));
                 write_json(common.json.as_deref(), &results)
             }
-            BenchSuite::Farming { tasks, limit_minutes, common } => {
+            BenchSuite::Farming {
+                tasks,
+                limit_minutes,
+                common,
+            } => {
                 let options = common.options(tasks, &farming::TASKS, limit_minutes)?;
                 let bar = Progress::new(options.tasks.len() * options.runs, "runs");
                 let results = farming::run(&options, |step| {
                     bar.step(step, |run| {
                         let outcome = if run.success { "done" } else { "failed" };
-                        format!("{} (seed {}): {:.1} s, {outcome}: {}", run.task, run.seed, run.seconds, run.ended)
+                        format!(
+                            "{} (seed {}): {:.1} s, {outcome}: {}",
+                            run.task, run.seed, run.seconds, run.ended
+                        )
                     })
                 })
                 .await?;
@@ -657,13 +849,26 @@ async fn bench_suite(suite: BenchSuite) -> ExitCode {
                 print!("{}", farming::markdown(&results));
                 write_json(common.json.as_deref(), &results)
             }
-            BenchSuite::Combat { tasks, rounds, limit_minutes, common } => {
-                let options = combat::Options { suite: common.options(tasks, &combat::TASKS, limit_minutes)?, rounds };
+            BenchSuite::Combat {
+                tasks,
+                rounds,
+                limit_minutes,
+                common,
+            } => {
+                let options = combat::Options {
+                    suite: common.options(tasks, &combat::TASKS, limit_minutes)?,
+                    rounds,
+                };
                 let bar = Progress::new(options.suite.tasks.len() * options.suite.runs, "runs");
                 let results = combat::run(&options, |step| {
                     bar.step(step, |run| {
                         let outcome = if run.success { "won" } else { "lost" };
-                        format!("{} (seed {}): {outcome} in {} round(s)", run.task, run.seed, run.rounds.len())
+                        format!(
+                            "{} (seed {}): {outcome} in {} round(s)",
+                            run.task,
+                            run.seed,
+                            run.rounds.len()
+                        )
                     })
                 })
                 .await?;
@@ -671,7 +876,12 @@ async fn bench_suite(suite: BenchSuite) -> ExitCode {
                 print!("{}", combat::markdown(&results));
                 write_json(common.json.as_deref(), &results)
             }
-            BenchSuite::Explore { iterations, task_minutes, plot, common } => {
+            BenchSuite::Explore {
+                iterations,
+                task_minutes,
+                plot,
+                common,
+            } => {
                 let options = exploration::Options {
                     runs: common.runs.max(1),
                     first_seed: common.first_seed,
@@ -682,13 +892,20 @@ async fn bench_suite(suite: BenchSuite) -> ExitCode {
                 let bar = Progress::new(options.runs, "runs");
                 let report = |run: &exploration::Run| {
                     let items = run.progress.last().map_or(0, |last| last.distinct_items);
-                    bar.finished(&format!("seed {}: {} iterations, {items} distinct items; {}", run.seed, run.progress.len(), run.ended));
+                    bar.finished(&format!(
+                        "seed {}: {} iterations, {items} distinct items; {}",
+                        run.seed,
+                        run.progress.len(),
+                        run.ended
+                    ));
                 };
                 let results = exploration::run(&options, report).await?;
                 drop(bar);
                 print!("{}", exploration::markdown(&results));
                 if let Some(path) = &plot {
-                    exploration::plot(&results, path).map_err(|err| anyhow::anyhow!("cannot draw {}: {err:#}", path.display()))?;
+                    exploration::plot(&results, path).map_err(|err| {
+                        anyhow::anyhow!("cannot draw {}: {err:#}", path.display())
+                    })?;
                 }
                 write_json(common.json.as_deref(), &results)
             }
@@ -704,9 +921,13 @@ async fn bench_suite(suite: BenchSuite) -> ExitCode {
     }
 }
 
-fn write_json(path: Option<&std::path::Path>, results: &impl serde::Serialize) -> anyhow::Result<()> {
+fn write_json(
+    path: Option<&std::path::Path>,
+    results: &impl serde::Serialize,
+) -> anyhow::Result<()> {
     let Some(path) = path else { return Ok(()) };
-    std::fs::write(path, serde_json::to_string_pretty(results)?).map_err(|err| anyhow::anyhow!("cannot write {}: {err}", path.display()))
+    std::fs::write(path, serde_json::to_string_pretty(results)?)
+        .map_err(|err| anyhow::anyhow!("cannot write {}: {err}", path.display()))
 }
 
 /// A duration on the command line (seconds or minutes, as the flag says): a finite number above
@@ -724,7 +945,8 @@ fn inspect(
     skills: &SkillDirs,
     command: impl FnOnce(&graph::SkillGraph, &[graph::Problem]) -> anyhow::Result<bool>,
 ) -> ExitCode {
-    let outcome = agent::inspect::load(&skills.dirs).and_then(|(graph, problems)| command(&graph, &problems));
+    let outcome =
+        agent::inspect::load(&skills.dirs).and_then(|(graph, problems)| command(&graph, &problems));
     match outcome {
         Ok(true) => ExitCode::SUCCESS,
         Ok(false) => ExitCode::from(1),
@@ -743,7 +965,9 @@ fn warn_errors(problems: &[graph::Problem]) {
 
 /// The inspector's options, or `None` after saying why they are refused.
 fn inspect_options(args: InspectArgs) -> Option<Option<agent::inspector::InspectOptions>> {
-    args.options().map_err(|err| eprintln!("odyssey: {err}")).ok()
+    args.options()
+        .map_err(|err| eprintln!("odyssey: {err}"))
+        .ok()
 }
 
 fn serve_exit(outcome: Result<(), agent::exec::ExecError>) -> ExitCode {

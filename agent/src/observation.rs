@@ -7,7 +7,7 @@ use std::fmt::Write;
 use std::sync::{Arc, Mutex};
 use std::time::Duration;
 
-use protocol::{Bot, BlockPos, BlockRef, Vec3};
+use protocol::{BlockPos, BlockRef, Bot, Vec3};
 use serde::Serialize;
 
 /// The box of "nearby blocks" around the feet: ±8 x, ±2 y, ±8 z.
@@ -107,7 +107,11 @@ impl Observer {
                 if samples % RECORD_EVERY_SAMPLES == 0
                     && let Ok(names) = voxels(&sampled)
                 {
-                    memory.lock().expect("observer lock").seen_blocks.extend(names);
+                    memory
+                        .lock()
+                        .expect("observer lock")
+                        .seen_blocks
+                        .extend(names);
                 }
                 if let Ok(position) = sampled.position() {
                     let step = last.map_or(0.0, |last| position.distance_to(last));
@@ -151,20 +155,35 @@ impl Observer {
         let state = bot.state()?;
         let slots = bot.inventory()?;
         let feet = BlockPos::from(state.position);
-        let feet_block = bot.block_at(feet)?.map(|block| block.name).unwrap_or_default();
+        let feet_block = bot
+            .block_at(feet)?
+            .map(|block| block.name)
+            .unwrap_or_default();
         let time = bot.time();
-        let held = |slot: u16| slots.iter().find(|item| item.slot == slot).map(|item| item.name.clone());
+        let held = |slot: u16| {
+            slots
+                .iter()
+                .find(|item| item.slot == slot)
+                .map(|item| item.name.clone())
+        };
         let inventory = counts_by_name(&slots);
         let voxels = voxels(bot)?;
         let block_records = {
             let mut memory = self.memory.lock().expect("observer lock");
             memory.seen_blocks.extend(voxels.iter().cloned());
-            memory.seen_blocks.iter().filter(|name| !voxels.contains(*name) && !inventory.contains_key(*name)).cloned().collect()
+            memory
+                .seen_blocks
+                .iter()
+                .filter(|name| !voxels.contains(*name) && !inventory.contains_key(*name))
+                .cloned()
+                .collect()
         };
         let mut entities: BTreeMap<String, f64> = BTreeMap::new();
         for entity in bot.entities()? {
             let distance = entity.position.distance_to(state.position);
-            if distance > ENTITY_RANGE || matches!(entity.name.as_str(), "player" | "item" | "experience_orb") {
+            if distance > ENTITY_RANGE
+                || matches!(entity.name.as_str(), "player" | "item" | "experience_orb")
+            {
                 continue;
             }
             let nearest = entities.entry(entity.name).or_insert(distance);
@@ -181,14 +200,30 @@ impl Observer {
             yaw: state.yaw,
             pitch: state.pitch,
             on_ground: state.on_ground,
-            equipment: [held(5), held(6), held(7), held(8), held(36 + u16::from(state.quick_bar_slot)), held(45)],
+            equipment: [
+                held(5),
+                held(6),
+                held(7),
+                held(8),
+                held(36 + u16::from(state.quick_bar_slot)),
+                held(45),
+            ],
             is_in_water: feet_block == "water",
             is_in_lava: feet_block == "lava",
             is_in_web: feet_block == "cobweb",
-            biome: bot.biome_at(feet)?.map(|biome| biome.name).unwrap_or_else(|| "None".into()),
+            biome: bot
+                .biome_at(feet)?
+                .map(|biome| biome.name)
+                .unwrap_or_else(|| "None".into()),
             entities,
-            time_of_day: time.map(|time| time_of_day(time.time_of_day)).unwrap_or("day").into(),
-            inventory_used: slots.iter().filter(|slot| (9..=44).contains(&slot.slot)).count(),
+            time_of_day: time
+                .map(|time| time_of_day(time.time_of_day))
+                .unwrap_or("day")
+                .into(),
+            inventory_used: slots
+                .iter()
+                .filter(|slot| (9..=44).contains(&slot.slot))
+                .count(),
             world_age: time.map(|time| time.age),
         };
         Ok(Observation {
@@ -224,7 +259,11 @@ fn chests(bot: &Bot) -> Result<BTreeMap<String, ChestContents>, protocol::Protoc
 
 /// Item counts by name, summed over the slots that hold each.
 pub(crate) fn counts_by_name(slots: &[protocol::ItemSlot]) -> BTreeMap<String, u32> {
-    slots.iter().map(|slot| (slot.name.clone(), slot.count)).collect::<graph::Inventory>().0
+    slots
+        .iter()
+        .map(|slot| (slot.name.clone(), slot.count))
+        .collect::<graph::Inventory>()
+        .0
 }
 
 /// Voyager's buckets of the day's ticks.
@@ -242,7 +281,11 @@ fn time_of_day(ticks: u64) -> &'static str {
 
 fn list(names: impl IntoIterator<Item = impl std::fmt::Display>) -> String {
     let names: Vec<String> = names.into_iter().map(|name| name.to_string()).collect();
-    if names.is_empty() { "none".into() } else { names.join(", ") }
+    if names.is_empty() {
+        "none".into()
+    } else {
+        names.join(", ")
+    }
 }
 
 fn counts(items: &BTreeMap<String, u32>) -> String {
@@ -253,8 +296,15 @@ impl Observation {
     /// The biome as the planner should think of it: "underground" when nothing nearby
     /// suggests the surface.
     pub fn surroundings(&self) -> String {
-        let near_surface = self.voxels.iter().any(|name| SURFACE_BLOCKS.iter().any(|hint| name.contains(hint)));
-        if near_surface { self.status.biome.clone() } else { "underground".into() }
+        let near_surface = self
+            .voxels
+            .iter()
+            .any(|name| SURFACE_BLOCKS.iter().any(|hint| name.contains(hint)));
+        if near_surface {
+            self.status.biome.clone()
+        } else {
+            "underground".into()
+        }
     }
 
     /// Whether the bot holds at least `count` of `item`.
@@ -271,22 +321,56 @@ impl Observation {
             .iter()
             .zip(&status.equipment)
             .map(|(place, item)| format!("{place}: {}", item.as_deref().unwrap_or("nothing")));
-        let chests = self.nearby_chests.iter().map(|(pos, contents)| match contents {
-            ChestContents::Known(items) => format!("{pos}: {}", counts(items)),
-            ChestContents::Unknown(_) => format!("{pos}: not looked into yet"),
-        });
+        let chests = self
+            .nearby_chests
+            .iter()
+            .map(|(pos, contents)| match contents {
+                ChestContents::Known(items) => format!("{pos}: {}", counts(items)),
+                ChestContents::Unknown(_) => format!("{pos}: not looked into yet"),
+            });
         let mut text = String::new();
-        let _ = writeln!(text, "Surroundings: {} (biome {}), {}", self.surroundings(), status.biome, status.time_of_day);
+        let _ = writeln!(
+            text,
+            "Surroundings: {} (biome {}), {}",
+            self.surroundings(),
+            status.biome,
+            status.time_of_day
+        );
         let _ = writeln!(text, "Blocks nearby: {}", list(&self.voxels));
         let _ = writeln!(text, "Blocks seen earlier: {}", list(&self.block_records));
-        let _ = writeln!(text, "Creatures nearby (nearest first): {}", list(entities.iter().map(|(name, d)| format!("{name} ({d:.0} m)"))));
-        let _ = writeln!(text, "Health: {:.0}/20, food: {}/20", status.health, status.food);
+        let _ = writeln!(
+            text,
+            "Creatures nearby (nearest first): {}",
+            list(
+                entities
+                    .iter()
+                    .map(|(name, d)| format!("{name} ({d:.0} m)"))
+            )
+        );
+        let _ = writeln!(
+            text,
+            "Health: {:.0}/20, food: {}/20",
+            status.health, status.food
+        );
         let p = status.position;
         let _ = writeln!(text, "Position: x={:.1}, y={:.1}, z={:.1}", p.x, p.y, p.z);
         let _ = writeln!(text, "Equipment: {}", list(equipment));
-        let _ = writeln!(text, "Inventory ({}/36 slots used): {}", status.inventory_used, counts(&self.inventory));
+        let _ = writeln!(
+            text,
+            "Inventory ({}/36 slots used): {}",
+            status.inventory_used,
+            counts(&self.inventory)
+        );
         let _ = writeln!(text, "Chests: {}", list(chests));
-        let _ = writeln!(text, "Chat: {}", if self.chat.is_empty() { "nothing".to_string() } else { self.chat.join(" | ") });
+        let _ = writeln!(
+            text,
+            "Chat: {}",
+            if self.chat.is_empty() {
+                "nothing".to_string()
+            } else {
+                self.chat.join(" | ")
+            }
+        );
         text
     }
 }
@@ -302,7 +386,10 @@ impl InventoryDiff {
     pub fn between(before: &BTreeMap<String, u32>, after: &BTreeMap<String, u32>) -> InventoryDiff {
         let mut diff = InventoryDiff::default();
         for name in before.keys().chain(after.keys()).collect::<BTreeSet<_>>() {
-            let (was, is) = (before.get(name).copied().unwrap_or(0), after.get(name).copied().unwrap_or(0));
+            let (was, is) = (
+                before.get(name).copied().unwrap_or(0),
+                after.get(name).copied().unwrap_or(0),
+            );
             if is > was {
                 diff.gained.insert(name.clone(), is - was);
             } else if was > is {
@@ -313,7 +400,11 @@ impl InventoryDiff {
     }
 
     pub fn describe(&self) -> String {
-        format!("gained {}; used or lost {}", counts(&self.gained), counts(&self.lost))
+        format!(
+            "gained {}; used or lost {}",
+            counts(&self.gained),
+            counts(&self.lost)
+        )
     }
 }
 
@@ -328,12 +419,23 @@ impl Observation {
                 food: 9,
                 saturation: 0.0,
                 oxygen: 300,
-                position: Vec3 { x: 1.0, y: -30.0, z: 2.0 },
+                position: Vec3 {
+                    x: 1.0,
+                    y: -30.0,
+                    z: 2.0,
+                },
                 velocity: Vec3::default(),
                 yaw: 0.0,
                 pitch: 0.0,
                 on_ground: true,
-                equipment: [None, Some("iron_chestplate".into()), None, None, Some("stone_pickaxe".into()), None],
+                equipment: [
+                    None,
+                    Some("iron_chestplate".into()),
+                    None,
+                    None,
+                    Some("stone_pickaxe".into()),
+                    None,
+                ],
                 is_in_water: false,
                 is_in_lava: false,
                 is_in_web: false,
@@ -346,7 +448,10 @@ impl Observation {
             inventory: BTreeMap::from([("coal".to_string(), 3), ("stone_pickaxe".to_string(), 1)]),
             voxels: voxels.iter().map(|name| name.to_string()).collect(),
             block_records: BTreeSet::from(["oak_log".to_string()]),
-            nearby_chests: BTreeMap::from([("(1, -30, 4)".to_string(), ChestContents::Unknown("Unknown"))]),
+            nearby_chests: BTreeMap::from([(
+                "(1, -30, 4)".to_string(),
+                ChestContents::Unknown("Unknown"),
+            )]),
             chat: vec!["<alex> hi".into()],
         }
     }
@@ -362,8 +467,16 @@ mod tests {
 
     #[test]
     fn the_day_is_bucketed_as_voyager_does() {
-        let buckets: Vec<&str> = [0, 999, 1000, 6000, 12500, 13000, 18000, 22000, 24000 + 500].map(time_of_day).to_vec();
-        assert_eq!(buckets, ["sunrise", "sunrise", "day", "noon", "sunset", "night", "midnight", "sunrise", "sunrise"]);
+        let buckets: Vec<&str> = [0, 999, 1000, 6000, 12500, 13000, 18000, 22000, 24000 + 500]
+            .map(time_of_day)
+            .to_vec();
+        assert_eq!(
+            buckets,
+            [
+                "sunrise", "sunrise", "day", "noon", "sunset", "night", "midnight", "sunrise",
+                "sunrise"
+            ]
+        );
     }
 
     #[test]
@@ -380,9 +493,15 @@ mod tests {
             "Chests: (1, -30, 4): not looked into yet",
             "Chat: <alex> hi",
         ] {
-            assert!(text.lines().any(|shown| shown == line), "no line {line:?} in:\n{text}");
+            assert!(
+                text.lines().any(|shown| shown == line),
+                "no line {line:?} in:\n{text}"
+            );
         }
-        assert_eq!(observation(&["grass_block", "stone"]).surroundings(), "plains");
+        assert_eq!(
+            observation(&["grass_block", "stone"]).surroundings(),
+            "plains"
+        );
         let json = serde_json::to_value(observation(&[])).unwrap();
         assert_eq!(json["nearbyChests"]["(1, -30, 4)"], "Unknown");
         assert_eq!(json["status"]["equipment"][4], "stone_pickaxe");
@@ -391,10 +510,17 @@ mod tests {
     #[test]
     fn inventory_diffs_list_gains_and_losses_by_name() {
         let before = BTreeMap::from([("oak_log".to_string(), 3), ("dirt".to_string(), 1)]);
-        let after = BTreeMap::from([("oak_log".to_string(), 1), ("oak_planks".to_string(), 8), ("dirt".to_string(), 1)]);
+        let after = BTreeMap::from([
+            ("oak_log".to_string(), 1),
+            ("oak_planks".to_string(), 8),
+            ("dirt".to_string(), 1),
+        ]);
         let diff = InventoryDiff::between(&before, &after);
         assert_eq!(diff.gained, BTreeMap::from([("oak_planks".to_string(), 8)]));
         assert_eq!(diff.lost, BTreeMap::from([("oak_log".to_string(), 2)]));
-        assert_eq!(diff.describe(), "gained oak_planks x8; used or lost oak_log x2");
+        assert_eq!(
+            diff.describe(),
+            "gained oak_planks x8; used or lost oak_log x2"
+        );
     }
 }

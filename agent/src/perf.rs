@@ -15,7 +15,10 @@ const BENCH_SKILLS: &[(&str, &str)] = &[
         "syncOps",
         "async function syncOps(bot, n) { let y = 0; for (let i = 0; i < n; i++) y += bot.entity.position.y; return y; }",
     ),
-    ("asyncOps", "async function asyncOps(bot, n) { for (let i = 0; i < n; i++) await bot.waitForTicks(0); return n; }"),
+    (
+        "asyncOps",
+        "async function asyncOps(bot, n) { for (let i = 0; i < n; i++) await bot.waitForTicks(0); return n; }",
+    ),
     (
         "findAround",
         "async function findAround(bot, radius) { return bot.findBlocks({ matching: 'dirt', maxDistance: radius, count: 1e6 }).length; }",
@@ -52,14 +55,27 @@ pub async fn run(process_runs: usize) -> anyhow::Result<()> {
         engine.run("noop", vec![], Duration::from_secs(10)).await?;
         starts.push(started.elapsed());
     }
-    println!("engine start to first skill done (in-memory bot): {}", summary(&mut starts));
+    println!(
+        "engine start to first skill done (in-memory bot): {}",
+        summary(&mut starts)
+    );
 
     let engine = Engine::start(Arc::new(FakeBot::new()), library.clone())?;
     for (skill, calls, what) in [
-        ("syncOps", SYNC_CALLS, "op round trip, sync (bot.entity.position)"),
-        ("asyncOps", ASYNC_CALLS, "op round trip, async (await bot.waitForTicks(0))"),
+        (
+            "syncOps",
+            SYNC_CALLS,
+            "op round trip, sync (bot.entity.position)",
+        ),
+        (
+            "asyncOps",
+            ASYNC_CALLS,
+            "op round trip, async (await bot.waitForTicks(0))",
+        ),
     ] {
-        let outcome = engine.run(skill, vec![calls.into()], Duration::from_secs(120)).await?;
+        let outcome = engine
+            .run(skill, vec![calls.into()], Duration::from_secs(120))
+            .await?;
         anyhow::ensure!(outcome.success, "{skill} failed: {:?}", outcome.error);
         let per_call = outcome.elapsed.as_secs_f64() / calls as f64;
         println!("{what}: {:.2} µs per call ({calls} calls)", per_call * 1e6);
@@ -76,8 +92,18 @@ pub async fn run(process_runs: usize) -> anyhow::Result<()> {
         let mut startups = Vec::new();
         for run in 0..process_runs {
             let output = tokio::process::Command::new(std::env::current_exe()?)
-                .args(["exec", "noop", "--skills", skills.path().to_str().unwrap_or_default()])
-                .args(["--server", &server.address(), "--username", &format!("bench{run}")])
+                .args([
+                    "exec",
+                    "noop",
+                    "--skills",
+                    skills.path().to_str().unwrap_or_default(),
+                ])
+                .args([
+                    "--server",
+                    &server.address(),
+                    "--username",
+                    &format!("bench{run}"),
+                ])
                 .output()
                 .await?;
             let report: serde_json::Value = serde_json::from_slice(&output.stdout)?;
@@ -99,8 +125,15 @@ const EVENTS: u64 = 100_000;
 /// that never reads (whose events are dropped, not queued).
 async fn inspector_events() -> anyhow::Result<()> {
     use futures_util::StreamExt;
-    let options = crate::inspector::InspectOptions::new("127.0.0.1:0".parse()?, None).map_err(anyhow::Error::msg)?;
-    let inspector = crate::inspector::Inspector::start(&options, crate::inspector::InspectedMode::Serve, "bench", "none").await?;
+    let options = crate::inspector::InspectOptions::new("127.0.0.1:0".parse()?, None)
+        .map_err(anyhow::Error::msg)?;
+    let inspector = crate::inspector::Inspector::start(
+        &options,
+        crate::inspector::InspectedMode::Serve,
+        "bench",
+        "none",
+    )
+    .await?;
     let url = format!("ws://{}/events", inspector.address());
     let event = serde_json::json!({ "type": "skill_finished", "skill": "craftPlanks", "seconds": 0.5, "result": 4, "chat": ["I crafted 4 oak_planks"] });
     let publish = |viewers: &str| {
@@ -109,7 +142,10 @@ async fn inspector_events() -> anyhow::Result<()> {
             inspector.publish(&event);
         }
         let per_event = started.elapsed().as_secs_f64() / EVENTS as f64;
-        println!("inspector event published, {viewers}: {:.2} µs per event ({EVENTS} events)", per_event * 1e6);
+        println!(
+            "inspector event published, {viewers}: {:.2} µs per event ({EVENTS} events)",
+            per_event * 1e6
+        );
     };
     publish("no viewer");
     let (reader, _) = tokio_tungstenite::connect_async(&url).await?;
@@ -118,7 +154,11 @@ async fn inspector_events() -> anyhow::Result<()> {
     let (_stalled, _) = tokio_tungstenite::connect_async(&url).await?;
     publish("and one that never reads");
     reading.abort();
-    println!("memory: {} KiB resident after {} events with a viewer that never reads", resident_kib().unwrap_or(0), 3 * EVENTS);
+    println!(
+        "memory: {} KiB resident after {} events with a viewer that never reads",
+        resident_kib().unwrap_or(0),
+        3 * EVENTS
+    );
     Ok(())
 }
 
@@ -129,18 +169,30 @@ const SETTLE: Duration = Duration::from_secs(5);
 /// process with one Mineflayer bot (`tests/server/bench/mineflayer-bot.js`), on the same server.
 async fn memory_beside_mineflayer(server: &BundledServer) -> anyhow::Result<()> {
     let mut odyssey = tokio::process::Command::new(std::env::current_exe()?);
-    odyssey.args(["serve", "--server", &server.address(), "--username", "benchserve"]);
+    odyssey.args([
+        "serve",
+        "--server",
+        &server.address(),
+        "--username",
+        "benchserve",
+    ]);
     let odyssey_kib = settled_resident_kib(&mut odyssey).await?;
-    println!("memory: odyssey serve, one connected bot and the whole library loaded: {odyssey_kib} KiB resident");
+    println!(
+        "memory: odyssey serve, one connected bot and the whole library loaded: {odyssey_kib} KiB resident"
+    );
     let script = BundledServer::default_dir().join("bench/mineflayer-bot.js");
     let mut mineflayer = tokio::process::Command::new("node");
-    mineflayer.arg(&script).args([&server.address(), "benchmineflayer"]);
+    mineflayer
+        .arg(&script)
+        .args([&server.address(), "benchmineflayer"]);
     match settled_resident_kib(&mut mineflayer).await {
         Ok(kib) => println!(
             "memory: Node.js with one connected Mineflayer bot (no skills loaded): {kib} KiB resident ({:.1}x odyssey)",
             kib as f64 / odyssey_kib as f64
         ),
-        Err(err) => println!("memory: Mineflayer not measured ({err:#}); `npm ci` in tests/server installs it"),
+        Err(err) => println!(
+            "memory: Mineflayer not measured ({err:#}); `npm ci` in tests/server installs it"
+        ),
     }
     Ok(())
 }
@@ -156,11 +208,19 @@ async fn settled_resident_kib(command: &mut tokio::process::Command) -> anyhow::
         .kill_on_drop(true)
         .spawn()?;
     let stdout = child.stdout.take().expect("piped");
-    let first = tokio::time::timeout(Duration::from_secs(60), tokio::io::BufReader::new(stdout).lines().next_line()).await;
-    anyhow::ensure!(matches!(first, Ok(Ok(Some(_)))), "it printed nothing within a minute");
+    let first = tokio::time::timeout(
+        Duration::from_secs(60),
+        tokio::io::BufReader::new(stdout).lines().next_line(),
+    )
+    .await;
+    anyhow::ensure!(
+        matches!(first, Ok(Ok(Some(_)))),
+        "it printed nothing within a minute"
+    );
     tokio::time::sleep(SETTLE).await;
     let pid = child.id().ok_or_else(|| anyhow::anyhow!("it exited"))?;
-    let kib = resident_kib_of(&format!("/proc/{pid}/status")).ok_or_else(|| anyhow::anyhow!("no VmRSS for {pid}"))?;
+    let kib = resident_kib_of(&format!("/proc/{pid}/status"))
+        .ok_or_else(|| anyhow::anyhow!("no VmRSS for {pid}"))?;
     child.kill().await?;
     Ok(kib)
 }
@@ -187,7 +247,11 @@ fn skill_graph() -> anyhow::Result<()> {
     let empty = graph::Inventory::default();
     let started = Instant::now();
     for _ in 0..PLAN_RUNS {
-        std::hint::black_box(library.graph.plan("mineDiamond", &empty, graph::DEFAULT_MAX_DEPTH)?);
+        std::hint::black_box(library.graph.plan(
+            "mineDiamond",
+            &empty,
+            graph::DEFAULT_MAX_DEPTH,
+        )?);
     }
     println!(
         "plan mineDiamond from an empty inventory: {:.1} µs per plan ({PLAN_RUNS} plans)",
@@ -203,7 +267,8 @@ fn retrieval() -> anyhow::Result<()> {
     let labelled = crate::retrieval::labelled_subgoals();
     let print = |retriever: &crate::retrieval::Retriever| {
         let started = Instant::now();
-        let (top1, top5) = crate::retrieval::accuracy(&labelled, |query, k| retriever.search(query, k));
+        let (top1, top5) =
+            crate::retrieval::accuracy(&labelled, |query, k| retriever.search(query, k));
         println!(
             "skill retrieval, {} ({} labelled subgoals): top-1 {:.1}%, top-5 {:.1}% ({:.1} ms per query)",
             retriever.name(),
@@ -229,7 +294,10 @@ async fn hot_reload() -> anyhow::Result<()> {
     let dir = tempfile::tempdir()?;
     graph::builtin::export(dir.path(), false)?;
     let dirs = vec![dir.path().to_path_buf()];
-    let engine = Arc::new(Engine::start(Arc::new(FakeBot::new()), SkillLibrary::load(&dirs)?)?);
+    let engine = Arc::new(Engine::start(
+        Arc::new(FakeBot::new()),
+        SkillLibrary::load(&dirs)?,
+    )?);
     let reloader = Arc::new(crate::reload::Reloader::new(engine, dirs.clone()));
     let (done_tx, mut done) = tokio::sync::mpsc::unbounded_channel();
     let handle = tokio::runtime::Handle::current();
@@ -241,9 +309,13 @@ async fn hot_reload() -> anyhow::Result<()> {
         }
     };
     let _watcher = crate::reload::watch(&dirs, on_change).map_err(anyhow::Error::msg)?;
-    let files: Vec<std::path::PathBuf> =
-        std::fs::read_dir(dir.path())?.filter_map(|entry| entry.ok().map(|entry| entry.path())).collect();
-    for (what, targets) in [("one skill", &files[..1]), ("the whole library", &files[..])] {
+    let files: Vec<std::path::PathBuf> = std::fs::read_dir(dir.path())?
+        .filter_map(|entry| entry.ok().map(|entry| entry.path()))
+        .collect();
+    for (what, targets) in [
+        ("one skill", &files[..1]),
+        ("the whole library", &files[..]),
+    ] {
         let mut samples = Vec::new();
         for round in 0..RELOADS {
             let started = Instant::now();
@@ -287,7 +359,9 @@ async fn live_bot(server: &BundledServer, library: &SkillLibrary) -> anyhow::Res
     let engine = Engine::start(bot.clone(), library.clone())?;
     let rss_connected = resident_kib();
     for radius in [32, 64] {
-        let outcome = engine.run("findAround", vec![radius.into()], Duration::from_secs(60)).await?;
+        let outcome = engine
+            .run("findAround", vec![radius.into()], Duration::from_secs(60))
+            .await?;
         anyhow::ensure!(outcome.success, "findBlocks failed: {:?}", outcome.error);
         println!(
             "findBlocks over radius {radius} (loaded chunks, {} matches): {:.2} ms",
@@ -295,16 +369,23 @@ async fn live_bot(server: &BundledServer, library: &SkillLibrary) -> anyhow::Res
             outcome.elapsed.as_secs_f64() * 1e3
         );
     }
-    let stocked = engine.run("stockLogs", vec![CRAFTS.into()], Duration::from_secs(30)).await?;
+    let stocked = engine
+        .run("stockLogs", vec![CRAFTS.into()], Duration::from_secs(30))
+        .await?;
     anyhow::ensure!(stocked.success, "could not get logs: {:?}", stocked.error);
-    let crafted = engine.run("craftPlanks", vec![CRAFTS.into()], Duration::from_secs(120)).await?;
+    let crafted = engine
+        .run("craftPlanks", vec![CRAFTS.into()], Duration::from_secs(120))
+        .await?;
     anyhow::ensure!(crafted.success, "crafting failed: {:?}", crafted.error);
     println!(
         "craft latency, planks in the 2x2 grid (test server): {:.1} ms per craft ({CRAFTS} crafts)",
         crafted.elapsed.as_secs_f64() * 1e3 / CRAFTS as f64
     );
     if let (Some(before), Some(connected)) = (rss_before, rss_connected) {
-        println!("memory: {connected} KiB resident with one connected bot and its engine ({} KiB for them)", connected - before);
+        println!(
+            "memory: {connected} KiB resident with one connected bot and its engine ({} KiB for them)",
+            connected - before
+        );
     }
     bot.disconnect();
     Ok(())

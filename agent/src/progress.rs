@@ -34,8 +34,13 @@ impl Progress {
             return Progress { bar: None };
         }
         let bar = ProgressBar::new(total as u64);
-        let template = format!("{{bar:30}} {{pos}}/{{len}} {what}, {{elapsed}} so far, about {{eta}} left: {{msg}}");
-        bar.set_style(ProgressStyle::with_template(&template).unwrap_or_else(|_| ProgressStyle::default_bar()));
+        let template = format!(
+            "{{bar:30}} {{pos}}/{{len}} {what}, {{elapsed}} so far, about {{eta}} left: {{msg}}"
+        );
+        bar.set_style(
+            ProgressStyle::with_template(&template)
+                .unwrap_or_else(|_| ProgressStyle::default_bar()),
+        );
         bar.enable_steady_tick(std::time::Duration::from_secs(1));
         *active = Some(bar.clone());
         Progress { bar: Some(bar) }
@@ -52,7 +57,9 @@ impl Progress {
     /// line `describe` makes of the run.
     pub fn step<R>(&self, step: crate::benchmark::Step<'_, R>, describe: impl Fn(&R) -> String) {
         match step {
-            crate::benchmark::Step::Starting { task, seed } => self.starting(&format!("{task} (seed {seed})")),
+            crate::benchmark::Step::Starting { task, seed } => {
+                self.starting(&format!("{task} (seed {seed})"))
+            }
             crate::benchmark::Step::Finished(run) => self.finished(&describe(run)),
         }
     }

@@ -35,15 +35,30 @@ pub struct History<'a> {
 }
 
 fn history(history: &History) -> String {
-    let list = |tasks: &[String]| if tasks.is_empty() { "none".to_string() } else { tasks.join("; ") };
-    let mut text = format!("Done so far: {}\nFailed so far: {}\n", list(history.completed), list(history.failed));
+    let list = |tasks: &[String]| {
+        if tasks.is_empty() {
+            "none".to_string()
+        } else {
+            tasks.join("; ")
+        }
+    };
+    let mut text = format!(
+        "Done so far: {}\nFailed so far: {}\n",
+        list(history.completed),
+        list(history.failed)
+    );
     if let Some(critique) = history.critique {
         text.push_str(&format!("What went wrong last time: {critique}\n"));
     }
     text
 }
 
-pub fn planner(mode: Mode, goal: Option<&str>, observation: &Observation, past: &History) -> Vec<Message> {
+pub fn planner(
+    mode: Mode,
+    goal: Option<&str>,
+    observation: &Observation,
+    past: &History,
+) -> Vec<Message> {
     let (job, answer) = match mode {
         Mode::LongTerm => (
             "Write every subgoal, in the order the bot should do them, that takes it from where it stands to the \
@@ -64,12 +79,28 @@ pub fn planner(mode: Mode, goal: Option<&str>, observation: &Observation, past: 
             r#"{"reasoning": "why this task now", "task": "the next task"}"#,
         ),
     };
-    let system = format!("{BOT}\n\n{job}\n\n{SUBGOALS}\n\nAnswer with this JSON object and nothing else:\n{answer}");
-    let goal = goal.map(|goal| format!("Goal: {goal}\n")).unwrap_or_default();
-    vec![Message::system(system), Message::user(format!("{goal}{}\n{}", observation.describe(), history(past)))]
+    let system = format!(
+        "{BOT}\n\n{job}\n\n{SUBGOALS}\n\nAnswer with this JSON object and nothing else:\n{answer}"
+    );
+    let goal = goal
+        .map(|goal| format!("Goal: {goal}\n"))
+        .unwrap_or_default();
+    vec![
+        Message::system(system),
+        Message::user(format!(
+            "{goal}{}\n{}",
+            observation.describe(),
+            history(past)
+        )),
+    ]
 }
 
-pub fn actor(task: &str, candidates: &[(Ranked, String)], last_skill: Option<&str>, critique: Option<&str>) -> Vec<Message> {
+pub fn actor(
+    task: &str,
+    candidates: &[(Ranked, String)],
+    last_skill: Option<&str>,
+    critique: Option<&str>,
+) -> Vec<Message> {
     let system = format!(
         "{BOT}\n\nYou choose which skill carries out a task. You are shown the task and the skills that seem \
          closest to it, each with what it does. Choose the one whose description fits the task best, by its \
@@ -91,11 +122,21 @@ pub fn actor(task: &str, candidates: &[(Ranked, String)], last_skill: Option<&st
 }
 
 /// The actor's answer named no skill of the shortlist: it is told so and asked again.
-pub fn actor_correction(answer: &str, skill: &str, candidates: &[(Ranked, String)]) -> Vec<Message> {
-    let names: Vec<&str> = candidates.iter().map(|(ranked, _)| ranked.skill.as_str()).collect();
+pub fn actor_correction(
+    answer: &str,
+    skill: &str,
+    candidates: &[(Ranked, String)],
+) -> Vec<Message> {
+    let names: Vec<&str> = candidates
+        .iter()
+        .map(|(ranked, _)| ranked.skill.as_str())
+        .collect();
     vec![
         Message::assistant(answer),
-        Message::user(format!("There is no skill named {skill:?}. Choose one of: {}. Answer with the JSON only.", names.join(", "))),
+        Message::user(format!(
+            "There is no skill named {skill:?}. Choose one of: {}. Answer with the JSON only.",
+            names.join(", ")
+        )),
     ]
 }
 

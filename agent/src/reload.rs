@@ -31,7 +31,10 @@ pub enum ReloadOutcome {
     Unchanged { cause: String },
     /// Nothing of the change could be taken: every changed file has errors (or the folders
     /// cannot be read). What was active stays.
-    ReloadRejected { cause: String, problems: Vec<String> },
+    ReloadRejected {
+        cause: String,
+        problems: Vec<String>,
+    },
 }
 
 pub struct Reloader {
@@ -51,15 +54,31 @@ impl Reloader {
         let cause = cause.to_string();
         let library = match SkillLibrary::reload(&self.dirs, &self.engine.library()) {
             Ok(library) => library,
-            Err(err) => return ReloadOutcome::ReloadRejected { cause, problems: vec![err.to_string()] },
+            Err(err) => {
+                return ReloadOutcome::ReloadRejected {
+                    cause,
+                    problems: vec![err.to_string()],
+                };
+            }
         };
         let problems: Vec<String> = library.errors().map(ToString::to_string).collect();
         let skills = library.graph.library.skills.len();
         match self.engine.swap(library).await {
-            Ok(changed) if changed.is_empty() && problems.is_empty() => ReloadOutcome::Unchanged { cause },
+            Ok(changed) if changed.is_empty() && problems.is_empty() => {
+                ReloadOutcome::Unchanged { cause }
+            }
             Ok(changed) if changed.is_empty() => ReloadOutcome::ReloadRejected { cause, problems },
-            Ok(changed) => ReloadOutcome::Reloaded { cause, skills, changed, seconds: started.elapsed().as_secs_f64(), problems },
-            Err(err) => ReloadOutcome::ReloadRejected { cause, problems: vec![err.to_string()] },
+            Ok(changed) => ReloadOutcome::Reloaded {
+                cause,
+                skills,
+                changed,
+                seconds: started.elapsed().as_secs_f64(),
+                problems,
+            },
+            Err(err) => ReloadOutcome::ReloadRejected {
+                cause,
+                problems: vec![err.to_string()],
+            },
         }
     }
 }
@@ -69,12 +88,18 @@ impl Reloader {
 pub fn watch(
     dirs: &[PathBuf],
     on_change: impl Fn() + Send + 'static,
-) -> Result<Debouncer<notify_debouncer_full::notify::RecommendedWatcher, RecommendedCache>, String> {
+) -> Result<Debouncer<notify_debouncer_full::notify::RecommendedWatcher, RecommendedCache>, String>
+{
     let mut debouncer = new_debouncer(DEBOUNCE, None, move |result: DebounceEventResult| {
         let relevant = match result {
-            Ok(events) => events.iter().flat_map(|event| event.paths.iter()).any(|path| {
-                path.extension().is_some_and(|ext| ext == "js" || ext == "txt") || path.file_name().is_some_and(|name| name == "skills.json")
-            }),
+            Ok(events) => events
+                .iter()
+                .flat_map(|event| event.paths.iter())
+                .any(|path| {
+                    path.extension()
+                        .is_some_and(|ext| ext == "js" || ext == "txt")
+                        || path.file_name().is_some_and(|name| name == "skills.json")
+                }),
             Err(errors) => {
                 for error in errors {
                     tracing::warn!("watching the skill folders: {error}");

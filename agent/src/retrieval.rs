@@ -13,8 +13,9 @@ const B: f64 = 0.75;
 
 /// Words too common in descriptions to tell skills apart.
 const STOP_WORDS: &[&str] = &[
-    "a", "an", "the", "of", "to", "and", "or", "in", "on", "at", "for", "from", "with", "by", "is", "it", "its", "be",
-    "some", "any", "first", "when", "what", "whatever", "that", "this", "as", "into", "one", "me", "i", "my", "get",
+    "a", "an", "the", "of", "to", "and", "or", "in", "on", "at", "for", "from", "with", "by", "is",
+    "it", "its", "be", "some", "any", "first", "when", "what", "whatever", "that", "this", "as",
+    "into", "one", "me", "i", "my", "get",
 ];
 
 /// A skill with its score for a query.
@@ -65,7 +66,13 @@ impl Bm25 {
             terms.push(counts);
         }
         let average_length = lengths.iter().sum::<f64>() / lengths.len().max(1) as f64;
-        Bm25 { skills: documents.into_iter().map(|(name, _)| name).collect(), terms, lengths, average_length, document_frequency }
+        Bm25 {
+            skills: documents.into_iter().map(|(name, _)| name).collect(),
+            terms,
+            lengths,
+            average_length,
+            document_frequency,
+        }
     }
 
     /// The `k` best skills for `query`, best first; skills sharing no word with it are left out.
@@ -87,11 +94,18 @@ impl Bm25 {
                         Some(idf * frequency * (K1 + 1.0) / (frequency + norm))
                     })
                     .sum();
-                Ranked { skill: self.skills[index].clone(), score }
+                Ranked {
+                    skill: self.skills[index].clone(),
+                    score,
+                }
             })
             .filter(|ranked| ranked.score > 0.0)
             .collect();
-        ranked.sort_by(|a, b| b.score.total_cmp(&a.score).then_with(|| a.skill.cmp(&b.skill)));
+        ranked.sort_by(|a, b| {
+            b.score
+                .total_cmp(&a.score)
+                .then_with(|| a.skill.cmp(&b.skill))
+        });
         ranked.truncate(k);
         ranked
     }
@@ -106,24 +120,52 @@ pub struct Retriever {
 impl Retriever {
     /// Embeddings from the model (in `model_dir`, or where `Embedder::locate` finds it) when
     /// it loads; otherwise BM25 alone, with the reason it stands in.
-    pub fn new(graph: &SkillGraph, model_dir: Option<&std::path::Path>) -> (Retriever, Option<String>) {
+    pub fn new(
+        graph: &SkillGraph,
+        model_dir: Option<&std::path::Path>,
+    ) -> (Retriever, Option<String>) {
         let embeddings = crate::embedding::Embedder::locate(model_dir)
             .and_then(|dir| crate::embedding::Embedder::load(&dir))
-            .and_then(|embedder| crate::embedding::EmbeddingIndex::new(embedder, graph, crate::embedding::default_cache().as_deref()));
+            .and_then(|embedder| {
+                crate::embedding::EmbeddingIndex::new(
+                    embedder,
+                    graph,
+                    crate::embedding::default_cache().as_deref(),
+                )
+            });
         let bm25 = Bm25::new(graph);
         match embeddings {
-            Ok(index) => (Retriever { bm25, embeddings: Some(index) }, None),
-            Err(err) => (Retriever { bm25, embeddings: None }, Some(format!("{err}; ranking skills by BM25"))),
+            Ok(index) => (
+                Retriever {
+                    bm25,
+                    embeddings: Some(index),
+                },
+                None,
+            ),
+            Err(err) => (
+                Retriever {
+                    bm25,
+                    embeddings: None,
+                },
+                Some(format!("{err}; ranking skills by BM25")),
+            ),
         }
     }
 
     pub fn bm25_only(graph: &SkillGraph) -> Retriever {
-        Retriever { bm25: Bm25::new(graph), embeddings: None }
+        Retriever {
+            bm25: Bm25::new(graph),
+            embeddings: None,
+        }
     }
 
     /// `embeddings (all-MiniLM-L6-v2)` or `BM25`.
     pub fn name(&self) -> &'static str {
-        if self.embeddings.is_some() { "embeddings (all-MiniLM-L6-v2)" } else { "BM25" }
+        if self.embeddings.is_some() {
+            "embeddings (all-MiniLM-L6-v2)"
+        } else {
+            "BM25"
+        }
     }
 
     pub fn search(&self, query: &str, k: usize) -> Vec<Ranked> {
@@ -185,7 +227,10 @@ fn words(text: &str) -> Vec<String> {
 }
 
 fn stem(word: &str) -> String {
-    let word = word.strip_suffix("ies").map(|w| format!("{w}y")).unwrap_or_else(|| word.to_string());
+    let word = word
+        .strip_suffix("ies")
+        .map(|w| format!("{w}y"))
+        .unwrap_or_else(|| word.to_string());
     match word.strip_suffix('s') {
         Some(stem) if stem.len() > 2 && !stem.ends_with('s') => stem.to_string(),
         _ => word,
@@ -197,18 +242,27 @@ mod tests {
     use super::*;
 
     fn bundled() -> Bm25 {
-        let (library, _) = graph::Library::load(&[std::path::PathBuf::from(graph::builtin::DIR)]).unwrap();
+        let (library, _) =
+            graph::Library::load(&[std::path::PathBuf::from(graph::builtin::DIR)]).unwrap();
         Bm25::new(&SkillGraph::build(library).0)
     }
 
     #[test]
     fn subgoals_find_their_skills() {
         let index = bundled();
-        assert_eq!(index.search("make a pickaxe out of iron", 1)[0].skill, "craftIronPickaxe");
+        assert_eq!(
+            index.search("make a pickaxe out of iron", 1)[0].skill,
+            "craftIronPickaxe"
+        );
         assert_eq!(index.search("get some wood", 1)[0].skill, "mineWoodLog");
         assert!(index.search("xyzzy", 5).is_empty());
         // Primitives serve skills, not subgoals.
-        assert!(index.search("craft item", 20).iter().all(|hit| hit.skill != "craftItem"));
+        assert!(
+            index
+                .search("craft item", 20)
+                .iter()
+                .all(|hit| hit.skill != "craftItem")
+        );
     }
 
     #[test]
@@ -217,13 +271,22 @@ mod tests {
         assert!(labelled.len() >= 100);
         let index = bundled();
         let (top1, top5) = accuracy(&labelled, |query, k| index.search(query, k));
-        assert!(top5 >= 0.8 && top1 >= 0.5, "top-1 {top1:.2}, top-5 {top5:.2}");
+        assert!(
+            top5 >= 0.8 && top1 >= 0.5,
+            "top-1 {top1:.2}, top-5 {top5:.2}"
+        );
     }
 
     #[test]
     fn words_split_names_and_drop_plurals_and_stop_words() {
-        assert_eq!(words(&split_camel_case("craftIronPickaxe")), ["craft", "iron", "pickaxe"]);
-        assert_eq!(words("Mines some logs, of any wood_type."), ["mine", "log", "wood", "type"]);
+        assert_eq!(
+            words(&split_camel_case("craftIronPickaxe")),
+            ["craft", "iron", "pickaxe"]
+        );
+        assert_eq!(
+            words("Mines some logs, of any wood_type."),
+            ["mine", "log", "wood", "type"]
+        );
         assert_eq!(stem("berries"), "berry");
         assert_eq!(stem("glass"), "glass");
     }

@@ -120,10 +120,24 @@ pub struct Progress {
 #[derive(Serialize)]
 #[serde(tag = "event", rename_all = "snake_case")]
 enum Line<'a> {
-    Start { goal: Option<&'a str>, mode: Mode, model: &'a str, retriever: &'a str, retriever_note: Option<&'a str>, server: &'a str },
+    Start {
+        goal: Option<&'a str>,
+        mode: Mode,
+        model: &'a str,
+        retriever: &'a str,
+        retriever_note: Option<&'a str>,
+        server: &'a str,
+    },
     Iteration(Box<IterationRecord>),
-    Disconnected { iteration: usize, reason: String },
-    Reconnected { iteration: usize, tries: u32, seconds: f64 },
+    Disconnected {
+        iteration: usize,
+        reason: String,
+    },
+    Reconnected {
+        iteration: usize,
+        tries: u32,
+        seconds: f64,
+    },
     End(&'a Summary),
 }
 
@@ -161,7 +175,11 @@ struct Tasks {
 
 impl Tasks {
     fn history(&self) -> History<'_> {
-        History { completed: &self.completed, failed: &self.failed, critique: self.critique.as_deref() }
+        History {
+            completed: &self.completed,
+            failed: &self.failed,
+            critique: self.critique.as_deref(),
+        }
     }
 
     fn done(&mut self, task: &Task) {
@@ -199,7 +217,11 @@ impl Watchers {
 
 impl Session {
     /// The engine on `bot`, with the observer and the inspector watching it.
-    fn new(bot: Arc<Bot>, library: SkillLibrary, watchers: &Watchers) -> Result<Session, ExecError> {
+    fn new(
+        bot: Arc<Bot>,
+        library: SkillLibrary,
+        watchers: &Watchers,
+    ) -> Result<Session, ExecError> {
         let engine = Arc::new(Engine::start(bot.clone(), library)?);
         watchers.observer.attach(&bot);
         if let Some(inspector) = &watchers.inspector {
@@ -208,8 +230,16 @@ impl Session {
         Ok(Session { bot, engine })
     }
 
-    async fn open(address: &str, options: &RunOptions, library: SkillLibrary, watchers: &Watchers) -> Result<Session, ExecError> {
-        let connect = ConnectOptions { auth: options.auth.clone(), ..ConnectOptions::new(address, &options.username) };
+    async fn open(
+        address: &str,
+        options: &RunOptions,
+        library: SkillLibrary,
+        watchers: &Watchers,
+    ) -> Result<Session, ExecError> {
+        let connect = ConnectOptions {
+            auth: options.auth.clone(),
+            ..ConnectOptions::new(address, &options.username)
+        };
         Session::new(Arc::new(Bot::connect(connect).await?), library, watchers)
     }
 }
@@ -228,14 +258,28 @@ pub async fn run(options: RunOptions) -> Result<Summary, ExecError> {
         SAID.call_once(|| tracing::warn!("{note}"));
     }
     let llm = options.llm.clone().map(LlmClient::new);
-    let model = llm.as_ref().map(|llm| llm.model().to_string()).unwrap_or_else(|| "none: the embedded planner".into());
+    let model = llm
+        .as_ref()
+        .map(|llm| llm.model().to_string())
+        .unwrap_or_else(|| "none: the embedded planner".into());
     let mut trace = Trace::create(options.trace.as_deref()).map_err(ExecError::Trace)?;
-    let (_bundled, address, bot) = crate::exec::connect(options.server.as_deref(), options.world, &options.username, &options.auth).await?;
+    let (_bundled, address, bot) = crate::exec::connect(
+        options.server.as_deref(),
+        options.world,
+        &options.username,
+        &options.auth,
+    )
+    .await?;
     let inspector = match &options.inspect {
-        Some(inspect) => Some(Inspector::start(inspect, InspectedMode::Run, &options.username, &address).await?),
+        Some(inspect) => {
+            Some(Inspector::start(inspect, InspectedMode::Run, &options.username, &address).await?)
+        }
         None => None,
     };
-    let watchers = Watchers { observer: Observer::default(), inspector };
+    let watchers = Watchers {
+        observer: Observer::default(),
+        inspector,
+    };
     let observer = &watchers.observer;
     let mut session = Session::new(bot, library, &watchers)?;
     trace.write(&Line::Start {
@@ -248,38 +292,71 @@ pub async fn run(options: RunOptions) -> Result<Summary, ExecError> {
     });
 
     if options.reset_first {
-        let reset = session.engine.run("respawnAndClear", Vec::new(), Duration::from_secs(60)).await?;
+        let reset = session
+            .engine
+            .run("respawnAndClear", Vec::new(), Duration::from_secs(60))
+            .await?;
         if let Some(error) = reset.error {
             tracing::warn!("respawnAndClear before the run: {}", error.message);
         }
     }
     let startup_seconds = started.elapsed().as_secs_f64();
     let mut planner = Planner::new(options.mode, options.goal.clone());
-    let actor = crate::actor::Actor { llm: llm.as_ref(), graph: &graph, retriever: &retriever, top_k: options.top_k };
+    let actor = crate::actor::Actor {
+        llm: llm.as_ref(),
+        graph: &graph,
+        retriever: &retriever,
+        top_k: options.top_k,
+    };
     let mut tasks = Tasks::default();
     let mut last_skill: Option<String> = None;
-    let (mut ticks, mut reconnects, mut idle, mut goal_met, mut llm_calls) = (0u64, 0u32, 0usize, false, 0usize);
+    let (mut ticks, mut reconnects, mut idle, mut goal_met, mut llm_calls) =
+        (0u64, 0u32, 0usize, false, 0usize);
     // Deaths on connections since lost; the live one counts its own.
     let mut earlier_deaths = 0u32;
-    let (mut held_ever, mut crafted) = (std::collections::BTreeSet::<String>::new(), std::collections::BTreeSet::<String>::new());
+    let (mut held_ever, mut crafted) = (
+        std::collections::BTreeSet::<String>::new(),
+        std::collections::BTreeSet::<String>::new(),
+    );
     let mut progress = Vec::new();
     let mut iteration = 0;
     let bar = crate::progress::Progress::new(options.max_iterations, "iterations");
     let ended = loop {
         if iteration >= options.max_iterations {
-            break format!("the budget of {} iterations is spent", options.max_iterations);
+            break format!(
+                "the budget of {} iterations is spent",
+                options.max_iterations
+            );
         }
         if let Some(limit) = options.max_ticks.filter(|limit| ticks >= *limit) {
             break format!("the budget of {limit} game ticks is spent");
         }
         iteration += 1;
-        let lost = Lost { trace: &mut trace, reconnects: &mut reconnects, deaths: &mut earlier_deaths };
-        let before = match observe_or_reconnect(&mut session, &watchers, &address, &options, iteration, lost).await {
+        let lost = Lost {
+            trace: &mut trace,
+            reconnects: &mut reconnects,
+            deaths: &mut earlier_deaths,
+        };
+        let before = match observe_or_reconnect(
+            &mut session,
+            &watchers,
+            &address,
+            &options,
+            iteration,
+            lost,
+        )
+        .await
+        {
             Ok(observation) => observation,
             Err(reason) => break reason,
         };
-        watchers.publish(&AgentEvent::Observation { iteration, observation: &before });
-        watchers.publish(&AgentEvent::Inventory { items: before.inventory.clone() });
+        watchers.publish(&AgentEvent::Observation {
+            iteration,
+            observation: &before,
+        });
+        watchers.publish(&AgentEvent::Inventory {
+            items: before.inventory.clone(),
+        });
         let mut record = IterationRecord {
             iteration,
             observation: before.clone(),
@@ -295,7 +372,16 @@ pub async fn run(options: RunOptions) -> Result<Summary, ExecError> {
         };
         let past = tasks.history();
         let clock = Instant::now();
-        let decision = planner.next(llm.as_ref(), &graph, &retriever, &before, &past, &mut record.exchanges).await;
+        let decision = planner
+            .next(
+                llm.as_ref(),
+                &graph,
+                &retriever,
+                &before,
+                &past,
+                &mut record.exchanges,
+            )
+            .await;
         record.timings.plan = clock.elapsed().as_secs_f64();
         let task = match decision {
             Decision::Do(task) => task,
@@ -315,16 +401,29 @@ pub async fn run(options: RunOptions) -> Result<Summary, ExecError> {
                 crate::progress::say(&format!("iteration {iteration}: {reason}"));
                 emit(&mut trace, &mut llm_calls, record);
                 if idle >= IDLE_ITERATIONS {
-                    break format!("no task for {IDLE_ITERATIONS} iterations in a row; the last time: {reason}");
+                    break format!(
+                        "no task for {IDLE_ITERATIONS} iterations in a row; the last time: {reason}"
+                    );
                 }
                 continue;
             }
         };
         idle = 0;
-        watchers.publish(&AgentEvent::Task { iteration, task: &task.text, skill: task.skill.as_deref() });
+        watchers.publish(&AgentEvent::Task {
+            iteration,
+            task: &task.text,
+            skill: task.skill.as_deref(),
+        });
         record.task = Some(task.clone());
         let clock = Instant::now();
-        let choice = actor.choose(&task, last_skill.as_deref(), tasks.critique.as_deref(), &mut record.exchanges).await;
+        let choice = actor
+            .choose(
+                &task,
+                last_skill.as_deref(),
+                tasks.critique.as_deref(),
+                &mut record.exchanges,
+            )
+            .await;
         record.timings.act = clock.elapsed().as_secs_f64();
         let choice = match choice {
             Ok(choice) => choice,
@@ -344,11 +443,16 @@ pub async fn run(options: RunOptions) -> Result<Summary, ExecError> {
             candidates: &choice.candidates,
         });
         let limit = match options.max_ticks {
-            Some(limit) => options.task_limit.min(Duration::from_millis(limit.saturating_sub(ticks) * 50)),
+            Some(limit) => options
+                .task_limit
+                .min(Duration::from_millis(limit.saturating_sub(ticks) * 50)),
             None => options.task_limit,
         };
         let clock = Instant::now();
-        let outcome = session.engine.run_resolved(&choice.skill, choice.args.clone(), limit).await?;
+        let outcome = session
+            .engine
+            .run_resolved(&choice.skill, choice.args.clone(), limit)
+            .await?;
         record.timings.run = clock.elapsed().as_secs_f64();
         let after = match observer.observe(&session.bot) {
             Ok(after) => after,
@@ -371,16 +475,50 @@ pub async fn run(options: RunOptions) -> Result<Summary, ExecError> {
         let diff = InventoryDiff::between(&before.inventory, &after.inventory);
         let report = match &outcome.outcome.error {
             Some(error) => format!("failed: {}", error.message),
-            None => format!("returned {}; said: {}", outcome.outcome.result, outcome.outcome.chat.join(" | ")),
+            None => format!(
+                "returned {}; said: {}",
+                outcome.outcome.result,
+                outcome.outcome.chat.join(" | ")
+            ),
         };
-        let input = CriticInput { task: &task.text, skill: &choice.skill, report: &report, before: &before, after: &after, diff: &diff };
+        let input = CriticInput {
+            task: &task.text,
+            skill: &choice.skill,
+            report: &report,
+            before: &before,
+            after: &after,
+            diff: &diff,
+        };
         let clock = Instant::now();
-        let error = outcome.outcome.error.as_ref().map(|error| error.message.clone());
-        let verdict = crate::critic::judge(llm.as_ref(), &graph, &input, outcome.outcome.success, error.as_deref(), &mut record.exchanges).await;
+        let error = outcome
+            .outcome
+            .error
+            .as_ref()
+            .map(|error| error.message.clone());
+        let verdict = crate::critic::judge(
+            llm.as_ref(),
+            &graph,
+            &input,
+            outcome.outcome.success,
+            error.as_deref(),
+            &mut record.exchanges,
+        )
+        .await;
         record.timings.critique = clock.elapsed().as_secs_f64();
-        watchers.publish(&AgentEvent::Verdict { iteration, task: &task.text, success: verdict.success, critique: &verdict.critique });
+        watchers.publish(&AgentEvent::Verdict {
+            iteration,
+            task: &task.text,
+            success: verdict.success,
+            critique: &verdict.critique,
+        });
         let done = if verdict.success { "done" } else { "failed" };
-        bar.finished(&format!("iteration {iteration}: {} -> {} {done} ({:.1} s) {}", task.text, choice.skill, record.timings.run, diff.describe()));
+        bar.finished(&format!(
+            "iteration {iteration}: {} -> {} {done} ({:.1} s) {}",
+            task.text,
+            choice.skill,
+            record.timings.run,
+            diff.describe()
+        ));
         if verdict.success {
             tasks.done(&task);
         } else {
@@ -388,7 +526,13 @@ pub async fn run(options: RunOptions) -> Result<Summary, ExecError> {
         }
         last_skill = Some(choice.skill.clone());
         held_ever.extend(after.inventory.keys().cloned());
-        crafted.extend(outcome.outcome.chat.iter().filter_map(|line| crafted_item(line)));
+        crafted.extend(
+            outcome
+                .outcome
+                .chat
+                .iter()
+                .filter_map(|line| crafted_item(line)),
+        );
         progress.push(Progress {
             iteration,
             distinct_items: held_ever.len(),
@@ -398,7 +542,11 @@ pub async fn run(options: RunOptions) -> Result<Summary, ExecError> {
             advancements: session.bot.advancements_made().len(),
             seconds: started.elapsed().as_secs_f64(),
         });
-        let done = if verdict.success { planner.done(&task) } else { None };
+        let done = if verdict.success {
+            planner.done(&task)
+        } else {
+            None
+        };
         record.choice = Some(choice);
         record.run = Some(outcome);
         record.inventory_diff = Some(diff);
@@ -411,19 +559,27 @@ pub async fn run(options: RunOptions) -> Result<Summary, ExecError> {
     };
     let mut finale = Vec::new();
     for (skill, args) in &options.finale {
-        let outcome = session.engine.run(skill, args.clone(), options.task_limit).await?;
+        let outcome = session
+            .engine
+            .run(skill, args.clone(), options.task_limit)
+            .await?;
         let failed = !outcome.success;
         finale.push(outcome);
         if failed {
             break;
         }
     }
-    let (final_inventory, final_nearby_blocks, final_health) = match observer.observe(&session.bot) {
+    let (final_inventory, final_nearby_blocks, final_health) = match observer.observe(&session.bot)
+    {
         Ok(last) => (last.inventory, last.voxels, last.status.health),
         Err(_) => Default::default(),
     };
     let goal_met = goal_met
-        || planner.target().is_some_and(|target| final_inventory.get(&target.item).is_some_and(|count| *count >= target.count));
+        || planner.target().is_some_and(|target| {
+            final_inventory
+                .get(&target.item)
+                .is_some_and(|count| *count >= target.count)
+        });
     session.bot.disconnect();
     let summary = Summary {
         goal: options.goal.clone(),
@@ -461,7 +617,11 @@ pub async fn run(options: RunOptions) -> Result<Summary, ExecError> {
 
 /// Writes an iteration to the trace, counting the questions it asked the model.
 fn emit(trace: &mut Trace, llm_calls: &mut usize, record: IterationRecord) {
-    *llm_calls += record.exchanges.iter().map(|exchange| exchange.answers.len().max(1)).sum::<usize>();
+    *llm_calls += record
+        .exchanges
+        .iter()
+        .map(|exchange| exchange.answers.len().max(1))
+        .sum::<usize>();
     trace.write(&Line::Iteration(Box::new(record)));
 }
 
@@ -488,15 +648,26 @@ async fn observe_or_reconnect(
     address: &str,
     options: &RunOptions,
     iteration: usize,
-    Lost { trace, reconnects, deaths }: Lost<'_>,
+    Lost {
+        trace,
+        reconnects,
+        deaths,
+    }: Lost<'_>,
 ) -> Result<Observation, String> {
     let observer = &watchers.observer;
     match observer.observe(&session.bot) {
         Ok(observation) => return Ok(observation),
-        Err(err) if session.bot.is_connected() => return Err(format!("cannot observe the bot: {err}")),
+        Err(err) if session.bot.is_connected() => {
+            return Err(format!("cannot observe the bot: {err}"));
+        }
         Err(err) => {
-            crate::progress::say(&format!("iteration {iteration}: the connection is lost ({err}); reconnecting"));
-            trace.write(&Line::Disconnected { iteration, reason: err.to_string() });
+            crate::progress::say(&format!(
+                "iteration {iteration}: the connection is lost ({err}); reconnecting"
+            ));
+            trace.write(&Line::Disconnected {
+                iteration,
+                reason: err.to_string(),
+            });
         }
     }
     let started = Instant::now();
@@ -510,9 +681,17 @@ async fn observe_or_reconnect(
                 *deaths += session.bot.deaths();
                 *session = fresh;
                 *reconnects += 1;
-                crate::progress::say(&format!("iteration {iteration}: reconnected after {tries} tries"));
-                trace.write(&Line::Reconnected { iteration, tries, seconds: started.elapsed().as_secs_f64() });
-                return observer.observe(&session.bot).map_err(|err| format!("cannot observe the bot: {err}"));
+                crate::progress::say(&format!(
+                    "iteration {iteration}: reconnected after {tries} tries"
+                ));
+                trace.write(&Line::Reconnected {
+                    iteration,
+                    tries,
+                    seconds: started.elapsed().as_secs_f64(),
+                });
+                return observer
+                    .observe(&session.bot)
+                    .map_err(|err| format!("cannot observe the bot: {err}"));
             }
             Err(err) => {
                 tracing::warn!("reconnection {tries} of {}: {err}", options.reconnect_tries);
@@ -520,5 +699,8 @@ async fn observe_or_reconnect(
             }
         }
     }
-    Err(format!("the server at {address} went away and {} reconnection tries failed; the last: {last_error}", options.reconnect_tries))
+    Err(format!(
+        "the server at {address} went away and {} reconnection tries failed; the last: {last_error}",
+        options.reconnect_tries
+    ))
 }

@@ -34,10 +34,19 @@ pub async fn ask<T: DeserializeOwned>(
     let outcome = client.chat_json::<T>(&prompt).await;
     let (answers, error) = match &outcome {
         Ok(answer) => (answer.answers.clone(), None),
-        Err(LlmError::NotJson { answer, .. }) => (vec![answer.clone()], outcome.as_ref().err().map(ToString::to_string)),
+        Err(LlmError::NotJson { answer, .. }) => (
+            vec![answer.clone()],
+            outcome.as_ref().err().map(ToString::to_string),
+        ),
         Err(err) => (Vec::new(), Some(err.to_string())),
     };
-    exchanges.push(Exchange { role, prompt, answers, error, seconds: started.elapsed().as_secs_f64() });
+    exchanges.push(Exchange {
+        role,
+        prompt,
+        answers,
+        error,
+        seconds: started.elapsed().as_secs_f64(),
+    });
     outcome.map(|answer| answer.value)
 }
 
@@ -48,7 +57,10 @@ pub struct Trace {
 
 impl Trace {
     pub fn create(path: Option<&Path>) -> std::io::Result<Trace> {
-        let file = path.map(std::fs::File::create).transpose()?.map(std::io::BufWriter::new);
+        let file = path
+            .map(std::fs::File::create)
+            .transpose()?
+            .map(std::io::BufWriter::new);
         Ok(Trace { file })
     }
 

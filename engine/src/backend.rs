@@ -5,8 +5,8 @@ use std::time::Duration;
 
 use async_trait::async_trait;
 use protocol::{
-    BiomeInfo, BlockInfo, BlockPos, BlockRef, Bot, BotEvent, CraftRecipe, Destination, EntityInfo, Face, Goal, ItemSlot, Movements, ProtocolError,
-    SelfState, Transfer, Vec3, WorldTime,
+    BiomeInfo, BlockInfo, BlockPos, BlockRef, Bot, BotEvent, CraftRecipe, Destination, EntityInfo,
+    Face, Goal, ItemSlot, Movements, ProtocolError, SelfState, Transfer, Vec3, WorldTime,
 };
 
 /// How long one dig or one walk may take when the skill's own limit is longer.
@@ -24,8 +24,12 @@ pub trait BotBackend: Send + Sync {
     /// The distinct block states loaded within `max_distance` (for `matching` predicates).
     fn block_states_near(&self, max_distance: f64) -> Result<Vec<BlockInfo>, ProtocolError>;
     /// Loaded blocks matching any of `matching` within `max_distance`, nearest first.
-    fn find_blocks(&self, matching: &[BlockRef], max_distance: f64, count: usize)
-    -> Result<Vec<BlockPos>, ProtocolError>;
+    fn find_blocks(
+        &self,
+        matching: &[BlockRef],
+        max_distance: f64,
+        count: usize,
+    ) -> Result<Vec<BlockPos>, ProtocolError>;
     /// A chat message, or a command when it starts with `/`.
     fn chat(&self, message: &str) -> Result<(), ProtocolError>;
     async fn dig(&self, pos: BlockPos) -> Result<(), ProtocolError>;
@@ -52,7 +56,12 @@ pub trait BotBackend: Send + Sync {
     /// Right-clicks a block.
     async fn activate_block(&self, pos: BlockPos) -> Result<(), ProtocolError>;
     /// Crafts a recipe `times` times, at the crafting table at `table` or in the inventory grid.
-    async fn craft(&self, recipe: CraftRecipe, times: u32, table: Option<BlockPos>) -> Result<(), ProtocolError>;
+    async fn craft(
+        &self,
+        recipe: CraftRecipe,
+        times: u32,
+        table: Option<BlockPos>,
+    ) -> Result<(), ProtocolError>;
     async fn interact(&self, entity_id: i32) -> Result<(), ProtocolError>;
     async fn wait_ticks(&self, ticks: u32) -> Result<(), ProtocolError>;
     /// Opens the container at `pos`; returns its slot count.
@@ -61,8 +70,13 @@ pub trait BotBackend: Send + Sync {
     fn container_items(&self) -> Result<Vec<ItemSlot>, ProtocolError>;
     /// Moves `count` of item `id` (all when `None`) into or out of the open container, through
     /// container slot `slot` when given.
-    async fn transfer(&self, direction: Transfer, id: u32, count: Option<u32>, slot: Option<usize>)
-    -> Result<u32, ProtocolError>;
+    async fn transfer(
+        &self,
+        direction: Transfer,
+        id: u32,
+        count: Option<u32>,
+        slot: Option<usize>,
+    ) -> Result<u32, ProtocolError>;
     /// The open window's data properties by id (a furnace's fuel and progress).
     fn window_data(&self) -> std::collections::HashMap<u16, u16>;
     fn close_window(&self);
@@ -161,7 +175,12 @@ impl BotBackend for Bot {
     async fn activate_block(&self, pos: BlockPos) -> Result<(), ProtocolError> {
         Bot::activate_block(self, pos).await
     }
-    async fn craft(&self, recipe: CraftRecipe, times: u32, table: Option<BlockPos>) -> Result<(), ProtocolError> {
+    async fn craft(
+        &self,
+        recipe: CraftRecipe,
+        times: u32,
+        table: Option<BlockPos>,
+    ) -> Result<(), ProtocolError> {
         Bot::craft(self, &recipe, times, table).await
     }
     async fn interact(&self, entity_id: i32) -> Result<(), ProtocolError> {

@@ -10,9 +10,21 @@ use crate::{RunOutcome, SkillError};
 pub enum EngineEvent {
     /// The resolver planned a skill's prerequisites; the planned skill is the last step.
     Plan(graph::Plan),
-    SkillStarted { skill: String, args: Vec<serde_json::Value> },
-    SkillFinished { skill: String, seconds: f64, result: serde_json::Value, chat: Vec<String> },
-    SkillFailed { skill: String, seconds: f64, error: SkillError },
+    SkillStarted {
+        skill: String,
+        args: Vec<serde_json::Value>,
+    },
+    SkillFinished {
+        skill: String,
+        seconds: f64,
+        result: serde_json::Value,
+        chat: Vec<String>,
+    },
+    SkillFailed {
+        skill: String,
+        seconds: f64,
+        error: SkillError,
+    },
 }
 
 impl EngineEvent {
@@ -20,8 +32,17 @@ impl EngineEvent {
     pub fn ended(outcome: &RunOutcome) -> EngineEvent {
         let (skill, seconds) = (outcome.skill.clone(), outcome.elapsed.as_secs_f64());
         match &outcome.error {
-            Some(error) => EngineEvent::SkillFailed { skill, seconds, error: error.clone() },
-            None => EngineEvent::SkillFinished { skill, seconds, result: outcome.result.clone(), chat: outcome.chat.clone() },
+            Some(error) => EngineEvent::SkillFailed {
+                skill,
+                seconds,
+                error: error.clone(),
+            },
+            None => EngineEvent::SkillFinished {
+                skill,
+                seconds,
+                result: outcome.result.clone(),
+                chat: outcome.chat.clone(),
+            },
         }
     }
 }

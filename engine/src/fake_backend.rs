@@ -7,8 +7,8 @@ use std::sync::Mutex;
 use async_trait::async_trait;
 use protocol::registry::registry;
 use protocol::{
-    BiomeInfo, BlockInfo, BlockPos, BlockRef, BotEvent, CraftRecipe, Destination, EntityInfo, Face, Goal, ItemSlot, Movements, ProtocolError, SelfState,
-    Transfer, Vec3, WorldTime,
+    BiomeInfo, BlockInfo, BlockPos, BlockRef, BotEvent, CraftRecipe, Destination, EntityInfo, Face,
+    Goal, ItemSlot, Movements, ProtocolError, SelfState, Transfer, Vec3, WorldTime,
 };
 
 use crate::BotBackend;
@@ -66,7 +66,11 @@ impl FakeBot {
     }
 
     pub fn set_block(&self, pos: BlockPos, name: &str) {
-        self.world.lock().unwrap().blocks.insert(pos, name.to_string());
+        self.world
+            .lock()
+            .unwrap()
+            .blocks
+            .insert(pos, name.to_string());
     }
 
     /// Puts `count` of the named item into player-window slot `slot`.
@@ -83,7 +87,11 @@ impl FakeBot {
 
     /// Takes an entity out of the world (picked up, killed, gone out of view).
     pub fn remove_entity(&self, id: i32) {
-        self.world.lock().unwrap().entities.retain(|entity| entity.id != id);
+        self.world
+            .lock()
+            .unwrap()
+            .entities
+            .retain(|entity| entity.id != id);
     }
 
     /// Queues an event for the skills' listeners.
@@ -130,13 +138,23 @@ impl FakeBot {
 
 /// The first empty slot from `first` to 44 (or `first` when all are taken).
 fn free_slot(items: &[ItemSlot], first: u16) -> u16 {
-    (first..=44).find(|slot| items.iter().all(|item| item.slot != *slot)).unwrap_or(first)
+    (first..=44)
+        .find(|slot| items.iter().all(|item| item.slot != *slot))
+        .unwrap_or(first)
 }
 
 /// One state per block: the fake world's state id is the block id.
 fn block_info(name: &str) -> BlockInfo {
-    let id = registry().block(name).map(|block| block.id).unwrap_or_default();
-    BlockInfo { name: name.to_string(), id, state_id: id, properties: Default::default() }
+    let id = registry()
+        .block(name)
+        .map(|block| block.id)
+        .unwrap_or_default();
+    BlockInfo {
+        name: name.to_string(),
+        id,
+        state_id: id,
+        properties: Default::default(),
+    }
 }
 
 #[async_trait]
@@ -174,12 +192,17 @@ impl BotBackend for FakeBot {
 
     fn block_at(&self, pos: BlockPos) -> Result<Option<BlockInfo>, ProtocolError> {
         let world = self.world.lock().unwrap();
-        Ok(Some(block_info(world.blocks.get(&pos).map(String::as_str).unwrap_or("air"))))
+        Ok(Some(block_info(
+            world.blocks.get(&pos).map(String::as_str).unwrap_or("air"),
+        )))
     }
 
     /// The fake world is all plains.
     fn biome_at(&self, _pos: BlockPos) -> Result<Option<BiomeInfo>, ProtocolError> {
-        Ok(Some(BiomeInfo { id: 0, name: "plains".into() }))
+        Ok(Some(BiomeInfo {
+            id: 0,
+            name: "plains".into(),
+        }))
     }
 
     fn block_states_near(&self, max_distance: f64) -> Result<Vec<BlockInfo>, ProtocolError> {
@@ -228,13 +251,20 @@ impl BotBackend for FakeBot {
     async fn dig(&self, pos: BlockPos) -> Result<(), ProtocolError> {
         let mut world = self.world.lock().unwrap();
         let Some(name) = world.blocks.remove(&pos) else {
-            return Err(ProtocolError::Dig { pos, block: "air".into(), reason: "there is no block there".into() });
+            return Err(ProtocolError::Dig {
+                pos,
+                block: "air".into(),
+                reason: "there is no block there".into(),
+            });
         };
         let next_slot = 36 + world.items.len() as u16;
         match world.items.iter_mut().find(|item| item.name == name) {
             Some(item) => item.count += 1,
             None => {
-                let id = registry().item(&name).map(|item| item.id).unwrap_or_default();
+                let id = registry()
+                    .item(&name)
+                    .map(|item| item.id)
+                    .unwrap_or_default();
                 world.items.push(ItemSlot::new(next_slot, id, 1))
             }
         }
@@ -247,7 +277,10 @@ impl BotBackend for FakeBot {
         let target = BlockPos::new(against.x + dx, against.y + dy, against.z + dz);
         let hand = 36 + world.selected as u16;
         let Some(held) = world.items.iter_mut().find(|item| item.slot == hand) else {
-            return Err(ProtocolError::Place { pos: target, reason: "the bot holds nothing".into() });
+            return Err(ProtocolError::Place {
+                pos: target,
+                reason: "the bot holds nothing".into(),
+            });
         };
         held.count -= 1;
         let name = held.name.clone();
@@ -314,7 +347,11 @@ impl BotBackend for FakeBot {
         let mut world = self.world.lock().unwrap();
         let from = destination.slot(world.selected);
         let free = free_slot(&world.items, 9);
-        world.items.iter_mut().filter(|item| item.slot == from).for_each(|item| item.slot = free);
+        world
+            .items
+            .iter_mut()
+            .filter(|item| item.slot == from)
+            .for_each(|item| item.slot = free);
         Ok(())
     }
 
@@ -332,11 +369,27 @@ impl BotBackend for FakeBot {
     /// leaving a cod in slot 9.
     async fn activate_item(&self, off_hand: bool) -> Result<(), ProtocolError> {
         let mut world = self.world.lock().unwrap();
-        let hand = if off_hand { 45 } else { 36 + world.selected as u16 };
-        let held = world.items.iter().find(|item| item.slot == hand).map(|item| item.name.clone()).unwrap_or_else(|| "nothing".into());
-        world.uses.push(format!("use {} {held}", if off_hand { "off" } else { "main" }));
+        let hand = if off_hand {
+            45
+        } else {
+            36 + world.selected as u16
+        };
+        let held = world
+            .items
+            .iter()
+            .find(|item| item.slot == hand)
+            .map(|item| item.name.clone())
+            .unwrap_or_else(|| "nothing".into());
+        world.uses.push(format!(
+            "use {} {held}",
+            if off_hand { "off" } else { "main" }
+        ));
         let rod = registry().item("fishing_rod").expect("a known item").id;
-        if world.items.iter().any(|item| item.slot == hand && item.id == rod) {
+        if world
+            .items
+            .iter()
+            .any(|item| item.slot == hand && item.id == rod)
+        {
             world.cast = !world.cast;
             if world.cast {
                 return Ok(());
@@ -344,7 +397,11 @@ impl BotBackend for FakeBot {
             let before = world.entities.len();
             world.entities.retain(|entity| entity.biting != Some(true));
             if world.entities.len() < before {
-                world.items.push(ItemSlot::new(9, registry().item("cod").expect("a known item").id, 1));
+                world.items.push(ItemSlot::new(
+                    9,
+                    registry().item("cod").expect("a known item").id,
+                    1,
+                ));
             }
             return Ok(());
         }
@@ -362,12 +419,20 @@ impl BotBackend for FakeBot {
     }
 
     async fn steer_vehicle(&self, left: f32, forward: f32) -> Result<(), ProtocolError> {
-        self.world.lock().unwrap().vehicle_inputs.push(format!("steer {left} {forward}"));
+        self.world
+            .lock()
+            .unwrap()
+            .vehicle_inputs
+            .push(format!("steer {left} {forward}"));
         Ok(())
     }
 
     async fn dismount(&self) -> Result<(), ProtocolError> {
-        self.world.lock().unwrap().vehicle_inputs.push("dismount".into());
+        self.world
+            .lock()
+            .unwrap()
+            .vehicle_inputs
+            .push("dismount".into());
         Ok(())
     }
 
@@ -375,7 +440,11 @@ impl BotBackend for FakeBot {
         let mut world = self.world.lock().unwrap();
         world.activated.push(pos);
         let night = (12_542..=23_459).contains(&world.time_of_day);
-        world.sleeping |= night && world.blocks.get(&pos).is_some_and(|name| name.ends_with("_bed"));
+        world.sleeping |= night
+            && world
+                .blocks
+                .get(&pos)
+                .is_some_and(|name| name.ends_with("_bed"));
         Ok(())
     }
 
@@ -389,31 +458,56 @@ impl BotBackend for FakeBot {
     }
 
     /// Takes the ingredients and adds the result, as a server would.
-    async fn craft(&self, recipe: CraftRecipe, times: u32, table: Option<BlockPos>) -> Result<(), ProtocolError> {
+    async fn craft(
+        &self,
+        recipe: CraftRecipe,
+        times: u32,
+        table: Option<BlockPos>,
+    ) -> Result<(), ProtocolError> {
         let cells: Vec<u32> = match (&recipe.in_shape, &recipe.ingredients) {
             (Some(shape), _) => shape.iter().flatten().flatten().copied().collect(),
             (None, Some(list)) => list.clone(),
             (None, None) => Vec::new(),
         };
-        let wide = recipe.in_shape.as_ref().is_some_and(|shape| shape.len() > 2 || shape.iter().any(|row| row.len() > 2));
-        let item = registry().item_by_id(recipe.result.id).map(|item| item.name.clone()).unwrap_or_default();
+        let wide = recipe
+            .in_shape
+            .as_ref()
+            .is_some_and(|shape| shape.len() > 2 || shape.iter().any(|row| row.len() > 2));
+        let item = registry()
+            .item_by_id(recipe.result.id)
+            .map(|item| item.name.clone())
+            .unwrap_or_default();
         if wide && table.is_none() {
-            return Err(ProtocolError::Craft { item, reason: "the recipe needs a crafting table".into() });
+            return Err(ProtocolError::Craft {
+                item,
+                reason: "the recipe needs a crafting table".into(),
+            });
         }
         let mut world = self.world.lock().unwrap();
         for _ in 0..times {
             for id in &cells {
-                let stack = world.items.iter_mut().find(|stack| stack.id == *id && stack.count > 0).ok_or_else(|| {
-                    ProtocolError::Craft { item: item.clone(), reason: format!("ran out of item {id}") }
-                })?;
+                let stack = world
+                    .items
+                    .iter_mut()
+                    .find(|stack| stack.id == *id && stack.count > 0)
+                    .ok_or_else(|| ProtocolError::Craft {
+                        item: item.clone(),
+                        reason: format!("ran out of item {id}"),
+                    })?;
                 stack.count -= 1;
             }
             world.items.retain(|stack| stack.count > 0);
-            match world.items.iter_mut().find(|stack| stack.id == recipe.result.id) {
+            match world
+                .items
+                .iter_mut()
+                .find(|stack| stack.id == recipe.result.id)
+            {
                 Some(stack) => stack.count += recipe.result.count,
                 None => {
                     let slot = free_slot(&world.items, 9);
-                    world.items.push(ItemSlot::new(slot, recipe.result.id, recipe.result.count));
+                    world
+                        .items
+                        .push(ItemSlot::new(slot, recipe.result.id, recipe.result.count));
                 }
             }
         }
@@ -445,7 +539,9 @@ impl BotBackend for FakeBot {
 
     fn container_items(&self) -> Result<Vec<ItemSlot>, ProtocolError> {
         let world = self.world.lock().unwrap();
-        let open = world.open.ok_or_else(|| ProtocolError::Container("no container is open".into()))?;
+        let open = world
+            .open
+            .ok_or_else(|| ProtocolError::Container("no container is open".into()))?;
         Ok(world.containers[&open].clone())
     }
 
@@ -459,16 +555,24 @@ impl BotBackend for FakeBot {
     ) -> Result<u32, ProtocolError> {
         let mut guard = self.world.lock().unwrap();
         let world = &mut *guard;
-        let open = world.open.ok_or_else(|| ProtocolError::Container("no container is open".into()))?;
+        let open = world
+            .open
+            .ok_or_else(|| ProtocolError::Container("no container is open".into()))?;
         let chest = world.containers.get_mut(&open).expect("opened");
         let (from, to) = match direction {
             Transfer::Withdraw => (chest, &mut world.items),
             Transfer::Deposit => (&mut world.items, chest),
         };
-        let available: u32 = from.iter().filter(|item| item.id == id).map(|item| item.count).sum();
+        let available: u32 = from
+            .iter()
+            .filter(|item| item.id == id)
+            .map(|item| item.count)
+            .sum();
         let wanted = count.unwrap_or(available);
         if wanted > available {
-            return Err(ProtocolError::Container(format!("only {available} there, not {wanted}")));
+            return Err(ProtocolError::Container(format!(
+                "only {available} there, not {wanted}"
+            )));
         }
         let mut left = wanted;
         for item in from.iter_mut().filter(|item| item.id == id) {
@@ -477,11 +581,17 @@ impl BotBackend for FakeBot {
             left -= taken;
         }
         from.retain(|item| item.count > 0);
-        let into_slot = |item: &ItemSlot| direction == Transfer::Withdraw || slot.is_none_or(|s| item.slot as usize == s);
+        let into_slot = |item: &ItemSlot| {
+            direction == Transfer::Withdraw || slot.is_none_or(|s| item.slot as usize == s)
+        };
         match to.iter_mut().find(|item| item.id == id && into_slot(item)) {
             Some(item) => item.count += wanted,
             None => {
-                let first_free = if direction == Transfer::Withdraw { 9 } else { 0 };
+                let first_free = if direction == Transfer::Withdraw {
+                    9
+                } else {
+                    0
+                };
                 let free = free_slot(to, first_free);
                 let target = match (direction, slot) {
                     (Transfer::Deposit, Some(slot)) => slot as u16,
@@ -502,7 +612,10 @@ impl BotBackend for FakeBot {
     }
 
     fn time(&self) -> Option<WorldTime> {
-        Some(WorldTime { age: 24_000, time_of_day: self.world.lock().unwrap().time_of_day })
+        Some(WorldTime {
+            age: 24_000,
+            time_of_day: self.world.lock().unwrap().time_of_day,
+        })
     }
 
     async fn next_events(&self) -> Result<Vec<BotEvent>, ProtocolError> {

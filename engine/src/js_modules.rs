@@ -8,7 +8,10 @@ pub(crate) const ENTRY_POINT: &str = "ext:odyssey/bootstrap.js";
 /// `engine/js/PATH`, served as `ext:odyssey/PATH`.
 macro_rules! js_module {
     ($path:literal) => {
-        ExtensionFileSource::new(concat!("ext:odyssey/", $path), ascii_str_include!(concat!("../js/", $path)))
+        ExtensionFileSource::new(
+            concat!("ext:odyssey/", $path),
+            ascii_str_include!(concat!("../js/", $path)),
+        )
     };
 }
 

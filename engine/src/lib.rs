@@ -2,7 +2,9 @@
 //! skill files and runs them against a [`BotBackend`], with a time limit and cancellation.
 
 #[cfg(all(feature = "quickjs", feature = "v8"))]
-compile_error!("choose one JavaScript backend: QuickJS (default) or V8 (--no-default-features --features v8)");
+compile_error!(
+    "choose one JavaScript backend: QuickJS (default) or V8 (--no-default-features --features v8)"
+);
 #[cfg(not(any(feature = "quickjs", feature = "v8")))]
 compile_error!("a JavaScript backend is needed: the `quickjs` (default) or `v8` feature");
 
@@ -19,6 +21,6 @@ mod skills;
 pub use backend::BotBackend;
 pub use events::EngineEvent;
 pub use outcome::{RunOutcome, SkillError, SkillErrorKind};
-pub use runtime::{Engine, EngineError};
 pub use resolve::ResolvedRun;
+pub use runtime::{Engine, EngineError};
 pub use skills::{LoadError, SkillLibrary};

@@ -7,8 +7,8 @@ use std::sync::Arc;
 use deno_core::{OpState, op2};
 use deno_error::JsErrorBox;
 use protocol::{
-    BiomeInfo, BlockInfo, BlockPos, BlockRef, BotEvent, CraftRecipe, Destination, EntityInfo, Face, Goal, ItemSlot, Movements, ProtocolError, SelfState,
-    Transfer, Vec3, WorldTime,
+    BiomeInfo, BlockInfo, BlockPos, BlockRef, BotEvent, CraftRecipe, Destination, EntityInfo, Face,
+    Goal, ItemSlot, Movements, ProtocolError, SelfState, Transfer, Vec3, WorldTime,
 };
 use tokio_util::sync::CancellationToken;
 
@@ -90,7 +90,10 @@ fn op_odyssey_inventory(state: &mut OpState) -> Result<Vec<ItemSlot>, JsErrorBox
 
 #[op2]
 #[serde]
-fn op_odyssey_block_at(state: &mut OpState, #[serde] pos: BlockPos) -> Result<Option<BlockInfo>, JsErrorBox> {
+fn op_odyssey_block_at(
+    state: &mut OpState,
+    #[serde] pos: BlockPos,
+) -> Result<Option<BlockInfo>, JsErrorBox> {
     backend(state).block_at(pos).map_err(js_error)
 }
 
@@ -105,26 +108,42 @@ struct FindBlocksQuery {
 
 #[op2]
 #[serde]
-fn op_odyssey_find_blocks(state: &mut OpState, #[serde] query: FindBlocksQuery) -> Result<Vec<BlockPos>, JsErrorBox> {
-    backend(state).find_blocks(&query.matching, query.max_distance, query.count).map_err(js_error)
+fn op_odyssey_find_blocks(
+    state: &mut OpState,
+    #[serde] query: FindBlocksQuery,
+) -> Result<Vec<BlockPos>, JsErrorBox> {
+    backend(state)
+        .find_blocks(&query.matching, query.max_distance, query.count)
+        .map_err(js_error)
 }
 
 #[op2]
 #[serde]
-fn op_odyssey_biome_at(state: &mut OpState, #[serde] pos: BlockPos) -> Result<Option<BiomeInfo>, JsErrorBox> {
+fn op_odyssey_biome_at(
+    state: &mut OpState,
+    #[serde] pos: BlockPos,
+) -> Result<Option<BiomeInfo>, JsErrorBox> {
     backend(state).biome_at(pos).map_err(js_error)
 }
 
 #[op2]
 #[serde]
-fn op_odyssey_block_states(state: &mut OpState, max_distance: f64) -> Result<Vec<BlockInfo>, JsErrorBox> {
-    backend(state).block_states_near(max_distance).map_err(js_error)
+fn op_odyssey_block_states(
+    state: &mut OpState,
+    max_distance: f64,
+) -> Result<Vec<BlockInfo>, JsErrorBox> {
+    backend(state)
+        .block_states_near(max_distance)
+        .map_err(js_error)
 }
 
 #[op2(fast)]
 fn op_odyssey_chat(state: &mut OpState, #[string] message: &str) -> Result<(), JsErrorBox> {
     backend(state).chat(message).map_err(js_error)?;
-    state.borrow_mut::<RunScope>().chat.push(message.to_string());
+    state
+        .borrow_mut::<RunScope>()
+        .chat
+        .push(message.to_string());
     Ok(())
 }
 
@@ -141,9 +160,15 @@ fn op_odyssey_log(state: &mut OpState, #[string] level: &str, #[string] message:
         _ => tracing::info!(target: "odyssey::skill", "{skill}: {message}"),
     }
     if scope.log.len() < LOG_LINES_KEPT {
-        scope.log.push(if level == "log" { message.to_string() } else { format!("{level}: {message}") });
+        scope.log.push(if level == "log" {
+            message.to_string()
+        } else {
+            format!("{level}: {message}")
+        });
     } else if scope.log.len() == LOG_LINES_KEPT {
-        scope.log.push(format!("... (more than {LOG_LINES_KEPT} lines; the rest are in the process log only)"));
+        scope.log.push(format!(
+            "... (more than {LOG_LINES_KEPT} lines; the rest are in the process log only)"
+        ));
     }
 }
 
@@ -157,12 +182,18 @@ fn op_odyssey_registry() -> String {
 /// An item's id by name (aliases included); an unknown name is an error naming the closest.
 #[op2(fast)]
 fn op_odyssey_item_id(#[string] name: &str) -> Result<u32, JsErrorBox> {
-    protocol::registry::registry().item(name).map(|item| item.id).map_err(|err| JsErrorBox::type_error(err.to_string()))
+    protocol::registry::registry()
+        .item(name)
+        .map(|item| item.id)
+        .map_err(|err| JsErrorBox::type_error(err.to_string()))
 }
 
 #[op2(fast)]
 fn op_odyssey_block_id(#[string] name: &str) -> Result<u32, JsErrorBox> {
-    protocol::registry::registry().block(name).map(|block| block.id).map_err(|err| JsErrorBox::type_error(err.to_string()))
+    protocol::registry::registry()
+        .block(name)
+        .map(|block| block.id)
+        .map_err(|err| JsErrorBox::type_error(err.to_string()))
 }
 
 #[op2(fast)]
@@ -176,7 +207,10 @@ fn op_odyssey_stop_moving(state: &mut OpState) {
 }
 
 #[op2]
-async fn op_odyssey_dig(state: Rc<RefCell<OpState>>, #[serde] pos: BlockPos) -> Result<(), JsErrorBox> {
+async fn op_odyssey_dig(
+    state: Rc<RefCell<OpState>>,
+    #[serde] pos: BlockPos,
+) -> Result<(), JsErrorBox> {
     let bot = backend(&state.borrow());
     cancellable(&state, bot.dig(pos)).await
 }
@@ -193,13 +227,20 @@ async fn op_odyssey_place_block(
 }
 
 #[op2]
-async fn op_odyssey_look_at(state: Rc<RefCell<OpState>>, #[serde] point: Vec3) -> Result<(), JsErrorBox> {
+async fn op_odyssey_look_at(
+    state: Rc<RefCell<OpState>>,
+    #[serde] point: Vec3,
+) -> Result<(), JsErrorBox> {
     let bot = backend(&state.borrow());
     cancellable(&state, bot.look_at(point)).await
 }
 
 #[op2]
-async fn op_odyssey_look(state: Rc<RefCell<OpState>>, yaw: f32, pitch: f32) -> Result<(), JsErrorBox> {
+async fn op_odyssey_look(
+    state: Rc<RefCell<OpState>>,
+    yaw: f32,
+    pitch: f32,
+) -> Result<(), JsErrorBox> {
     let bot = backend(&state.borrow());
     cancellable(&state, bot.look(yaw, pitch)).await
 }
@@ -215,7 +256,10 @@ async fn op_odyssey_equip(
 }
 
 #[op2]
-async fn op_odyssey_unequip(state: Rc<RefCell<OpState>>, #[serde] destination: Destination) -> Result<(), JsErrorBox> {
+async fn op_odyssey_unequip(
+    state: Rc<RefCell<OpState>>,
+    #[serde] destination: Destination,
+) -> Result<(), JsErrorBox> {
     let bot = backend(&state.borrow());
     cancellable(&state, bot.unequip(destination)).await
 }
@@ -227,13 +271,19 @@ async fn op_odyssey_attack(state: Rc<RefCell<OpState>>, entity_id: i32) -> Resul
 }
 
 #[op2]
-async fn op_odyssey_interact(state: Rc<RefCell<OpState>>, entity_id: i32) -> Result<(), JsErrorBox> {
+async fn op_odyssey_interact(
+    state: Rc<RefCell<OpState>>,
+    entity_id: i32,
+) -> Result<(), JsErrorBox> {
     let bot = backend(&state.borrow());
     cancellable(&state, bot.interact(entity_id)).await
 }
 
 #[op2]
-async fn op_odyssey_activate_item(state: Rc<RefCell<OpState>>, off_hand: bool) -> Result<(), JsErrorBox> {
+async fn op_odyssey_activate_item(
+    state: Rc<RefCell<OpState>>,
+    off_hand: bool,
+) -> Result<(), JsErrorBox> {
     let bot = backend(&state.borrow());
     cancellable(&state, bot.activate_item(off_hand)).await
 }
@@ -245,7 +295,11 @@ async fn op_odyssey_deactivate_item(state: Rc<RefCell<OpState>>) -> Result<(), J
 }
 
 #[op2]
-async fn op_odyssey_steer_vehicle(state: Rc<RefCell<OpState>>, left: f32, forward: f32) -> Result<(), JsErrorBox> {
+async fn op_odyssey_steer_vehicle(
+    state: Rc<RefCell<OpState>>,
+    left: f32,
+    forward: f32,
+) -> Result<(), JsErrorBox> {
     let bot = backend(&state.borrow());
     cancellable(&state, bot.steer_vehicle(left, forward)).await
 }
@@ -268,7 +322,10 @@ async fn op_odyssey_dismount(state: Rc<RefCell<OpState>>) -> Result<(), JsErrorB
 }
 
 #[op2]
-async fn op_odyssey_activate_block(state: Rc<RefCell<OpState>>, #[serde] pos: BlockPos) -> Result<(), JsErrorBox> {
+async fn op_odyssey_activate_block(
+    state: Rc<RefCell<OpState>>,
+    #[serde] pos: BlockPos,
+) -> Result<(), JsErrorBox> {
     let bot = backend(&state.borrow());
     cancellable(&state, bot.activate_block(pos)).await
 }
@@ -285,9 +342,14 @@ async fn op_odyssey_craft(
 }
 
 #[op2]
-async fn op_odyssey_open_container(state: Rc<RefCell<OpState>>, #[serde] pos: BlockPos) -> Result<u32, JsErrorBox> {
+async fn op_odyssey_open_container(
+    state: Rc<RefCell<OpState>>,
+    #[serde] pos: BlockPos,
+) -> Result<u32, JsErrorBox> {
     let bot = backend(&state.borrow());
-    cancellable(&state, bot.open_container(pos)).await.map(|size| size as u32)
+    cancellable(&state, bot.open_container(pos))
+        .await
+        .map(|size| size as u32)
 }
 
 #[op2]
@@ -312,7 +374,11 @@ async fn op_odyssey_container_transfer(
     #[serde] request: TransferRequest,
 ) -> Result<u32, JsErrorBox> {
     let bot = backend(&state.borrow());
-    cancellable(&state, bot.transfer(request.direction, request.id, request.count, request.slot)).await
+    cancellable(
+        &state,
+        bot.transfer(request.direction, request.id, request.count, request.slot),
+    )
+    .await
 }
 
 /// The open window's data properties as a list indexed by property id.
@@ -321,7 +387,9 @@ async fn op_odyssey_container_transfer(
 fn op_odyssey_window_data(state: &mut OpState) -> Vec<u16> {
     let data = backend(state).window_data();
     let len = data.keys().max().map_or(0, |last| *last as usize + 1);
-    (0..len).map(|id| data.get(&(id as u16)).copied().unwrap_or_default()).collect()
+    (0..len)
+        .map(|id| data.get(&(id as u16)).copied().unwrap_or_default())
+        .collect()
 }
 
 #[op2(fast)]
@@ -347,7 +415,10 @@ async fn op_odyssey_wait_ticks(state: Rc<RefCell<OpState>>, ticks: u32) -> Resul
 
 /// `setTimeout`'s wait, in wall-clock milliseconds; ends with the run like every other op.
 #[op2]
-async fn op_odyssey_sleep(state: Rc<RefCell<OpState>>, #[number] millis: u64) -> Result<(), JsErrorBox> {
+async fn op_odyssey_sleep(
+    state: Rc<RefCell<OpState>>,
+    #[number] millis: u64,
+) -> Result<(), JsErrorBox> {
     cancellable(&state, async {
         tokio::time::sleep(std::time::Duration::from_millis(millis)).await;
         Ok(())

@@ -52,7 +52,14 @@ pub struct SkillError {
 
 impl SkillError {
     pub fn new(kind: SkillErrorKind, message: impl Into<String>) -> Self {
-        SkillError { kind, message: message.into(), file: None, line: None, column: None, stack: None }
+        SkillError {
+            kind,
+            message: message.into(),
+            file: None,
+            line: None,
+            column: None,
+            stack: None,
+        }
     }
 }
 

@@ -31,33 +31,59 @@ impl Engine {
         let started = Instant::now();
         let deadline = started + limit;
         let library = self.library();
-        let plan = match library.graph.plan(skill, &live_inventory(&*self.backend), DEFAULT_MAX_DEPTH) {
-            Ok(plan) => plan,
-            // The engine's own error for an unknown skill lists the closest names.
-            Err(PlanError::UnknownSkill { .. }) => {
-                let outcome = self.run(skill, args, limit).await?;
-                return Ok(ResolvedRun { plan: None, prerequisites: Vec::new(), outcome });
-            }
-            Err(err) => {
-                let outcome = failure(skill, err.to_string(), Vec::new(), started);
-                return Ok(ResolvedRun { plan: None, prerequisites: Vec::new(), outcome });
-            }
-        };
+        let plan =
+            match library
+                .graph
+                .plan(skill, &live_inventory(&*self.backend), DEFAULT_MAX_DEPTH)
+            {
+                Ok(plan) => plan,
+                // The engine's own error for an unknown skill lists the closest names.
+                Err(PlanError::UnknownSkill { .. }) => {
+                    let outcome = self.run(skill, args, limit).await?;
+                    return Ok(ResolvedRun {
+                        plan: None,
+                        prerequisites: Vec::new(),
+                        outcome,
+                    });
+                }
+                Err(err) => {
+                    let outcome = failure(skill, err.to_string(), Vec::new(), started);
+                    return Ok(ResolvedRun {
+                        plan: None,
+                        prerequisites: Vec::new(),
+                        outcome,
+                    });
+                }
+            };
         self.emit(crate::EngineEvent::Plan(plan.clone()));
         let mut prerequisites = Vec::new();
         for step in plan.prerequisites() {
             if let Some(reason) = self.run_step(step, deadline, &mut prerequisites).await? {
                 let message = format!("{}: {reason}", step.chain.join(" -> "));
                 let outcome = failure(skill, message, said(&prerequisites), started);
-                return Ok(ResolvedRun { plan: Some(plan), prerequisites, outcome });
+                return Ok(ResolvedRun {
+                    plan: Some(plan),
+                    prerequisites,
+                    outcome,
+                });
             }
         }
-        let mut outcome = self.run(skill, args, deadline.saturating_duration_since(Instant::now())).await?;
+        let mut outcome = self
+            .run(
+                skill,
+                args,
+                deadline.saturating_duration_since(Instant::now()),
+            )
+            .await?;
         let mut chat = said(&prerequisites);
         chat.append(&mut outcome.chat);
         outcome.chat = chat;
         outcome.elapsed = started.elapsed();
-        Ok(ResolvedRun { plan: Some(plan), prerequisites, outcome })
+        Ok(ResolvedRun {
+            plan: Some(plan),
+            prerequisites,
+            outcome,
+        })
     }
 
     /// Runs one step; `Some(reason)` when it failed or did not provide what it was for.
@@ -67,10 +93,19 @@ impl Engine {
         deadline: Instant,
         runs: &mut Vec<RunOutcome>,
     ) -> Result<Option<String>, EngineError> {
-        let calls: Vec<Vec<serde_json::Value>> =
-            if step.batch { vec![vec![step.runs.into()]] } else { vec![Vec::new(); step.runs as usize] };
+        let calls: Vec<Vec<serde_json::Value>> = if step.batch {
+            vec![vec![step.runs.into()]]
+        } else {
+            vec![Vec::new(); step.runs as usize]
+        };
         for args in calls {
-            let outcome = self.run(&step.skill, args, deadline.saturating_duration_since(Instant::now())).await?;
+            let outcome = self
+                .run(
+                    &step.skill,
+                    args,
+                    deadline.saturating_duration_since(Instant::now()),
+                )
+                .await?;
             let error = outcome.error.as_ref().map(ToString::to_string);
             runs.push(outcome);
             if let Some(error) = error {
@@ -81,8 +116,15 @@ impl Engine {
         for provision in &step.provides {
             let has = inventory.count(&provision.item);
             if has < provision.needed {
-                let said = runs.last().and_then(|run| run.chat.last()).map(|line| format!("{line} ")).unwrap_or_default();
-                return Ok(Some(format!("{said}(has {has} of the {} {} needed)", provision.needed, provision.item)));
+                let said = runs
+                    .last()
+                    .and_then(|run| run.chat.last())
+                    .map(|line| format!("{line} "))
+                    .unwrap_or_default();
+                return Ok(Some(format!(
+                    "{said}(has {has} of the {} {} needed)",
+                    provision.needed, provision.item
+                )));
             }
         }
         Ok(None)
@@ -91,11 +133,18 @@ impl Engine {
 
 /// Everything the runs said, in order.
 fn said(runs: &[RunOutcome]) -> Vec<String> {
-    runs.iter().flat_map(|run| run.chat.iter().cloned()).collect()
+    runs.iter()
+        .flat_map(|run| run.chat.iter().cloned())
+        .collect()
 }
 
 fn live_inventory(backend: &dyn BotBackend) -> Inventory {
-    backend.inventory().unwrap_or_default().into_iter().map(|slot| (slot.name, slot.count)).collect()
+    backend
+        .inventory()
+        .unwrap_or_default()
+        .into_iter()
+        .map(|slot| (slot.name, slot.count))
+        .collect()
 }
 
 fn failure(skill: &str, message: String, chat: Vec<String>, started: Instant) -> RunOutcome {

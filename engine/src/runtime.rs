@@ -11,7 +11,10 @@ use tokio::sync::{mpsc, oneshot};
 use tokio_util::sync::CancellationToken;
 
 use crate::ops::{Backend, RunScope};
-use crate::{BotBackend, EngineEvent, LoadError, RunOutcome, SkillError, SkillErrorKind, SkillLibrary, js_modules};
+use crate::{
+    BotBackend, EngineEvent, LoadError, RunOutcome, SkillError, SkillErrorKind, SkillLibrary,
+    js_modules,
+};
 
 /// Told of each engine event as it happens, on the caller's task; must not block.
 type Listener = Box<dyn Fn(&EngineEvent) + Send + Sync>;
@@ -27,8 +30,16 @@ pub enum EngineError {
 }
 
 enum Job {
-    Run { skill: String, args: Vec<serde_json::Value>, limit: Duration, reply: oneshot::Sender<RunOutcome> },
-    Swap { library: SkillLibrary, reply: oneshot::Sender<Result<Vec<String>, LoadError>> },
+    Run {
+        skill: String,
+        args: Vec<serde_json::Value>,
+        limit: Duration,
+        reply: oneshot::Sender<RunOutcome>,
+    },
+    Swap {
+        library: SkillLibrary,
+        reply: oneshot::Sender<Result<Vec<String>, LoadError>>,
+    },
 }
 
 /// A handle to the engine thread; dropping it stops the thread once the current run ends.
@@ -46,7 +57,10 @@ type CurrentRun = Arc<parking_lot::Mutex<Option<Stopper>>>;
 
 impl Engine {
     /// Starts the engine thread, loads `library` into it and waits until it is ready.
-    pub fn start(backend: Arc<dyn BotBackend>, library: SkillLibrary) -> Result<Engine, EngineError> {
+    pub fn start(
+        backend: Arc<dyn BotBackend>,
+        library: SkillLibrary,
+    ) -> Result<Engine, EngineError> {
         let (jobs, mut job_rx) = mpsc::unbounded_channel();
         let (ready_tx, ready_rx) = std::sync::mpsc::channel();
         let thread_backend = backend.clone();
@@ -56,21 +70,32 @@ impl Engine {
         std::thread::Builder::new()
             .name("odyssey-js".into())
             .spawn(move || {
-                let runtime = match tokio::runtime::Builder::new_current_thread().enable_all().build() {
+                let runtime = match tokio::runtime::Builder::new_current_thread()
+                    .enable_all()
+                    .build()
+                {
                     Ok(runtime) => runtime,
-                    Err(err) => return drop(ready_tx.send(Err(EngineError::Start(err.to_string())))),
+                    Err(err) => {
+                        return drop(ready_tx.send(Err(EngineError::Start(err.to_string()))));
+                    }
                 };
                 runtime.block_on(async move {
-                    let mut host = match SkillHost::new(thread_backend, &thread_library, thread_current) {
-                        Ok((host, bot_api)) => {
-                            let _ = ready_tx.send(Ok(bot_api));
-                            host
-                        }
-                        Err(err) => return drop(ready_tx.send(Err(err))),
-                    };
+                    let mut host =
+                        match SkillHost::new(thread_backend, &thread_library, thread_current) {
+                            Ok((host, bot_api)) => {
+                                let _ = ready_tx.send(Ok(bot_api));
+                                host
+                            }
+                            Err(err) => return drop(ready_tx.send(Err(err))),
+                        };
                     while let Some(job) = job_rx.recv().await {
                         match job {
-                            Job::Run { skill, args, limit, reply } => {
+                            Job::Run {
+                                skill,
+                                args,
+                                limit,
+                                reply,
+                            } => {
                                 let _ = reply.send(host.run(&skill, args, limit).await);
                             }
                             Job::Swap { library, reply } => {
@@ -83,7 +108,14 @@ impl Engine {
             .map_err(|err| EngineError::Start(err.to_string()))?;
         let bot_api = ready_rx.recv().map_err(|_| EngineError::Stopped)??;
         let listeners = parking_lot::RwLock::new(Vec::new());
-        Ok(Engine { jobs, backend, bot_api, library: parking_lot::RwLock::new(library), current, listeners })
+        Ok(Engine {
+            jobs,
+            backend,
+            bot_api,
+            library: parking_lot::RwLock::new(library),
+            current,
+            listeners,
+        })
     }
 
     /// Calls `listener` with what the engine does from now on (skills started and ended,
@@ -118,9 +150,17 @@ impl Engine {
         limit: Duration,
     ) -> Result<RunOutcome, EngineError> {
         let (reply, outcome) = oneshot::channel();
-        self.emit(EngineEvent::SkillStarted { skill: skill.to_string(), args: args.clone() });
+        self.emit(EngineEvent::SkillStarted {
+            skill: skill.to_string(),
+            args: args.clone(),
+        });
         self.jobs
-            .send(Job::Run { skill: skill.to_string(), args, limit, reply })
+            .send(Job::Run {
+                skill: skill.to_string(),
+                args,
+                limit,
+                reply,
+            })
             .map_err(|_| EngineError::Stopped)?;
         let outcome = outcome.await.map_err(|_| EngineError::Stopped)?;
         self.emit(EngineEvent::ended(&outcome));
@@ -133,7 +173,12 @@ impl Engine {
     /// stay. When the new code fails to evaluate, the old library stays active.
     pub async fn swap(&self, library: SkillLibrary) -> Result<Vec<String>, EngineError> {
         let (reply, done) = oneshot::channel();
-        self.jobs.send(Job::Swap { library: library.clone(), reply }).map_err(|_| EngineError::Stopped)?;
+        self.jobs
+            .send(Job::Swap {
+                library: library.clone(),
+                reply,
+            })
+            .map_err(|_| EngineError::Stopped)?;
         let changed = done.await.map_err(|_| EngineError::Stopped)??;
         *self.library.write() = library;
         Ok(changed)
@@ -142,7 +187,10 @@ impl Engine {
     /// The members the skills' `bot` has (`odyssey check` holds skills to them), from an engine
     /// on the in-memory bot started for this.
     pub fn describe_bot() -> Result<graph::BotApi, EngineError> {
-        let engine = Engine::start(Arc::new(crate::fake_backend::FakeBot::new()), SkillLibrary::empty())?;
+        let engine = Engine::start(
+            Arc::new(crate::fake_backend::FakeBot::new()),
+            SkillLibrary::empty(),
+        )?;
         Ok(engine.bot_api.clone())
     }
 
@@ -178,11 +226,20 @@ impl SkillHost {
             state.put(Backend(op_backend));
             state.put(RunScope::default());
         }));
-        let mut runtime = JsRuntime::try_new(RuntimeOptions { extensions: vec![extension], ..Default::default() })
-            .map_err(|err| EngineError::Start(err.to_string()))?;
+        let mut runtime = JsRuntime::try_new(RuntimeOptions {
+            extensions: vec![extension],
+            ..Default::default()
+        })
+        .map_err(|err| EngineError::Start(err.to_string()))?;
         let invoke = take_invoke_function(&mut runtime)?;
         let bot_api = take_bot_api(&mut runtime)?;
-        let mut host = SkillHost { runtime, backend, invoke, library: SkillLibrary::empty(), current };
+        let mut host = SkillHost {
+            runtime,
+            backend,
+            invoke,
+            library: SkillLibrary::empty(),
+            current,
+        };
         host.swap(library)?;
         Ok((host, bot_api))
     }
@@ -193,22 +250,47 @@ impl SkillHost {
     fn swap(&mut self, library: &SkillLibrary) -> Result<Vec<String>, LoadError> {
         let files = &library.graph.library.files;
         let active = self.library.graph.clone();
-        let unchanged: std::collections::HashSet<(&std::path::Path, &str)> =
-            active.library.files.iter().map(|file| (file.path.as_path(), file.source.as_str())).collect();
-        let edited: Vec<&graph::SourceFile> =
-            files.iter().filter(|file| !unchanged.contains(&(file.path.as_path(), file.source.as_str()))).collect();
+        let unchanged: std::collections::HashSet<(&std::path::Path, &str)> = active
+            .library
+            .files
+            .iter()
+            .map(|file| (file.path.as_path(), file.source.as_str()))
+            .collect();
+        let edited: Vec<&graph::SourceFile> = files
+            .iter()
+            .filter(|file| !unchanged.contains(&(file.path.as_path(), file.source.as_str())))
+            .collect();
         // A name defined in several files is the last one's (as in Voyager's evaluator), so
         // a name whose winning file is another now (its newer version deleted, say) changed.
-        let winners: BTreeMap<&str, &std::path::Path> =
-            library.graph.library.skills.values().map(|skill| (skill.name.as_str(), skill.file.as_path())).collect();
-        let mut changed_skills: std::collections::BTreeSet<String> =
-            edited.iter().flat_map(|file| file.functions.iter().cloned()).collect();
-        changed_skills
-            .extend(winners.iter().filter(|(name, file)| active.skill(name).map(|skill| skill.file.as_path()) != Some(**file)).map(|(name, _)| name.to_string()));
+        let winners: BTreeMap<&str, &std::path::Path> = library
+            .graph
+            .library
+            .skills
+            .values()
+            .map(|skill| (skill.name.as_str(), skill.file.as_path()))
+            .collect();
+        let mut changed_skills: std::collections::BTreeSet<String> = edited
+            .iter()
+            .flat_map(|file| file.functions.iter().cloned())
+            .collect();
+        changed_skills.extend(
+            winners
+                .iter()
+                .filter(|(name, file)| {
+                    active.skill(name).map(|skill| skill.file.as_path()) != Some(**file)
+                })
+                .map(|(name, _)| name.to_string()),
+        );
         // Every file defining a changed name is evaluated again, in load order, so the
         // winner's definition is the one left in the global scope.
-        let changed: Vec<&graph::SourceFile> =
-            files.iter().filter(|file| file.functions.iter().any(|name| changed_skills.contains(name))).collect();
+        let changed: Vec<&graph::SourceFile> = files
+            .iter()
+            .filter(|file| {
+                file.functions
+                    .iter()
+                    .any(|name| changed_skills.contains(name))
+            })
+            .collect();
         // Declarations are hoisted, so a file that throws half-way has already replaced its
         // functions: keep the old ones to put back.
         let replaced: Vec<(String, Option<v8::Global<v8::Value>>)> = changed
@@ -222,7 +304,12 @@ impl SkillHost {
             }
             return Err(err);
         }
-        let gone: Vec<String> = active.library.names().filter(|name| !winners.contains_key(name)).map(str::to_string).collect();
+        let gone: Vec<String> = active
+            .library
+            .names()
+            .filter(|name| !winners.contains_key(name))
+            .map(str::to_string)
+            .collect();
         for name in &gone {
             self.set_global(name, None);
         }
@@ -239,8 +326,15 @@ impl SkillHost {
             self.runtime
                 .execute_script(file.path.display().to_string(), file.source.clone())
                 .map_err(|err| script_error(&file.path, &err))?;
-            if let Some(name) = file.functions.iter().find(|name| !self.global_is_function(name)) {
-                return Err(LoadError::MissingFunction { path: file.path.clone(), name: name.clone() });
+            if let Some(name) = file
+                .functions
+                .iter()
+                .find(|name| !self.global_is_function(name))
+            {
+                return Err(LoadError::MissingFunction {
+                    path: file.path.clone(),
+                    name: name.clone(),
+                });
             }
         }
         Ok(())
@@ -250,7 +344,9 @@ impl SkillHost {
         deno_core::scope!(scope, &mut self.runtime);
         let global = scope.get_current_context().global(scope);
         let key = v8::String::new(scope, name)?;
-        let value = global.get(scope, key.into()).filter(|value| !value.is_undefined())?;
+        let value = global
+            .get(scope, key.into())
+            .filter(|value| !value.is_undefined())?;
         Some(v8::Global::new(scope, value))
     }
 
@@ -258,7 +354,9 @@ impl SkillHost {
     fn set_global(&mut self, name: &str, value: Option<v8::Global<v8::Value>>) {
         deno_core::scope!(scope, &mut self.runtime);
         let global = scope.get_current_context().global(scope);
-        let Some(key) = v8::String::new(scope, name) else { return };
+        let Some(key) = v8::String::new(scope, name) else {
+            return;
+        };
         let value = match value {
             Some(value) => v8::Local::new(scope, value),
             None => v8::undefined(scope).into(),
@@ -270,9 +368,20 @@ impl SkillHost {
     fn attach_meta(&mut self, name: &str, meta: &graph::SkillMeta) {
         deno_core::scope!(scope, &mut self.runtime);
         let global = scope.get_current_context().global(scope);
-        let (Some(key), Some(meta_key)) = (v8::String::new(scope, name), v8::String::new(scope, "meta")) else { return };
-        let Some(function) = global.get(scope, key.into()).filter(|value| value.is_function()) else { return };
-        let Ok(function) = v8::Local::<v8::Object>::try_from(function) else { return };
+        let (Some(key), Some(meta_key)) =
+            (v8::String::new(scope, name), v8::String::new(scope, "meta"))
+        else {
+            return;
+        };
+        let Some(function) = global
+            .get(scope, key.into())
+            .filter(|value| value.is_function())
+        else {
+            return;
+        };
+        let Ok(function) = v8::Local::<v8::Object>::try_from(function) else {
+            return;
+        };
         if let Ok(value) = serde_v8::to_v8(scope, meta) {
             function.set(scope, meta_key.into(), value);
         }
@@ -281,11 +390,20 @@ impl SkillHost {
     fn global_is_function(&mut self, name: &str) -> bool {
         deno_core::scope!(scope, &mut self.runtime);
         let global = scope.get_current_context().global(scope);
-        let Some(key) = v8::String::new(scope, name) else { return false };
-        global.get(scope, key.into()).is_some_and(|value| value.is_function())
+        let Some(key) = v8::String::new(scope, name) else {
+            return false;
+        };
+        global
+            .get(scope, key.into())
+            .is_some_and(|value| value.is_function())
     }
 
-    async fn run(&mut self, skill: &str, args: Vec<serde_json::Value>, limit: Duration) -> RunOutcome {
+    async fn run(
+        &mut self,
+        skill: &str,
+        args: Vec<serde_json::Value>,
+        limit: Duration,
+    ) -> RunOutcome {
         let started = Instant::now();
         let finish = |result: Result<serde_json::Value, SkillError>, scope: RunScope| {
             let (result, error) = match result {
@@ -293,7 +411,15 @@ impl SkillHost {
                 Err(err) => (serde_json::Value::Null, Some(err)),
             };
             let RunScope { chat, log, .. } = scope;
-            RunOutcome { skill: skill.to_string(), success: error.is_none(), result, error, chat, log, elapsed: started.elapsed() }
+            RunOutcome {
+                skill: skill.to_string(),
+                success: error.is_none(),
+                result,
+                error,
+                chat,
+                log,
+                elapsed: started.elapsed(),
+            }
         };
         if self.library.graph.skill(skill).is_none() {
             return finish(Err(self.unknown_skill(skill)), RunScope::default());
@@ -301,7 +427,11 @@ impl SkillHost {
 
         self.backend.discard_events();
         let cancel = CancellationToken::new();
-        self.runtime.op_state().borrow_mut().put(RunScope { skill: skill.to_string(), cancel: cancel.clone(), ..RunScope::default() });
+        self.runtime.op_state().borrow_mut().put(RunScope {
+            skill: skill.to_string(),
+            cancel: cancel.clone(),
+            ..RunScope::default()
+        });
         self.runtime.v8_isolate().cancel_terminate_execution();
         let watchdog = Watchdog::arm(self.runtime.v8_isolate().thread_safe_handle(), limit);
         let stopper = watchdog.stopper();
@@ -318,17 +448,28 @@ impl SkillHost {
             (Some(result), None) => result,
             (_, Some(Alarm::Stop)) => {
                 self.backend.stop_actions();
-                Err(SkillError::new(SkillErrorKind::Stopped, format!("{skill} was stopped on request")))
+                Err(SkillError::new(
+                    SkillErrorKind::Stopped,
+                    format!("{skill} was stopped on request"),
+                ))
             }
             _ => {
                 self.backend.stop_actions();
                 Err(SkillError::new(
                     SkillErrorKind::Timeout,
-                    format!("{skill} did not finish within {:.1} s and was stopped", limit.as_secs_f64()),
+                    format!(
+                        "{skill} did not finish within {:.1} s and was stopped",
+                        limit.as_secs_f64()
+                    ),
                 ))
             }
         };
-        let scope = std::mem::take(self.runtime.op_state().borrow_mut().borrow_mut::<RunScope>());
+        let scope = std::mem::take(
+            self.runtime
+                .op_state()
+                .borrow_mut()
+                .borrow_mut::<RunScope>(),
+        );
         finish(result, scope)
     }
 
@@ -341,13 +482,21 @@ impl SkillHost {
         limit: Duration,
         stopped: &CancellationToken,
     ) -> Option<Result<serde_json::Value, SkillError>> {
-        let voyager_format = self.library.graph.skill(skill).is_some_and(|found| found.format == graph::Format::Voyager);
+        let voyager_format = self
+            .library
+            .graph
+            .skill(skill)
+            .is_some_and(|found| found.format == graph::Format::Voyager);
         let call_args = {
             deno_core::scope!(scope, &mut self.runtime);
             let name = serde_v8::to_v8(scope, skill).expect("a string converts");
             let args = serde_v8::to_v8(scope, &args).expect("JSON converts");
             let voyager_format = v8::Boolean::new(scope, voyager_format);
-            [v8::Global::new(scope, name), v8::Global::new(scope, args), v8::Global::new(scope, v8::Local::<v8::Value>::from(voyager_format))]
+            [
+                v8::Global::new(scope, name),
+                v8::Global::new(scope, args),
+                v8::Global::new(scope, v8::Local::<v8::Value>::from(voyager_format)),
+            ]
         };
         let call = self.runtime.call_with_args(&self.invoke, &call_args);
         let settled = tokio::select! {
@@ -365,7 +514,9 @@ impl SkillHost {
                 CoreErrorKind::Js(js) => self.skill_error(&js),
                 CoreErrorKind::PendingPromiseResolution => SkillError::new(
                     SkillErrorKind::NeverSettles,
-                    format!("{skill} awaits a promise that nothing can settle (no bot action, timer or event is pending)"),
+                    format!(
+                        "{skill} awaits a promise that nothing can settle (no bot action, timer or event is pending)"
+                    ),
                 ),
                 other => SkillError::new(SkillErrorKind::Threw, other.to_string()),
             }),
@@ -374,28 +525,52 @@ impl SkillHost {
 
     fn unknown_skill(&self, skill: &str) -> SkillError {
         if let Some(problem) = self.library.left_out(skill) {
-            return SkillError::new(SkillErrorKind::UnknownSkill, format!("no skill named {skill}: its file was left out for its errors: {problem}"));
+            return SkillError::new(
+                SkillErrorKind::UnknownSkill,
+                format!("no skill named {skill}: its file was left out for its errors: {problem}"),
+            );
         }
         let closest = graph::closest_names(skill, self.library.names());
         let hint = if closest.is_empty() {
-            format!("{} skills are loaded", self.library.graph.library.skills.len())
+            format!(
+                "{} skills are loaded",
+                self.library.graph.library.skills.len()
+            )
         } else {
             format!("did you mean {}?", closest.join(", "))
         };
-        SkillError::new(SkillErrorKind::UnknownSkill, format!("no skill named {skill}; {hint}"))
+        SkillError::new(
+            SkillErrorKind::UnknownSkill,
+            format!("no skill named {skill}; {hint}"),
+        )
     }
 
     /// Places a thrown error at the innermost frame that lies in a skill file.
     fn skill_error(&self, js: &JsError) -> SkillError {
         let frame = js.frames.iter().find(|frame| {
-            frame.file_name.as_deref().is_some_and(|file| self.library.graph.library.skills.values().any(|skill| skill.file.as_os_str() == file))
+            frame.file_name.as_deref().is_some_and(|file| {
+                self.library
+                    .graph
+                    .library
+                    .skills
+                    .values()
+                    .any(|skill| skill.file.as_os_str() == file)
+            })
         });
         SkillError {
             kind: SkillErrorKind::Threw,
-            message: js.exception_message.trim_start_matches("Uncaught (in promise) ").trim_start_matches("Uncaught ").to_string(),
+            message: js
+                .exception_message
+                .trim_start_matches("Uncaught (in promise) ")
+                .trim_start_matches("Uncaught ")
+                .to_string(),
             file: frame.and_then(|frame| frame.file_name.clone()),
-            line: frame.and_then(|frame| frame.line_number).map(|line| line as u32),
-            column: frame.and_then(|frame| frame.column_number).map(|column| column as u32),
+            line: frame
+                .and_then(|frame| frame.line_number)
+                .map(|line| line as u32),
+            column: frame
+                .and_then(|frame| frame.column_number)
+                .map(|column| column as u32),
             stack: js.stack.clone(),
         }
     }
@@ -404,8 +579,12 @@ impl SkillHost {
 /// Takes a value the bootstrap left for the engine under `name`, removing it from the skills'
 /// global scope.
 fn take_global(runtime: &mut JsRuntime, name: &str) -> Result<v8::Global<v8::Value>, EngineError> {
-    let script = format!("(() => {{ const value = globalThis.{name}; delete globalThis.{name}; return value; }})()");
-    runtime.execute_script("<odyssey>", script).map_err(|err| EngineError::Start(err.to_string()))
+    let script = format!(
+        "(() => {{ const value = globalThis.{name}; delete globalThis.{name}; return value; }})()"
+    );
+    runtime
+        .execute_script("<odyssey>", script)
+        .map_err(|err| EngineError::Start(err.to_string()))
 }
 
 /// The bootstrap's invoke function.
@@ -423,18 +602,32 @@ fn take_bot_api(runtime: &mut JsRuntime) -> Result<graph::BotApi, EngineError> {
     let described = take_global(runtime, "__odysseyBotApi")?;
     deno_core::scope!(scope, runtime);
     let local = v8::Local::new(scope, described);
-    serde_v8::from_v8(scope, local).map_err(|err| EngineError::Start(format!("the bootstrap's bot description: {err}")))
+    serde_v8::from_v8(scope, local)
+        .map_err(|err| EngineError::Start(format!("the bootstrap's bot description: {err}")))
 }
 
 /// A syntax or top-level error while loading a skill file, placed at its line.
 fn script_error(path: &std::path::Path, err: &JsError) -> LoadError {
     let file = path.display().to_string();
-    let frame = err.frames.iter().find(|frame| frame.file_name.as_deref() == Some(file.as_str()));
+    let frame = err
+        .frames
+        .iter()
+        .find(|frame| frame.file_name.as_deref() == Some(file.as_str()));
     let (line, column) = match frame {
-        Some(frame) => (frame.line_number.unwrap_or(0) as u32, frame.column_number.unwrap_or(0) as u32),
-        None => location_in_stack(err.stack.as_deref().unwrap_or_default(), &file).unwrap_or((0, 0)),
+        Some(frame) => (
+            frame.line_number.unwrap_or(0) as u32,
+            frame.column_number.unwrap_or(0) as u32,
+        ),
+        None => {
+            location_in_stack(err.stack.as_deref().unwrap_or_default(), &file).unwrap_or((0, 0))
+        }
     };
-    LoadError::Script { path: path.to_path_buf(), line, column, message: err.exception_message.clone() }
+    LoadError::Script {
+        path: path.to_path_buf(),
+        line,
+        column,
+        message: err.exception_message.clone(),
+    }
 }
 
 /// Finds `FILE:LINE[:COL]` in a stack text (QuickJS reports syntax errors this way).
@@ -493,11 +686,19 @@ impl Watchdog {
                 isolate.terminate_execution();
             }
         });
-        Watchdog { alarm, fired, stopped: CancellationToken::new(), thread }
+        Watchdog {
+            alarm,
+            fired,
+            stopped: CancellationToken::new(),
+            thread,
+        }
     }
 
     fn stopper(&self) -> Stopper {
-        Stopper { alarm: self.alarm.clone(), stopped: self.stopped.clone() }
+        Stopper {
+            alarm: self.alarm.clone(),
+            stopped: self.stopped.clone(),
+        }
     }
 
     /// Stops the watchdog; what made it fire, when it had.

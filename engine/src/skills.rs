@@ -22,7 +22,12 @@ pub enum LoadError {
     #[error(transparent)]
     Layout(#[from] graph::LayoutError),
     #[error("{path}:{line}:{column}: {message}")]
-    Script { path: PathBuf, line: u32, column: u32, message: String },
+    Script {
+        path: PathBuf,
+        line: u32,
+        column: u32,
+        message: String,
+    },
     #[error("{path}: evaluating it defined no function named {name}")]
     MissingFunction { path: PathBuf, name: String },
 }
@@ -43,7 +48,9 @@ impl SkillLibrary {
     /// version `active` runs.
     pub fn reload(dirs: &[PathBuf], active: &SkillLibrary) -> Result<SkillLibrary, LoadError> {
         let previous = graph::sources_by_path(&active.graph.library);
-        Ok(SkillLibrary::from(graph::load(dirs, &|path| previous.get(path).cloned())?))
+        Ok(SkillLibrary::from(graph::load(dirs, &|path| {
+            previous.get(path).cloned()
+        })?))
     }
 
     /// The errors among the problems.
@@ -53,7 +60,11 @@ impl SkillLibrary {
 
     /// No skills at all.
     pub fn empty() -> SkillLibrary {
-        SkillLibrary { graph: Arc::new(SkillGraph::build(Library::default()).0), problems: Vec::new(), sources: Vec::new() }
+        SkillLibrary {
+            graph: Arc::new(SkillGraph::build(Library::default()).0),
+            problems: Vec::new(),
+            sources: Vec::new(),
+        }
     }
 
     pub fn names(&self) -> impl Iterator<Item = &str> {
@@ -62,12 +73,17 @@ impl SkillLibrary {
 
     /// Why `name` is not loaded, when the file named after it was left out for its errors.
     pub fn left_out(&self, name: &str) -> Option<&Problem> {
-        self.errors().find(|problem| problem.file.file_stem().is_some_and(|stem| stem == name))
+        self.errors()
+            .find(|problem| problem.file.file_stem().is_some_and(|stem| stem == name))
     }
 }
 
 impl From<graph::Loaded> for SkillLibrary {
     fn from(loaded: graph::Loaded) -> SkillLibrary {
-        SkillLibrary { graph: Arc::new(loaded.graph), problems: loaded.problems, sources: loaded.sources }
+        SkillLibrary {
+            graph: Arc::new(loaded.graph),
+            problems: loaded.problems,
+            sources: loaded.sources,
+        }
     }
 }

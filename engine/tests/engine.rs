@@ -60,30 +60,52 @@ async function vectors(bot) {
 
 #[test]
 fn an_unknown_skill_names_the_closest_ones() {
-    let (_bot, engine, _dir) = start(&[("say", SAY), ("mineBlock", "async function mineBlock(bot) {}")]);
+    let (_bot, engine, _dir) = start(&[
+        ("say", SAY),
+        ("mineBlock", "async function mineBlock(bot) {}"),
+    ]);
     let outcome = block_on(engine.run("mineBlok", vec![], LIMIT)).unwrap();
     let error = outcome.error.unwrap();
     assert_eq!(error.kind, SkillErrorKind::UnknownSkill);
-    assert!(error.message.contains("did you mean mineBlock"), "{}", error.message);
+    assert!(
+        error.message.contains("did you mean mineBlock"),
+        "{}",
+        error.message
+    );
 }
 
 #[test]
 fn a_throwing_skill_reports_its_file_and_line() {
-    let skill = "async function broken(bot) {\n  const x = 1;\n  throw new Error('no pickaxe');\n}\n";
+    let skill =
+        "async function broken(bot) {\n  const x = 1;\n  throw new Error('no pickaxe');\n}\n";
     let (_bot, engine, dir) = start(&[("broken", skill)]);
-    let error = block_on(engine.run("broken", vec![], LIMIT)).unwrap().error.unwrap();
+    let error = block_on(engine.run("broken", vec![], LIMIT))
+        .unwrap()
+        .error
+        .unwrap();
     assert_eq!(error.kind, SkillErrorKind::Threw);
     assert!(error.message.contains("no pickaxe"), "{}", error.message);
-    assert_eq!(error.file.as_deref(), Some(dir.path().join("broken.js").to_str().unwrap()));
+    assert_eq!(
+        error.file.as_deref(),
+        Some(dir.path().join("broken.js").to_str().unwrap())
+    );
     assert_eq!(error.line, Some(3));
 }
 
 #[test]
 fn an_error_from_the_bot_reaches_the_skill_as_an_exception() {
-    let skill = "async function digAir(bot) {\n  await bot.dig(bot.blockAt(new Vec3(0, 9, 0)));\n}\n";
+    let skill =
+        "async function digAir(bot) {\n  await bot.dig(bot.blockAt(new Vec3(0, 9, 0)));\n}\n";
     let (_bot, engine, _dir) = start(&[("digAir", skill)]);
-    let error = block_on(engine.run("digAir", vec![], LIMIT)).unwrap().error.unwrap();
-    assert!(error.message.contains("there is no block there"), "{}", error.message);
+    let error = block_on(engine.run("digAir", vec![], LIMIT))
+        .unwrap()
+        .error
+        .unwrap();
+    assert!(
+        error.message.contains("there is no block there"),
+        "{}",
+        error.message
+    );
     assert_eq!(error.line, Some(2));
 }
 
@@ -106,7 +128,11 @@ fn a_busy_loop_is_stopped_and_the_next_skill_runs() {
     let (_bot, engine, _dir) = start(&[("spin", spin), ("spinLater", spin_later), ("say", SAY)]);
     for skill in ["spin", "spinLater"] {
         let outcome = block_on(engine.run(skill, vec![], Duration::from_millis(300))).unwrap();
-        assert_eq!(outcome.error.unwrap().kind, SkillErrorKind::Timeout, "{skill}");
+        assert_eq!(
+            outcome.error.unwrap().kind,
+            SkillErrorKind::Timeout,
+            "{skill}"
+        );
         let next = block_on(engine.run("say", vec![json!("still here")], LIMIT)).unwrap();
         assert!(next.success, "after {skill}: {:?}", next.error);
         assert_eq!(next.chat, vec!["still here"]);
@@ -117,7 +143,11 @@ fn a_busy_loop_is_stopped_and_the_next_skill_runs() {
 fn record_events(engine: &Engine) -> Arc<std::sync::Mutex<Vec<serde_json::Value>>> {
     let seen = Arc::new(std::sync::Mutex::new(Vec::new()));
     let sink = seen.clone();
-    engine.on_event(move |event| sink.lock().unwrap().push(serde_json::to_value(event).unwrap()));
+    engine.on_event(move |event| {
+        sink.lock()
+            .unwrap()
+            .push(serde_json::to_value(event).unwrap())
+    });
     seen
 }
 
@@ -145,9 +175,18 @@ fn a_stopped_skill_fails_as_stopped_whether_awaiting_or_spinning_and_the_next_ru
         let outcome = block_on(engine.run(name, vec![], LIMIT)).unwrap();
         assert!(stopper.join().unwrap(), "{name}: stop found the run");
         let error = outcome.error.unwrap();
-        assert_eq!(error.kind, SkillErrorKind::Stopped, "{name}: {}", error.message);
+        assert_eq!(
+            error.kind,
+            SkillErrorKind::Stopped,
+            "{name}: {}",
+            error.message
+        );
         assert!(outcome.elapsed < LIMIT, "{name} stopped before its limit");
-        assert_eq!(bot.stops(), 1, "{name}: the bot is told to stop what it was doing");
+        assert_eq!(
+            bot.stops(),
+            1,
+            "{name}: the bot is told to stop what it was doing"
+        );
         let next = block_on(engine.run("say", vec![json!("after")], LIMIT)).unwrap();
         assert!(next.success, "after {name}: {:?}", next.error);
     }
@@ -161,16 +200,29 @@ fn listeners_hear_each_run_start_and_end_in_order() {
     block_on(engine.run("say", vec![json!("hi")], LIMIT)).unwrap();
     block_on(engine.run("broken", vec![], LIMIT)).unwrap();
     let seen = events.lock().unwrap().clone();
-    let kinds: Vec<(&str, &str)> = seen.iter().map(|e| (e["type"].as_str().unwrap(), e["skill"].as_str().unwrap())).collect();
+    let kinds: Vec<(&str, &str)> = seen
+        .iter()
+        .map(|e| (e["type"].as_str().unwrap(), e["skill"].as_str().unwrap()))
+        .collect();
     assert_eq!(
         kinds,
-        [("skill_started", "say"), ("skill_finished", "say"), ("skill_started", "broken"), ("skill_failed", "broken")]
+        [
+            ("skill_started", "say"),
+            ("skill_finished", "say"),
+            ("skill_started", "broken"),
+            ("skill_failed", "broken")
+        ]
     );
     assert_eq!(seen[0]["args"], json!(["hi"]));
     assert_eq!(seen[1]["result"], json!(2));
     assert_eq!(seen[1]["chat"], json!(["hi"]));
     assert_eq!(seen[3]["error"]["kind"], "threw");
-    assert!(seen[3]["error"]["message"].as_str().unwrap().contains("no pickaxe"));
+    assert!(
+        seen[3]["error"]["message"]
+            .as_str()
+            .unwrap()
+            .contains("no pickaxe")
+    );
 }
 
 #[test]
@@ -180,7 +232,11 @@ fn a_promise_nothing_can_settle_is_reported_at_once() {
     let outcome = block_on(engine.run("stuck", vec![], LIMIT)).unwrap();
     assert_eq!(outcome.error.unwrap().kind, SkillErrorKind::NeverSettles);
     assert!(outcome.elapsed < LIMIT);
-    assert!(block_on(engine.run("say", vec![json!("x")], LIMIT)).unwrap().success);
+    assert!(
+        block_on(engine.run("say", vec![json!("x")], LIMIT))
+            .unwrap()
+            .success
+    );
 }
 
 #[test]
@@ -198,22 +254,48 @@ async function probe(bot) {
 #[test]
 fn a_syntax_error_names_the_file_and_line_and_the_rest_of_the_library_runs() {
     let dir = tempfile::tempdir().unwrap();
-    write_skills(dir.path(), &[("good", SAY), ("bad", "async function bad(bot) {\n  const = 3;\n}\n")]);
+    write_skills(
+        dir.path(),
+        &[
+            ("good", SAY),
+            ("bad", "async function bad(bot) {\n  const = 3;\n}\n"),
+        ],
+    );
     let library = SkillLibrary::load_dir(dir.path()).unwrap();
     let errors: Vec<_> = library.errors().collect();
     assert_eq!(errors.len(), 1, "{errors:?}");
-    assert_eq!(errors[0].file, std::fs::canonicalize(dir.path()).unwrap().join("bad.js"));
+    assert_eq!(
+        errors[0].file,
+        std::fs::canonicalize(dir.path()).unwrap().join("bad.js")
+    );
     assert_eq!(errors[0].line, 2);
     let engine = Engine::start(Arc::new(FakeBot::new()), library).unwrap();
-    assert!(block_on(engine.run("say", vec![json!("x")], LIMIT)).unwrap().success);
-    let missing = block_on(engine.run("bad", vec![], LIMIT)).unwrap().error.unwrap();
+    assert!(
+        block_on(engine.run("say", vec![json!("x")], LIMIT))
+            .unwrap()
+            .success
+    );
+    let missing = block_on(engine.run("bad", vec![], LIMIT))
+        .unwrap()
+        .error
+        .unwrap();
     assert_eq!(missing.kind, SkillErrorKind::UnknownSkill);
-    assert!(missing.message.contains("its file was left out for its errors") && missing.message.contains("bad.js:2: error:"), "{}", missing.message);
+    assert!(
+        missing
+            .message
+            .contains("its file was left out for its errors")
+            && missing.message.contains("bad.js:2: error:"),
+        "{}",
+        missing.message
+    );
 }
 
 #[test]
 fn a_voyager_file_defines_the_functions_it_holds() {
-    let (_bot, engine, _dir) = start(&[("useChest", "async function openIt(bot) { return 1; }\nasync function closeIt(bot) { return (await openIt(bot)) + 1; }")]);
+    let (_bot, engine, _dir) = start(&[(
+        "useChest",
+        "async function openIt(bot) { return 1; }\nasync function closeIt(bot) { return (await openIt(bot)) + 1; }",
+    )]);
     let outcome = block_on(engine.run("closeIt", vec![], LIMIT)).unwrap();
     assert_eq!(outcome.result, json!(2), "{:?}", outcome.error);
 }
@@ -223,7 +305,12 @@ fn declared_metadata_is_readable_from_the_skill() {
     let skill = "skill({ description: \"four sticks\", yields: [{ item: \"stick\", count: 4 }] });\nasync function craftSticks(bot) { return [craftSticks.meta.description, craftSticks.meta.yields[0].count]; }";
     let (_bot, engine, _dir) = start(&[("craftSticks", skill)]);
     let outcome = block_on(engine.run("craftSticks", vec![], LIMIT)).unwrap();
-    assert_eq!(outcome.result, json!(["four sticks", 4]), "{:?}", outcome.error);
+    assert_eq!(
+        outcome.result,
+        json!(["four sticks", 4]),
+        "{:?}",
+        outcome.error
+    );
 }
 
 #[test]
@@ -240,7 +327,11 @@ async function walk(bot) {
 }"#;
     let (_bot, engine, _dir) = start(&[("walk", skill)]);
     let outcome = block_on(engine.run("walk", vec![], LIMIT)).unwrap();
-    assert_eq!(outcome.result[0], json!([3.5, 4.5, -5.5]), "GoalNear floors its block");
+    assert_eq!(
+        outcome.result[0],
+        json!([3.5, 4.5, -5.5]),
+        "GoalNear floors its block"
+    );
     let message = outcome.result[1].as_str().unwrap();
     assert!(message.contains("within 3 of column (1, 2)"), "{message}");
 }
@@ -256,15 +347,35 @@ async function data(bot) {
 }"#;
     let (_bot, engine, _dir) = start(&[("data", skill)]);
     let outcome = block_on(engine.run("data", vec![], LIMIT)).unwrap();
-    assert_eq!(outcome.result, json!([134, 49, "iron_pickaxe", "leather_helmet", true, false, true, "26.1"]));
+    assert_eq!(
+        outcome.result,
+        json!([
+            134,
+            49,
+            "iron_pickaxe",
+            "leather_helmet",
+            true,
+            false,
+            true,
+            "26.1"
+        ])
+    );
 }
 
 #[test]
 fn an_unknown_item_name_is_an_error_naming_the_closest() {
     let skill = "async function typo(bot) {\n  return bot.inventory.count('oak_lgo');\n}\n";
     let (_bot, engine, _dir) = start(&[("typo", skill)]);
-    let error = block_on(engine.run("typo", vec![], LIMIT)).unwrap().error.unwrap();
-    assert!(error.message.contains("no item is named oak_lgo") && error.message.contains("did you mean oak_log"), "{}", error.message);
+    let error = block_on(engine.run("typo", vec![], LIMIT))
+        .unwrap()
+        .error
+        .unwrap();
+    assert!(
+        error.message.contains("no item is named oak_lgo")
+            && error.message.contains("did you mean oak_log"),
+        "{}",
+        error.message
+    );
     assert_eq!(error.line, Some(2));
 }
 
@@ -288,7 +399,14 @@ async function gear(bot) {
     assert!(outcome.success, "{:?}", outcome.error);
     assert_eq!(
         outcome.result,
-        json!([34, "stone_pickaxe", 0, "iron_helmet", 46, "cannot equip diamond_sword: none in the inventory"])
+        json!([
+            34,
+            "stone_pickaxe",
+            0,
+            "iron_helmet",
+            46,
+            "cannot equip diamond_sword: none in the inventory"
+        ])
     );
 }
 
@@ -342,7 +460,10 @@ async function status(bot) {
     let (_bot, engine, _dir) = start(&[("status", skill)]);
     let outcome = block_on(engine.run("status", vec![], LIMIT)).unwrap();
     assert!(outcome.success, "{:?}", outcome.error);
-    assert_eq!(outcome.result, json!([20, 20, 20, "survival", "fake", "26.1", 1.571, 0.5, true]));
+    assert_eq!(
+        outcome.result,
+        json!([20, 20, 20, "survival", "fake", "26.1", 1.571, 0.5, true])
+    );
 }
 
 #[test]
@@ -372,9 +493,16 @@ async function pickTool(bot) {
     assert!(outcome.success, "{:?}", outcome.error);
     assert_eq!(outcome.result[0], "stone_pickaxe");
     assert_eq!(outcome.result[1], "stone_pickaxe");
-    assert_eq!(outcome.result[2], json!(null), "no tool helps with dirt among pickaxes");
+    assert_eq!(
+        outcome.result[2],
+        json!(null),
+        "no tool helps with dirt among pickaxes"
+    );
     let refused = outcome.result[3].as_str().unwrap();
-    assert!(refused.contains("can harvest obsidian") && refused.contains("diamond_pickaxe"), "{refused}");
+    assert!(
+        refused.contains("can harvest obsidian") && refused.contains("diamond_pickaxe"),
+        "{refused}"
+    );
     assert_eq!(outcome.result[4], "stone_pickaxe");
 }
 
@@ -436,12 +564,18 @@ async function listen(bot) {
             name: "cow".into(),
             position: protocol::Vec3::default(),
         });
-        pusher.push_event(BotEvent::Chat { username: Some("alex".into()), message: "hi".into() });
+        pusher.push_event(BotEvent::Chat {
+            username: Some("alex".into()),
+            message: "hi".into(),
+        });
     });
     let outcome = block_on(engine.run("listen", vec![], LIMIT)).unwrap();
     feeder.join().unwrap();
     assert!(outcome.success, "{:?}", outcome.error);
-    assert_eq!(outcome.result, json!(["alex: hi", ["spawn cow"], true, 0, 1000, 1]));
+    assert_eq!(
+        outcome.result,
+        json!(["alex: hi", ["spawn cow"], true, 0, 1000, 1])
+    );
 }
 
 #[test]
@@ -459,7 +593,11 @@ fn a_throwing_listener_fails_the_skill() {
     let error = outcome.error.expect("the listener's error fails the run");
     assert!(error.message.contains("I died"), "{}", error.message);
     assert_eq!(error.line, Some(2));
-    assert!(block_on(engine.run("say", vec![json!("next")], LIMIT)).unwrap().success);
+    assert!(
+        block_on(engine.run("say", vec![json!("next")], LIMIT))
+            .unwrap()
+            .success
+    );
 }
 
 #[test]
@@ -504,9 +642,16 @@ async function craftSome(bot) {
     assert!(outcome.success, "{:?}", outcome.error);
     assert_eq!(outcome.result[0], json!([1, 8]));
     let errors = outcome.result[1].as_array().unwrap();
-    assert_eq!(errors[0], "I cannot make wooden_pickaxe because I need: a crafting table nearby");
+    assert_eq!(
+        errors[0],
+        "I cannot make wooden_pickaxe because I need: a crafting table nearby"
+    );
     let short = errors[1].as_str().unwrap();
-    assert!(short.starts_with("I cannot make wooden_pickaxe because I need:") && short.contains("2 more stick"), "{short}");
+    assert!(
+        short.starts_with("I cannot make wooden_pickaxe because I need:")
+            && short.contains("2 more stick"),
+        "{short}"
+    );
 }
 
 #[test]
@@ -528,7 +673,15 @@ async function store(bot) {
     bot.give(36, "cobblestone", 8);
     let outcome = block_on(engine.run("store", vec![], LIMIT)).unwrap();
     assert!(outcome.success, "{:?}", outcome.error);
-    assert_eq!(outcome.result, json!([[["cobblestone", 5]], 3, 5, "container: no container is open"]));
+    assert_eq!(
+        outcome.result,
+        json!([
+            [["cobblestone", 5]],
+            3,
+            5,
+            "container: no container is open"
+        ])
+    );
 }
 
 #[test]
@@ -549,7 +702,10 @@ async function load(bot) {
     bot.give(37, "raw_iron", 3);
     let outcome = block_on(engine.run("load", vec![], LIMIT)).unwrap();
     assert!(outcome.success, "{:?}", outcome.error);
-    assert_eq!(outcome.result, json!([["raw_iron", 2, "coal", null], 2, 3, 0, 0]));
+    assert_eq!(
+        outcome.result,
+        json!([["raw_iron", 2, "coal", null], 2, 3, 0, 0])
+    );
 }
 
 #[test]
@@ -575,7 +731,11 @@ async function snack(bot) {
     assert!(outcome.success, "{:?}", outcome.error);
     assert_eq!(
         outcome.result,
-        json!(["cannot eat: the bot holds nothing", "cannot eat bread: the bot is not hungry", "cannot eat dirt: it is not food"])
+        json!([
+            "cannot eat: the bot holds nothing",
+            "cannot eat bread: the bot is not hungry",
+            "cannot eat dirt: it is not food"
+        ])
     );
     assert_eq!(bot.activated(), vec![BlockPos::new(2, 4, 0)]);
 
@@ -630,7 +790,10 @@ async function fight(bot) {
     assert!(outcome.success, "{:?}", outcome.error);
     assert_eq!(outcome.result, json!([1, null]));
     let hits = bot.attacked().len();
-    assert!((3..=4).contains(&hits), "it stops hitting once the target is dead: {hits} hits");
+    assert!(
+        (3..=4).contains(&hits),
+        "it stops hitting once the target is dead: {hits} hits"
+    );
 }
 
 /// Skills on the fake world for the resolver: logs to planks to a table, each declaring its
@@ -666,7 +829,12 @@ async function useTable(bot) {
 }"#;
 
 fn resolver_world() -> (Arc<FakeBot>, Engine, tempfile::TempDir) {
-    start(&[("getLog", GET_LOG), ("makePlanks", MAKE_PLANKS), ("makeTable", MAKE_TABLE), ("useTable", USE_TABLE)])
+    start(&[
+        ("getLog", GET_LOG),
+        ("makePlanks", MAKE_PLANKS),
+        ("makeTable", MAKE_TABLE),
+        ("useTable", USE_TABLE),
+    ])
 }
 
 #[test]
@@ -680,12 +848,23 @@ fn the_resolver_runs_unmet_prerequisites_once_each_in_order() {
     let ran: Vec<&str> = run.prerequisites.iter().map(|r| r.skill.as_str()).collect();
     assert_eq!(ran, ["getLog", "makePlanks", "makeTable"]);
     let plan = events.lock().unwrap()[0].clone();
-    assert_eq!(plan["type"], "plan", "the plan comes before any run: {plan}");
-    let steps: Vec<&str> = plan["steps"].as_array().unwrap().iter().map(|step| step["skill"].as_str().unwrap()).collect();
+    assert_eq!(
+        plan["type"], "plan",
+        "the plan comes before any run: {plan}"
+    );
+    let steps: Vec<&str> = plan["steps"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|step| step["skill"].as_str().unwrap())
+        .collect();
     assert_eq!(steps, ["getLog", "makePlanks", "makeTable", "useTable"]);
     assert_eq!(run.outcome.result, json!(1));
     // The skills' own fallback calls found their items and did nothing twice: one log dug.
-    assert_eq!(bot.block_at(BlockPos::new(3, 4, 0)).unwrap().unwrap().name, "oak_log");
+    assert_eq!(
+        bot.block_at(BlockPos::new(3, 4, 0)).unwrap().unwrap().name,
+        "oak_log"
+    );
 }
 
 #[test]
@@ -693,7 +872,10 @@ fn met_requirements_run_nothing() {
     let (bot, engine, _dir) = resolver_world();
     bot.give(36, "crafting_table", 1);
     let run = block_on(engine.run_resolved("useTable", vec![], LIMIT)).unwrap();
-    assert!(run.outcome.success && run.prerequisites.is_empty(), "{run:?}");
+    assert!(
+        run.outcome.success && run.prerequisites.is_empty(),
+        "{run:?}"
+    );
 }
 
 #[test]
@@ -706,20 +888,52 @@ fn a_failed_prerequisite_fails_the_skill_with_the_chain() {
         error.message,
         "useTable -> makeTable -> makePlanks -> getLog: No oak_log nearby, please explore first (has 0 of the 1 oak_log needed)"
     );
-    assert_eq!(run.outcome.chat, ["No oak_log nearby, please explore first"]);
+    assert_eq!(
+        run.outcome.chat,
+        ["No oak_log nearby, please explore first"]
+    );
 }
 
 #[test]
 fn a_swap_changes_the_next_run_and_keeps_global_state() {
     let dir = tempfile::tempdir().unwrap();
-    write_skills(dir.path(), &[("count", "async function count(bot) { globalThis.calls = (globalThis.calls ?? 0) + 1; return ['v1', calls]; }"), ("old", SAY)]);
-    let engine = Engine::start(Arc::new(FakeBot::new()), SkillLibrary::load_dir(dir.path()).unwrap()).unwrap();
-    assert_eq!(block_on(engine.run("count", vec![], LIMIT)).unwrap().result, json!(["v1", 1]));
+    write_skills(
+        dir.path(),
+        &[
+            (
+                "count",
+                "async function count(bot) { globalThis.calls = (globalThis.calls ?? 0) + 1; return ['v1', calls]; }",
+            ),
+            ("old", SAY),
+        ],
+    );
+    let engine = Engine::start(
+        Arc::new(FakeBot::new()),
+        SkillLibrary::load_dir(dir.path()).unwrap(),
+    )
+    .unwrap();
+    assert_eq!(
+        block_on(engine.run("count", vec![], LIMIT)).unwrap().result,
+        json!(["v1", 1])
+    );
     std::fs::remove_file(dir.path().join("old.js")).unwrap();
-    write_skills(dir.path(), &[("count", "async function count(bot) { globalThis.calls += 1; return ['v2', calls]; }")]);
+    write_skills(
+        dir.path(),
+        &[(
+            "count",
+            "async function count(bot) { globalThis.calls += 1; return ['v2', calls]; }",
+        )],
+    );
     let changed = block_on(engine.swap(SkillLibrary::load_dir(dir.path()).unwrap())).unwrap();
-    assert_eq!(changed, ["count", "say"], "the edited skill and the deleted one");
-    assert_eq!(block_on(engine.run("count", vec![], LIMIT)).unwrap().result, json!(["v2", 2]));
+    assert_eq!(
+        changed,
+        ["count", "say"],
+        "the edited skill and the deleted one"
+    );
+    assert_eq!(
+        block_on(engine.run("count", vec![], LIMIT)).unwrap().result,
+        json!(["v2", 2])
+    );
     let gone = block_on(engine.run("old", vec![json!("x")], LIMIT)).unwrap();
     assert_eq!(gone.error.unwrap().kind, SkillErrorKind::UnknownSkill);
     assert_eq!(engine.library().names().collect::<Vec<_>>(), ["count"]);
@@ -729,12 +943,36 @@ fn a_swap_changes_the_next_run_and_keeps_global_state() {
 fn a_swap_whose_code_throws_at_load_keeps_the_old_library() {
     let dir = tempfile::tempdir().unwrap();
     write_skills(dir.path(), &[("say", SAY)]);
-    let engine = Engine::start(Arc::new(FakeBot::new()), SkillLibrary::load_dir(dir.path()).unwrap()).unwrap();
-    write_skills(dir.path(), &[("say", "throw new Error('boom');\nasync function say(bot) {}")]);
+    let engine = Engine::start(
+        Arc::new(FakeBot::new()),
+        SkillLibrary::load_dir(dir.path()).unwrap(),
+    )
+    .unwrap();
+    write_skills(
+        dir.path(),
+        &[(
+            "say",
+            "throw new Error('boom');\nasync function say(bot) {}",
+        )],
+    );
     let err = block_on(engine.swap(SkillLibrary::load_dir(dir.path()).unwrap())).unwrap_err();
     assert!(err.to_string().contains("boom"), "{err}");
-    assert_eq!(engine.library().graph.skill("say").unwrap().free_names.len(), 0);
-    assert_eq!(block_on(engine.run("say", vec![json!("hey")], LIMIT)).unwrap().result, json!(3));
+    assert_eq!(
+        engine
+            .library()
+            .graph
+            .skill("say")
+            .unwrap()
+            .free_names
+            .len(),
+        0
+    );
+    assert_eq!(
+        block_on(engine.run("say", vec![json!("hey")], LIMIT))
+            .unwrap()
+            .result,
+        json!(3)
+    );
 }
 
 #[test]
@@ -748,7 +986,11 @@ async function fishOnce(bot) {
 }"#;
     let (bot, engine, _dir) = start(&[("fishOnce", skill)]);
     bot.give(36, "fishing_rod", 1);
-    bot.add_entity(EntityInfo { health: None, biting: Some(true), ..mob(7, "fishing_bobber", 3.0) });
+    bot.add_entity(EntityInfo {
+        health: None,
+        biting: Some(true),
+        ..mob(7, "fishing_bobber", 3.0)
+    });
     let outcome = block_on(engine.run("fishOnce", vec![], LIMIT)).unwrap();
     assert!(outcome.success, "{:?}", outcome.error);
     assert_eq!(outcome.result, json!(1));
@@ -756,7 +998,13 @@ async function fishOnce(bot) {
     let without_rod = "skill({});\nasync function noRod(bot) { await bot.fish(); }";
     let (_bot, engine, _dir) = start(&[("noRod", without_rod)]);
     let outcome = block_on(engine.run("noRod", vec![], LIMIT)).unwrap();
-    assert!(outcome.error.unwrap().message.contains("holds no fishing_rod"));
+    assert!(
+        outcome
+            .error
+            .unwrap()
+            .message
+            .contains("holds no fishing_rod")
+    );
 }
 
 #[test]
@@ -765,19 +1013,45 @@ fn vehicles_are_steered_and_left() {
     let (bot, engine, _dir) = start(&[("ride", skill)]);
     let outcome = block_on(engine.run("ride", vec![], LIMIT)).unwrap();
     assert!(outcome.success, "{:?}", outcome.error);
-    assert_eq!(bot.vehicle_inputs(), ["steer 0 1", "steer -1 0", "dismount"]);
+    assert_eq!(
+        bot.vehicle_inputs(),
+        ["steer 0 1", "steer -1 0", "dismount"]
+    );
 }
 
 #[test]
 fn the_engine_describes_the_bot_it_gives_skills() {
     let api = Engine::describe_bot().unwrap();
-    for member in ["chat", "dig", "fish", "moveVehicle", "dismount", "inventory", "pathfinder", "entity", "on"] {
-        assert!(api.0.contains_key(member), "bot.{member} is described: {:?}", api.0.keys());
+    for member in [
+        "chat",
+        "dig",
+        "fish",
+        "moveVehicle",
+        "dismount",
+        "inventory",
+        "pathfinder",
+        "entity",
+        "on",
+    ] {
+        assert!(
+            api.0.contains_key(member),
+            "bot.{member} is described: {:?}",
+            api.0.keys()
+        );
     }
-    let pathfinder = api.0["pathfinder"].as_ref().expect("pathfinder is an object of the bot's own");
-    assert!(pathfinder.contains("goto") && pathfinder.contains("setGoal"), "{pathfinder:?}");
+    let pathfinder = api.0["pathfinder"]
+        .as_ref()
+        .expect("pathfinder is an object of the bot's own");
+    assert!(
+        pathfinder.contains("goto") && pathfinder.contains("setGoal"),
+        "{pathfinder:?}"
+    );
     assert!(!api.0.contains_key("fly"));
-    assert!(api.0["hawkEye"].as_ref().is_some_and(|members| members.contains("autoAttack")));
+    assert!(
+        api.0["hawkEye"]
+            .as_ref()
+            .is_some_and(|members| members.contains("autoAttack"))
+    );
 }
 
 #[test]
@@ -836,10 +1110,19 @@ async function bedtime(bot) {
     let outcome = block_on(engine.run("bedtime", vec![], LIMIT)).unwrap();
     assert!(outcome.success, "{:?}", outcome.error);
     // The in-memory bot's clock stands at 1000: morning.
-    assert!(outcome.result[0].as_str().unwrap().contains("not night"), "{}", outcome.result);
+    assert!(
+        outcome.result[0].as_str().unwrap().contains("not night"),
+        "{}",
+        outcome.result
+    );
     bot.set_time_of_day(18_000);
     let outcome = block_on(engine.run("bedtime", vec![], LIMIT)).unwrap();
-    assert_eq!(outcome.result, json!(["slept", false]), "asleep, then awake: {:?}", outcome.error);
+    assert_eq!(
+        outcome.result,
+        json!(["slept", false]),
+        "asleep, then awake: {:?}",
+        outcome.error
+    );
 }
 
 #[test]
@@ -861,9 +1144,25 @@ async function useAll(bot) {
     let (bot, engine, _dir) = start(&[("useAll", skill)]);
     bot.give(36, "bucket", 1);
     bot.give(45, "shield", 1);
-    bot.add_entity(EntityInfo { health: Some(10.0), ..mob(5, "cow", 1.0) });
+    bot.add_entity(EntityInfo {
+        health: Some(10.0),
+        ..mob(5, "cow", 1.0)
+    });
     let outcome = block_on(engine.run("useAll", vec![], LIMIT)).unwrap();
     assert!(outcome.success, "{:?}", outcome.error);
-    assert!(outcome.result.as_str().unwrap().contains("99"), "{}", outcome.result);
-    assert_eq!(bot.uses(), ["interact 5", "interact 5", "use main bucket", "release", "use off shield"]);
+    assert!(
+        outcome.result.as_str().unwrap().contains("99"),
+        "{}",
+        outcome.result
+    );
+    assert_eq!(
+        bot.uses(),
+        [
+            "interact 5",
+            "interact 5",
+            "use main bucket",
+            "release",
+            "use off shield"
+        ]
+    );
 }

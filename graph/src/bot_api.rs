@@ -28,12 +28,18 @@ impl BotApi {
                 Format::Voyager => " (undefined unless the skill sets it)",
             };
             for member in &skill.bot_members {
-                let [first, rest @ ..] = member.path.as_slice() else { continue };
+                let [first, rest @ ..] = member.path.as_slice() else {
+                    continue;
+                };
                 let message = match (self.0.get(first), rest.first()) {
                     (None, _) => missing(&skill.name, "bot", first, unless, self.0.keys()),
-                    (Some(Some(members)), Some(second)) if !members.contains(second) => {
-                        missing(&skill.name, &format!("bot.{first}"), second, unless, members.iter())
-                    }
+                    (Some(Some(members)), Some(second)) if !members.contains(second) => missing(
+                        &skill.name,
+                        &format!("bot.{first}"),
+                        second,
+                        unless,
+                        members.iter(),
+                    ),
                     _ => continue,
                 };
                 problems.push(match skill.format {
@@ -46,12 +52,25 @@ impl BotApi {
     }
 }
 
-fn missing<'a>(skill: &str, owner: &str, name: &str, unless: &str, known: impl Iterator<Item = &'a String>) -> String {
+fn missing<'a>(
+    skill: &str,
+    owner: &str,
+    name: &str,
+    unless: &str,
+    known: impl Iterator<Item = &'a String>,
+) -> String {
     let closest = closest_names(name, known.map(String::as_str));
     let hint = if closest.is_empty() {
         String::new()
     } else {
-        format!("; did you mean {}?", closest.iter().map(|c| format!("{owner}.{c}")).collect::<Vec<_>>().join(", "))
+        format!(
+            "; did you mean {}?",
+            closest
+                .iter()
+                .map(|c| format!("{owner}.{c}"))
+                .collect::<Vec<_>>()
+                .join(", ")
+        )
     };
     format!("{skill} uses {owner}.{name}, which the bot API does not have{unless}{hint}")
 }

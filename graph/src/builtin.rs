@@ -22,13 +22,18 @@ pub fn is_builtin(path: &Path) -> bool {
 
 /// The built-in files, in load order, under their `<built-in>/` names.
 pub fn files() -> impl Iterator<Item = (PathBuf, &'static str)> {
-    FILES.iter().map(|(name, text)| (Path::new(DIR).join(name), *text))
+    FILES
+        .iter()
+        .map(|(name, text)| (Path::new(DIR).join(name), *text))
 }
 
 /// The text of a built-in file, given its `<built-in>/NAME.js` name.
 pub fn text(path: &Path) -> Option<&'static str> {
     let name = path.strip_prefix(DIR).ok()?.to_str()?;
-    FILES.iter().find(|(file, _)| *file == name).map(|(_, text)| *text)
+    FILES
+        .iter()
+        .find(|(file, _)| *file == name)
+        .map(|(_, text)| *text)
 }
 
 /// Writes the built-in library into `dir` (created if missing) as files a user can edit and
@@ -43,7 +48,10 @@ pub fn export(dir: &Path, overwrite: bool) -> std::io::Result<usize> {
         if let Some((name, _)) = FILES.iter().find(|(name, _)| dir.join(name).exists()) {
             return Err(std::io::Error::new(
                 std::io::ErrorKind::AlreadyExists,
-                format!("{} exists (give --force to overwrite it)", dir.join(name).display()),
+                format!(
+                    "{} exists (give --force to overwrite it)",
+                    dir.join(name).display()
+                ),
             ));
         }
     }
@@ -70,9 +78,18 @@ mod tests {
         let embedded: Vec<&str> = FILES.iter().map(|(name, _)| *name).collect();
         assert_eq!(embedded, on_disk);
         for (name, text) in FILES {
-            assert_eq!(*text, std::fs::read_to_string(dir.join(name)).unwrap(), "{name}");
+            assert_eq!(
+                *text,
+                std::fs::read_to_string(dir.join(name)).unwrap(),
+                "{name}"
+            );
         }
-        assert_eq!(text(&Path::new(DIR).join("mineBlock.js")), std::fs::read_to_string(dir.join("mineBlock.js")).ok().as_deref());
+        assert_eq!(
+            text(&Path::new(DIR).join("mineBlock.js")),
+            std::fs::read_to_string(dir.join("mineBlock.js"))
+                .ok()
+                .as_deref()
+        );
         assert_eq!(text(Path::new("skills-js/mineBlock.js")), None);
     }
 
@@ -83,8 +100,14 @@ mod tests {
         std::fs::write(dir.path().join("mineBlock.js"), "// mine").unwrap();
         let err = export(dir.path(), false).unwrap_err();
         assert!(err.to_string().contains("exists (give --force"), "{err}");
-        assert_eq!(std::fs::read_to_string(dir.path().join("mineBlock.js")).unwrap(), "// mine");
+        assert_eq!(
+            std::fs::read_to_string(dir.path().join("mineBlock.js")).unwrap(),
+            "// mine"
+        );
         export(dir.path(), true).unwrap();
-        assert_ne!(std::fs::read_to_string(dir.path().join("mineBlock.js")).unwrap(), "// mine");
+        assert_ne!(
+            std::fs::read_to_string(dir.path().join("mineBlock.js")).unwrap(),
+            "// mine"
+        );
     }
 }

@@ -22,10 +22,35 @@ pub struct Dependency {
 
 /// Names a skill may call that are not skills: JavaScript's globals and the engine's.
 pub const GLOBAL_FUNCTIONS: &[&str] = &[
-    "setTimeout", "clearTimeout", "setInterval", "clearInterval", "queueMicrotask",
-    "parseInt", "parseFloat", "isNaN", "isFinite", "Number", "String", "Boolean", "Array", "Object", "Symbol",
-    "BigInt", "Date", "Error", "TypeError", "RangeError", "ReferenceError", "Promise", "JSON", "Math",
-    "encodeURIComponent", "decodeURIComponent", "Vec3", "Movements", "skill",
+    "setTimeout",
+    "clearTimeout",
+    "setInterval",
+    "clearInterval",
+    "queueMicrotask",
+    "parseInt",
+    "parseFloat",
+    "isNaN",
+    "isFinite",
+    "Number",
+    "String",
+    "Boolean",
+    "Array",
+    "Object",
+    "Symbol",
+    "BigInt",
+    "Date",
+    "Error",
+    "TypeError",
+    "RangeError",
+    "ReferenceError",
+    "Promise",
+    "JSON",
+    "Math",
+    "encodeURIComponent",
+    "decodeURIComponent",
+    "Vec3",
+    "Movements",
+    "skill",
 ];
 
 /// The library's primitive that calls a skill's declared providers for what is missing: a
@@ -43,38 +68,63 @@ impl SkillGraph {
     /// where declarations and bodies disagree comes back as problems.
     pub fn build(library: Library) -> (SkillGraph, Vec<Problem>) {
         let mut graph = DiGraph::new();
-        let nodes: HashMap<String, NodeIndex> =
-            library.skills.keys().map(|name| (name.clone(), graph.add_node(name.clone()))).collect();
+        let nodes: HashMap<String, NodeIndex> = library
+            .skills
+            .keys()
+            .map(|name| (name.clone(), graph.add_node(name.clone())))
+            .collect();
         let mut problems = Vec::new();
         for skill in library.skills.values() {
             let from = nodes[&skill.name];
             let mut depends: std::collections::BTreeMap<&str, Dependency> = Default::default();
             for (index, requirement) in skill.meta.requires.iter().enumerate() {
-                let Some(via) = &requirement.via else { continue };
-                let line = skill.requirement_lines.get(index).copied().unwrap_or(skill.meta_line);
+                let Some(via) = &requirement.via else {
+                    continue;
+                };
+                let line = skill
+                    .requirement_lines
+                    .get(index)
+                    .copied()
+                    .unwrap_or(skill.meta_line);
                 if nodes.contains_key(via) {
                     depends.entry(via).or_default().declared = true;
                 } else {
                     problems.push(Problem::error(
                         &skill.file,
                         line,
-                        format!("{} requires {} via {via}, which is not a skill{}", skill.name, requirement.item, did_you_mean(via, library.names())),
+                        format!(
+                            "{} requires {} via {via}, which is not a skill{}",
+                            skill.name,
+                            requirement.item,
+                            did_you_mean(via, library.names())
+                        ),
                     ));
                 }
             }
-            for free in skill.free_names.iter().filter(|free| free.name != skill.name) {
+            for free in skill
+                .free_names
+                .iter()
+                .filter(|free| free.name != skill.name)
+            {
                 if nodes.contains_key(&free.name) {
                     depends.entry(&free.name).or_default().called = true;
                 } else if free.called && !GLOBAL_FUNCTIONS.contains(&free.name.as_str()) {
-                    let what = format!("{} calls {}, which is neither a skill nor a global function", skill.name, free.name);
+                    let what = format!(
+                        "{} calls {}, which is neither a skill nor a global function",
+                        skill.name, free.name
+                    );
                     let hint = did_you_mean(&free.name, library.names());
                     // Voyager's libraries hold such calls in branches that rarely run; in
                     // Node they throw only when that line runs, and so they do here.
                     problems.push(match skill.format {
-                        Format::Odyssey => Problem::error(&skill.file, free.line, format!("{what}{hint}")),
-                        Format::Voyager => {
-                            Problem::note(&skill.file, free.line, format!("{what} (a ReferenceError if that line runs){hint}"))
+                        Format::Odyssey => {
+                            Problem::error(&skill.file, free.line, format!("{what}{hint}"))
                         }
+                        Format::Voyager => Problem::note(
+                            &skill.file,
+                            free.line,
+                            format!("{what} (a ReferenceError if that line runs){hint}"),
+                        ),
                     });
                 }
             }
@@ -82,7 +132,11 @@ impl SkillGraph {
                 graph.add_edge(from, nodes[name], dependency);
             }
         }
-        let built = SkillGraph { library, graph, nodes };
+        let built = SkillGraph {
+            library,
+            graph,
+            nodes,
+        };
         problems.extend(built.cycles());
         problems.extend(built.disagreements());
         (built, problems)
@@ -103,12 +157,18 @@ impl SkillGraph {
     }
 
     fn neighbours(&self, name: &str, direction: Direction) -> Vec<(&Skill, Dependency)> {
-        let Some(&node) = self.nodes.get(name) else { return Vec::new() };
+        let Some(&node) = self.nodes.get(name) else {
+            return Vec::new();
+        };
         let mut found: Vec<(&Skill, Dependency)> = self
             .graph
             .edges_directed(node, direction)
             .map(|edge| {
-                let other = if direction == Direction::Outgoing { edge.target() } else { edge.source() };
+                let other = if direction == Direction::Outgoing {
+                    edge.target()
+                } else {
+                    edge.source()
+                };
                 (&self.library.skills[&self.graph[other]], *edge.weight())
             })
             .collect();
@@ -118,8 +178,14 @@ impl SkillGraph {
 
     /// `name` and everything it reaches, following `direction`, sorted by name.
     pub fn closure(&self, name: &str, reverse: bool) -> BTreeSet<String> {
-        let Some(&start) = self.nodes.get(name) else { return BTreeSet::new() };
-        let direction = if reverse { Direction::Incoming } else { Direction::Outgoing };
+        let Some(&start) = self.nodes.get(name) else {
+            return BTreeSet::new();
+        };
+        let direction = if reverse {
+            Direction::Incoming
+        } else {
+            Direction::Outgoing
+        };
         let mut seen = BTreeSet::from([start]);
         let mut stack = vec![start];
         while let Some(node) = stack.pop() {
@@ -129,7 +195,9 @@ impl SkillGraph {
                 }
             }
         }
-        seen.into_iter().map(|node| self.graph[node].clone()).collect()
+        seen.into_iter()
+            .map(|node| self.graph[node].clone())
+            .collect()
     }
 
     /// Every edge as (from, to, how), sorted.
@@ -137,7 +205,13 @@ impl SkillGraph {
         let mut edges: Vec<_> = self
             .graph
             .edge_references()
-            .map(|edge| (self.graph[edge.source()].as_str(), self.graph[edge.target()].as_str(), *edge.weight()))
+            .map(|edge| {
+                (
+                    self.graph[edge.source()].as_str(),
+                    self.graph[edge.target()].as_str(),
+                    *edge.weight(),
+                )
+            })
             .collect();
         edges.sort_by(|a, b| (a.0, a.1).cmp(&(b.0, b.1)));
         edges
@@ -152,9 +226,15 @@ impl SkillGraph {
                 continue;
             }
             let members: BTreeSet<NodeIndex> = component.iter().copied().collect();
-            let start = *members.iter().min_by_key(|node| &self.graph[**node]).expect("non-empty");
+            let start = *members
+                .iter()
+                .min_by_key(|node| &self.graph[**node])
+                .expect("non-empty");
             let cycle = self.cycle_through(start, &members);
-            let names: Vec<&str> = cycle.iter().map(|node| self.graph[*node].as_str()).collect();
+            let names: Vec<&str> = cycle
+                .iter()
+                .map(|node| self.graph[*node].as_str())
+                .collect();
             let files: Vec<String> = cycle[..cycle.len() - 1]
                 .iter()
                 .map(|node| {
@@ -166,7 +246,11 @@ impl SkillGraph {
             problems.push(Problem::error(
                 &first.file,
                 first.line,
-                format!("dependency cycle: {}; in {}", names.join(" -> "), files.join(", ")),
+                format!(
+                    "dependency cycle: {}; in {}",
+                    names.join(" -> "),
+                    files.join(", ")
+                ),
             ));
         }
         problems
@@ -178,7 +262,11 @@ impl SkillGraph {
         let mut previous: HashMap<NodeIndex, NodeIndex> = HashMap::new();
         let mut queue = std::collections::VecDeque::from([start]);
         while let Some(node) = queue.pop_front() {
-            let mut successors: Vec<NodeIndex> = self.graph.neighbors(node).filter(|n| members.contains(n)).collect();
+            let mut successors: Vec<NodeIndex> = self
+                .graph
+                .neighbors(node)
+                .filter(|n| members.contains(n))
+                .collect();
             successors.sort_by_key(|n| &self.graph[*n]);
             for next in successors {
                 if next == start {
@@ -189,7 +277,10 @@ impl SkillGraph {
                         at = previous[&at];
                     }
                     back.reverse();
-                    return std::iter::once(start).chain(back).chain(std::iter::once(start)).collect();
+                    return std::iter::once(start)
+                        .chain(back)
+                        .chain(std::iter::once(start))
+                        .collect();
                 }
                 if let std::collections::hash_map::Entry::Vacant(entry) = previous.entry(next) {
                     entry.insert(node);
@@ -205,21 +296,34 @@ impl SkillGraph {
     fn disagreements(&self) -> Vec<Problem> {
         let mut notes = Vec::new();
         for skill in self.library.skills.values() {
-            let gathers = skill.free_names.iter().any(|free| free.called && free.name == GATHER_REQUIREMENTS);
+            let gathers = skill
+                .free_names
+                .iter()
+                .any(|free| free.called && free.name == GATHER_REQUIREMENTS);
             for (other, dependency) in self.dependencies(&skill.name) {
                 if dependency.declared && !dependency.called && !gathers {
                     notes.push(Problem::note(
                         &skill.file,
                         skill.meta_line,
-                        format!("{} declares {} as a provider but never calls it", skill.name, other.name),
+                        format!(
+                            "{} declares {} as a provider but never calls it",
+                            skill.name, other.name
+                        ),
                     ));
                 }
                 if dependency.called && !dependency.declared && !other.meta.yields.is_empty() {
-                    let line = skill.free_names.iter().find(|free| free.name == other.name).map_or(skill.line, |free| free.line);
+                    let line = skill
+                        .free_names
+                        .iter()
+                        .find(|free| free.name == other.name)
+                        .map_or(skill.line, |free| free.line);
                     notes.push(Problem::note(
                         &skill.file,
                         line,
-                        format!("{} calls {}, which yields items, without declaring it in requires", skill.name, other.name),
+                        format!(
+                            "{} calls {}, which yields items, without declaring it in requires",
+                            skill.name, other.name
+                        ),
                     ));
                 }
             }

@@ -31,8 +31,11 @@ impl SkillGraph {
             Some(skill) => self.closure(skill, selection.reverse),
             None => self.library.skills.keys().cloned().collect(),
         };
-        let edges: Vec<(&str, &str, Dependency)> =
-            self.edges().into_iter().filter(|(from, to, _)| names.contains(*from) && names.contains(*to)).collect();
+        let edges: Vec<(&str, &str, Dependency)> = self
+            .edges()
+            .into_iter()
+            .filter(|(from, to, _)| names.contains(*from) && names.contains(*to))
+            .collect();
         match format {
             ExportFormat::Tree => self.tree(selection, &names),
             ExportFormat::Dot => self.dot(&names, &edges),
@@ -46,7 +49,11 @@ impl SkillGraph {
     fn tree(&self, selection: &Selection, names: &BTreeSet<String>) -> String {
         let roots: Vec<String> = match &selection.skill {
             Some(skill) => vec![skill.clone()],
-            None => names.iter().filter(|name| self.dependents(name).is_empty()).cloned().collect(),
+            None => names
+                .iter()
+                .filter(|name| self.dependents(name).is_empty())
+                .cloned()
+                .collect(),
         };
         let mut out = String::new();
         let mut printed = BTreeSet::new();
@@ -56,10 +63,26 @@ impl SkillGraph {
         out
     }
 
-    fn tree_node(&self, name: &str, depth: usize, reverse: bool, printed: &mut BTreeSet<String>, out: &mut String) {
-        let next = if reverse { self.dependents(name) } else { self.dependencies(name) };
+    fn tree_node(
+        &self,
+        name: &str,
+        depth: usize,
+        reverse: bool,
+        printed: &mut BTreeSet<String>,
+        out: &mut String,
+    ) {
+        let next = if reverse {
+            self.dependents(name)
+        } else {
+            self.dependencies(name)
+        };
         let repeat = !next.is_empty() && !printed.insert(name.to_string());
-        let _ = writeln!(out, "{}{name}{}", "  ".repeat(depth), if repeat { " (see above)" } else { "" });
+        let _ = writeln!(
+            out,
+            "{}{name}{}",
+            "  ".repeat(depth),
+            if repeat { " (see above)" } else { "" }
+        );
         if repeat {
             return;
         }
@@ -69,13 +92,25 @@ impl SkillGraph {
     }
 
     fn dot(&self, names: &BTreeSet<String>, edges: &[(&str, &str, Dependency)]) -> String {
-        let mut out = String::from("digraph skills {\n  rankdir=LR;\n  node [shape=box, style=\"rounded,filled\", fillcolor=\"#f4f4f4\", fontname=\"Helvetica\"];\n");
+        let mut out = String::from(
+            "digraph skills {\n  rankdir=LR;\n  node [shape=box, style=\"rounded,filled\", fillcolor=\"#f4f4f4\", fontname=\"Helvetica\"];\n",
+        );
         for name in names {
             let skill = &self.library.skills[name];
-            let _ = writeln!(out, "  {} [tooltip={}, fillcolor={}];", quoted(name), quoted(&skill.category), quoted(category_colour(&skill.category)));
+            let _ = writeln!(
+                out,
+                "  {} [tooltip={}, fillcolor={}];",
+                quoted(name),
+                quoted(&skill.category),
+                quoted(category_colour(&skill.category))
+            );
         }
         for (from, to, dependency) in edges {
-            let style = if dependency.declared { "solid" } else { "dashed" };
+            let style = if dependency.declared {
+                "solid"
+            } else {
+                "dashed"
+            };
             let _ = writeln!(out, "  {} -> {} [style={style}];", quoted(from), quoted(to));
         }
         out.push_str("}\n");
@@ -123,14 +158,24 @@ impl SkillGraph {
                     name,
                     category: &skill.category,
                     format: skill.format,
-                    file: skill.file.file_name().map(|f| f.to_string_lossy().into_owned()).unwrap_or_default(),
+                    file: skill
+                        .file
+                        .file_name()
+                        .map(|f| f.to_string_lossy().into_owned())
+                        .unwrap_or_default(),
                     line: skill.line,
                     description: &skill.meta.description,
                     requires: skill
                         .meta
                         .requires
                         .iter()
-                        .map(|r| JsonRequirement { item: &r.item, count: r.count, via: r.via.as_deref(), keep: r.keep, per: r.per })
+                        .map(|r| JsonRequirement {
+                            item: &r.item,
+                            count: r.count,
+                            via: r.via.as_deref(),
+                            keep: r.keep,
+                            per: r.per,
+                        })
                         .collect(),
                     yields: &skill.meta.yields,
                     batch: skill.meta.batch,
@@ -139,7 +184,12 @@ impl SkillGraph {
             .collect();
         let edges = edges
             .iter()
-            .map(|(from, to, d)| Edge { from, to, declared: d.declared, called: d.called })
+            .map(|(from, to, d)| Edge {
+                from,
+                to,
+                declared: d.declared,
+                called: d.called,
+            })
             .collect();
         serde_json::to_string_pretty(&Graph { skills, edges }).expect("the graph serialises") + "\n"
     }

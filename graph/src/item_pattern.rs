@@ -22,7 +22,9 @@ impl ItemPattern {
 
     /// Whether an item (or a simulated item such as `*_planks`) counts for this pattern.
     pub fn matches(&self, item: &str) -> bool {
-        self.alternatives().iter().any(|glob| glob_matches(glob, item))
+        self.alternatives()
+            .iter()
+            .any(|glob| glob_matches(glob, item))
     }
 }
 
@@ -36,9 +38,13 @@ impl fmt::Display for ItemPattern {
 pub(crate) fn glob_matches(glob: &str, text: &str) -> bool {
     let mut parts = glob.split('*');
     let first = parts.next().unwrap_or_default();
-    let Some(mut rest) = text.strip_prefix(first) else { return false };
+    let Some(mut rest) = text.strip_prefix(first) else {
+        return false;
+    };
     let parts: Vec<&str> = parts.collect();
-    let Some((last, middle)) = parts.split_last() else { return rest.is_empty() };
+    let Some((last, middle)) = parts.split_last() else {
+        return rest.is_empty();
+    };
     for part in middle {
         match rest.find(part) {
             Some(at) => rest = &rest[at + part.len()..],

@@ -64,7 +64,9 @@ impl Library {
         let mut problems = Vec::new();
         for (path, text, layout) in sources.files {
             match text {
-                Ok(source) => library.add_file(path, source, &sources.descriptions[layout], &mut problems),
+                Ok(source) => {
+                    library.add_file(path, source, &sources.descriptions[layout], &mut problems)
+                }
                 Err(err) => problems.push(Problem::error(&path, 0, err)),
             }
         }
@@ -73,22 +75,51 @@ impl Library {
 
     /// Adds one file's skills, or reports why they cannot be added. `descriptions` are the
     /// library's own (`description/`, `skills.json`), for skills without `skill({ ... })`.
-    pub fn add_file(&mut self, path: PathBuf, source: String, descriptions: &BTreeMap<String, String>, problems: &mut Vec<Problem>) {
+    pub fn add_file(
+        &mut self,
+        path: PathBuf,
+        source: String,
+        descriptions: &BTreeMap<String, String>,
+        problems: &mut Vec<Problem>,
+    ) {
         let scanned = match scan::scan(&source) {
             Ok(scanned) => scanned,
-            Err(ScanError { line, column, message }) => {
-                return problems.push(Problem::error(&path, line, format!("column {column}: {message}")));
+            Err(ScanError {
+                line,
+                column,
+                message,
+            }) => {
+                return problems.push(Problem::error(
+                    &path,
+                    line,
+                    format!("column {column}: {message}"),
+                ));
             }
         };
-        let stem = path.file_stem().and_then(|stem| stem.to_str()).unwrap_or_default().to_string();
+        let stem = path
+            .file_stem()
+            .and_then(|stem| stem.to_str())
+            .unwrap_or_default()
+            .to_string();
         let (meta, meta_line, requirement_lines) = match &scanned.meta {
             Some(found) => match serde_json::from_value::<SkillMeta>(found.value.clone()) {
                 Ok(meta) => (Some(meta), found.line, found.requirement_lines.clone()),
-                Err(err) => return problems.push(Problem::error(&path, found.line, format!("bad skill metadata: {err}"))),
+                Err(err) => {
+                    return problems.push(Problem::error(
+                        &path,
+                        found.line,
+                        format!("bad skill metadata: {err}"),
+                    ));
+                }
             },
             None => (None, 0, Vec::new()),
         };
-        if meta.is_some() && !scanned.functions.iter().any(|function| function.name == stem) {
+        if meta.is_some()
+            && !scanned
+                .functions
+                .iter()
+                .any(|function| function.name == stem)
+        {
             return problems.push(Problem::error(
                 &path,
                 meta_line,
@@ -96,15 +127,27 @@ impl Library {
             ));
         }
         if scanned.functions.is_empty() {
-            return problems.push(Problem::error(&path, 1, "defines no top-level function".to_string()));
+            return problems.push(Problem::error(
+                &path,
+                1,
+                "defines no top-level function".to_string(),
+            ));
         }
-        let format = if meta.is_some() { Format::Odyssey } else { Format::Voyager };
+        let format = if meta.is_some() {
+            Format::Odyssey
+        } else {
+            Format::Voyager
+        };
         let mut functions = Vec::new();
         for function in scanned.functions {
             if let Some(existing) = self.skills.get(&function.name) {
                 let earlier = format!("{}:{}", existing.file.display(), existing.line);
                 if existing.format == Format::Odyssey && format == Format::Odyssey {
-                    problems.push(Problem::error(&path, function.line, format!("{} is already defined at {earlier}", function.name)));
+                    problems.push(Problem::error(
+                        &path,
+                        function.line,
+                        format!("{} is already defined at {earlier}", function.name),
+                    ));
                     continue;
                 }
                 // Voyager's evaluator runs every file in one scope, so the later declaration
@@ -112,15 +155,27 @@ impl Library {
                 problems.push(Problem::note(
                     &path,
                     function.line,
-                    format!("{} is defined again here; this definition replaces the one at {earlier}", function.name),
+                    format!(
+                        "{} is defined again here; this definition replaces the one at {earlier}",
+                        function.name
+                    ),
                 ));
             }
             let skill_meta = match &meta {
                 Some(meta) if function.name == stem => meta.clone(),
-                _ => SkillMeta { description: descriptions.get(&function.name).cloned().unwrap_or_default(), ..SkillMeta::default() },
+                _ => SkillMeta {
+                    description: descriptions
+                        .get(&function.name)
+                        .cloned()
+                        .unwrap_or_default(),
+                    ..SkillMeta::default()
+                },
             };
             let is_main = function.name == stem;
-            let category = skill_meta.category.clone().unwrap_or_else(|| category_of(&function.name).to_string());
+            let category = skill_meta
+                .category
+                .clone()
+                .unwrap_or_else(|| category_of(&function.name).to_string());
             functions.push(function.name.clone());
             self.skills.insert(
                 function.name.clone(),
@@ -132,7 +187,11 @@ impl Library {
                     category,
                     meta: skill_meta,
                     meta_line: if is_main { meta_line } else { 0 },
-                    requirement_lines: if is_main { requirement_lines.clone() } else { Vec::new() },
+                    requirement_lines: if is_main {
+                        requirement_lines.clone()
+                    } else {
+                        Vec::new()
+                    },
                     params: function.params,
                     free_names: function.free_names,
                     bot_members: function.bot_members,
@@ -140,7 +199,11 @@ impl Library {
             );
         }
         if !functions.is_empty() {
-            self.files.push(SourceFile { path, source, functions });
+            self.files.push(SourceFile {
+                path,
+                source,
+                functions,
+            });
         }
     }
 
@@ -150,9 +213,13 @@ impl Library {
 }
 
 /// The verbs Voyager's and Odyssey's skill names start with when the rest names an item.
-const YIELDING_VERBS: [&str; 9] = ["craft", "mine", "smelt", "collect", "obtain", "get", "make", "cook", "gather"];
+const YIELDING_VERBS: [&str; 9] = [
+    "craft", "mine", "smelt", "collect", "obtain", "get", "make", "cook", "gather",
+];
 /// Counts in names such as `mineThreeWoodLogs`, dropped before the item.
-const COUNT_WORDS: [&str; 11] = ["one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten", "some"];
+const COUNT_WORDS: [&str; 11] = [
+    "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten", "some",
+];
 
 impl Skill {
     /// Whether a run of the skill leaves `item` in the inventory: what it declares, or for a
@@ -163,15 +230,21 @@ impl Skill {
         if !self.meta.yields.is_empty() {
             return self.meta.yields.iter().any(|made| made.matches(item));
         }
-        self.format == Format::Voyager && named_item(&self.name).is_some_and(|named| names_item(&named, item))
+        self.format == Format::Voyager
+            && named_item(&self.name).is_some_and(|named| names_item(&named, item))
     }
 }
 
 /// The item words of a skill name, lowercase and without underscores (`stonepickaxe`).
 fn named_item(name: &str) -> Option<String> {
     let lower = name.to_lowercase();
-    let rest = YIELDING_VERBS.iter().find_map(|verb| lower.strip_prefix(verb))?;
-    let rest = COUNT_WORDS.iter().find_map(|count| rest.strip_prefix(count)).unwrap_or(rest);
+    let rest = YIELDING_VERBS
+        .iter()
+        .find_map(|verb| lower.strip_prefix(verb))?;
+    let rest = COUNT_WORDS
+        .iter()
+        .find_map(|count| rest.strip_prefix(count))
+        .unwrap_or(rest);
     let rest = rest.trim_end_matches(|c: char| c.is_ascii_digit());
     (!rest.is_empty()).then(|| rest.to_string())
 }
@@ -180,20 +253,33 @@ fn named_item(name: &str) -> Option<String> {
 /// kind of wood allowed.
 fn names_item(named: &str, item: &str) -> bool {
     let wanted = item.replace('_', "");
-    let singulars = [named, named.strip_suffix("es").unwrap_or(named), named.strip_suffix('s').unwrap_or(named)];
+    let singulars = [
+        named,
+        named.strip_suffix("es").unwrap_or(named),
+        named.strip_suffix('s').unwrap_or(named),
+    ];
     singulars.iter().any(|form| {
-        let wood = form.strip_prefix("wooden").or_else(|| form.strip_prefix("wood"));
+        let wood = form
+            .strip_prefix("wooden")
+            .or_else(|| form.strip_prefix("wood"));
         *form == wanted
             || wood.is_some_and(|kind| {
-                ["log", "plank"].contains(&kind) && item.trim_end_matches('s').ends_with(&format!("_{kind}"))
+                ["log", "plank"].contains(&kind)
+                    && item.trim_end_matches('s').ends_with(&format!("_{kind}"))
             })
     })
 }
 
 /// The paper's categories, from the name's prefix.
 pub fn category_of(name: &str) -> &'static str {
-    const PREFIXES: [&str; 11] = ["craft", "collect", "kill", "mine", "equip", "smelt", "cook", "place", "breed", "plant", "make"];
-    PREFIXES.into_iter().find(|prefix| name.starts_with(prefix)).unwrap_or("other")
+    const PREFIXES: [&str; 11] = [
+        "craft", "collect", "kill", "mine", "equip", "smelt", "cook", "place", "breed", "plant",
+        "make",
+    ];
+    PREFIXES
+        .into_iter()
+        .find(|prefix| name.starts_with(prefix))
+        .unwrap_or("other")
 }
 
 #[cfg(test)]

@@ -45,7 +45,11 @@ pub struct Requirement {
 impl Requirement {
     /// How many items `runs` runs of the skill need.
     pub fn amount(&self, runs: u32) -> u32 {
-        if self.keep { self.count } else { self.count * runs.div_ceil(self.per.max(1)) }
+        if self.keep {
+            self.count
+        } else {
+            self.count * runs.div_ceil(self.per.max(1))
+        }
     }
 }
 

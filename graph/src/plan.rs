@@ -21,7 +21,11 @@ pub struct Inventory(pub BTreeMap<String, u32>);
 
 impl Inventory {
     pub fn count(&self, pattern: &ItemPattern) -> u32 {
-        self.0.iter().filter(|(name, _)| pattern.matches(name)).map(|(_, count)| count).sum()
+        self.0
+            .iter()
+            .filter(|(name, _)| pattern.matches(name))
+            .map(|(_, count)| count)
+            .sum()
     }
 
     /// Removes up to `wanted` matching items; returns how many it removed.
@@ -88,15 +92,27 @@ pub enum PlanError {
     #[error("no skill named {name}{hint}")]
     UnknownSkill { name: String, hint: String },
     #[error("{}: the prerequisite {provider} is not a skill{hint}", chain.join(" -> "))]
-    UnknownProvider { chain: Vec<String>, provider: String, hint: String },
+    UnknownProvider {
+        chain: Vec<String>,
+        provider: String,
+        hint: String,
+    },
     #[error("dependency cycle: {}", chain.join(" -> "))]
     Cycle { chain: Vec<String> },
     #[error("prerequisites go deeper than {limit} skills: {}", chain.join(" -> "))]
     TooDeep { limit: usize, chain: Vec<String> },
     #[error("{}: needs {needed} {item} (has {had}) and no skill is declared to provide it", chain.join(" -> "))]
-    Unprovided { chain: Vec<String>, item: ItemPattern, needed: u32, had: u32 },
+    Unprovided {
+        chain: Vec<String>,
+        item: ItemPattern,
+        needed: u32,
+        had: u32,
+    },
     #[error("{}: is asked for {item} but declares no yield of it", chain.join(" -> "))]
-    NoYield { chain: Vec<String>, item: ItemPattern },
+    NoYield {
+        chain: Vec<String>,
+        item: ItemPattern,
+    },
 }
 
 /// What one consumer asks of a provider.
@@ -109,9 +125,17 @@ struct Demand {
 
 impl SkillGraph {
     /// Plans `skill` against `inventory` without running anything.
-    pub fn plan(&self, skill: &str, inventory: &Inventory, max_depth: usize) -> Result<Plan, PlanError> {
+    pub fn plan(
+        &self,
+        skill: &str,
+        inventory: &Inventory,
+        max_depth: usize,
+    ) -> Result<Plan, PlanError> {
         if self.skill(skill).is_none() {
-            return Err(PlanError::UnknownSkill { name: skill.into(), hint: did_you_mean(skill, self.library.names()) });
+            return Err(PlanError::UnknownSkill {
+                name: skill.into(),
+                hint: did_you_mean(skill, self.library.names()),
+            });
         }
         let providers_first = self.providers_first(skill, max_depth)?;
         let mut inventory = inventory.clone();
@@ -145,7 +169,10 @@ impl SkillGraph {
                     let kept_had = inventory.count(&item).min(kept);
                     let (needed, had) = (consumed + kept, taken + kept_had);
                     if needed > had && !meta.yields.iter().any(|y| item.matches(&y.item)) {
-                        return Err(PlanError::NoYield { chain: chain_to(&parent, name), item });
+                        return Err(PlanError::NoYield {
+                            chain: chain_to(&parent, name),
+                            item,
+                        });
                     }
                     missing.push((item.clone(), consumed - taken, kept - kept_had));
                     provides.push(Provision { item, needed, had });
@@ -184,7 +211,12 @@ impl SkillGraph {
                         };
                         if had < amount {
                             let chain = chain_to(&parent, name);
-                            return Err(PlanError::Unprovided { chain, item: requirement.item.clone(), needed: amount, had });
+                            return Err(PlanError::Unprovided {
+                                chain,
+                                item: requirement.item.clone(),
+                                needed: amount,
+                                had,
+                            });
                         }
                     }
                 }
@@ -197,10 +229,19 @@ impl SkillGraph {
             .filter_map(|name| {
                 let (runs, provides) = planned.remove(name)?;
                 let batch = self.library.skills[name].meta.batch;
-                Some(Step { skill: name.clone(), runs, batch, chain: chain_to(&parent, name), provides })
+                Some(Step {
+                    skill: name.clone(),
+                    runs,
+                    batch,
+                    chain: chain_to(&parent, name),
+                    provides,
+                })
             })
             .collect();
-        Ok(Plan { skill: skill.to_string(), steps })
+        Ok(Plan {
+            skill: skill.to_string(),
+            steps,
+        })
     }
 
     /// The declared prerequisite closure of `skill`, each skill after everything it requires
@@ -222,10 +263,15 @@ impl SkillGraph {
         max_depth: usize,
     ) -> Result<(), PlanError> {
         if path.len() > max_depth {
-            return Err(PlanError::TooDeep { limit: max_depth, chain: path.clone() });
+            return Err(PlanError::TooDeep {
+                limit: max_depth,
+                chain: path.clone(),
+            });
         }
         for requirement in &self.library.skills[name].meta.requires {
-            let Some(via) = &requirement.via else { continue };
+            let Some(via) = &requirement.via else {
+                continue;
+            };
             if self.skill(via).is_none() {
                 return Err(PlanError::UnknownProvider {
                     chain: path.clone(),
@@ -285,7 +331,11 @@ impl fmt::Display for Plan {
                 .iter()
                 .map(|p| format!("{} {} (have {})", p.needed, p.item, p.had))
                 .collect();
-            let why = if why.is_empty() { String::new() } else { format!("  for {}", why.join(", ")) };
+            let why = if why.is_empty() {
+                String::new()
+            } else {
+                format!("  for {}", why.join(", "))
+            };
             let by = match step.chain.len() {
                 0 | 1 => String::new(),
                 n => format!("  <- {}", step.chain[n - 2]),

@@ -23,11 +23,21 @@ pub struct Problem {
 
 impl Problem {
     pub fn error(file: &Path, line: u32, message: String) -> Problem {
-        Problem { severity: Severity::Error, file: file.to_path_buf(), line, message }
+        Problem {
+            severity: Severity::Error,
+            file: file.to_path_buf(),
+            line,
+            message,
+        }
     }
 
     pub fn note(file: &Path, line: u32, message: String) -> Problem {
-        Problem { severity: Severity::Note, file: file.to_path_buf(), line, message }
+        Problem {
+            severity: Severity::Note,
+            file: file.to_path_buf(),
+            line,
+            message,
+        }
     }
 
     pub fn is_error(&self) -> bool {
@@ -43,7 +53,12 @@ impl fmt::Display for Problem {
         };
         match self.line {
             0 => write!(f, "{}: {severity}: {}", self.file.display(), self.message),
-            line => write!(f, "{}:{line}: {severity}: {}", self.file.display(), self.message),
+            line => write!(
+                f,
+                "{}:{line}: {severity}: {}",
+                self.file.display(),
+                self.message
+            ),
         }
     }
 }
@@ -52,15 +67,28 @@ impl fmt::Display for Problem {
 pub fn closest_names<'a>(wanted: &str, names: impl Iterator<Item = &'a str>) -> Vec<String> {
     let wanted_lower = wanted.to_lowercase();
     let mut scored: Vec<(f64, &str)> = names
-        .map(|name| (strsim::normalized_damerau_levenshtein(&wanted_lower, &name.to_lowercase()), name))
+        .map(|name| {
+            (
+                strsim::normalized_damerau_levenshtein(&wanted_lower, &name.to_lowercase()),
+                name,
+            )
+        })
         .filter(|(score, _)| *score >= 0.7)
         .collect();
     scored.sort_by(|a, b| b.0.total_cmp(&a.0));
-    scored.into_iter().take(3).map(|(_, name)| name.to_string()).collect()
+    scored
+        .into_iter()
+        .take(3)
+        .map(|(_, name)| name.to_string())
+        .collect()
 }
 
 /// ", did you mean a, b?" or nothing.
 pub fn did_you_mean<'a>(wanted: &str, names: impl Iterator<Item = &'a str>) -> String {
     let closest = closest_names(wanted, names);
-    if closest.is_empty() { String::new() } else { format!("; did you mean {}?", closest.join(", ")) }
+    if closest.is_empty() {
+        String::new()
+    } else {
+        format!("; did you mean {}?", closest.join(", "))
+    }
 }

@@ -6,8 +6,8 @@ use std::collections::{BTreeMap, HashSet};
 
 use oxc_allocator::Allocator;
 use oxc_ast::ast::{
-    ArrayExpressionElement, BinaryOperator, BindingIdentifier, CallExpression, Expression, IdentifierReference, ObjectPropertyKind,
-    Program, Statement, StaticMemberExpression,
+    ArrayExpressionElement, BinaryOperator, BindingIdentifier, CallExpression, Expression,
+    IdentifierReference, ObjectPropertyKind, Program, Statement, StaticMemberExpression,
 };
 use oxc_ast_visit::{Visit, walk};
 use oxc_parser::Parser;
@@ -75,9 +75,17 @@ pub fn scan(source: &str) -> Result<ScannedFile, ScanError> {
     let allocator = Allocator::default();
     let parsed = Parser::new(&allocator, source, SourceType::cjs()).parse();
     if let Some(error) = parsed.diagnostics.errors().next() {
-        let offset = error.labels.first().map(|label| label.offset()).unwrap_or(0);
+        let offset = error
+            .labels
+            .first()
+            .map(|label| label.offset())
+            .unwrap_or(0);
         let (line, column) = lines.locate(offset);
-        return Err(ScanError { line, column, message: error.message.to_string() });
+        return Err(ScanError {
+            line,
+            column,
+            message: error.message.to_string(),
+        });
     }
     let program = &parsed.program;
     let file_bindings = top_level_bindings(program);
@@ -98,25 +106,41 @@ pub fn scan(source: &str) -> Result<ScannedFile, ScanError> {
                         .params
                         .items
                         .iter()
-                        .map(|param| param.pattern.get_identifier_name().map(|n| n.to_string()).unwrap_or_default())
+                        .map(|param| {
+                            param
+                                .pattern
+                                .get_identifier_name()
+                                .map(|n| n.to_string())
+                                .unwrap_or_default()
+                        })
                         .collect(),
                     bot_members: uses.bot_members(&lines),
                     free_names: uses.free_names(&file_bindings, &lines),
                 });
             }
             Statement::ExpressionStatement(statement) => {
-                let Expression::CallExpression(call) = &statement.expression else { continue };
+                let Expression::CallExpression(call) = &statement.expression else {
+                    continue;
+                };
                 if !matches!(&call.callee, Expression::Identifier(id) if id.name == META_CALL) {
                     continue;
                 }
                 let at = |span: Span, message: String| {
                     let (line, column) = lines.locate(span.start);
-                    ScanError { line, column, message }
+                    ScanError {
+                        line,
+                        column,
+                        message,
+                    }
                 };
                 if scanned.meta.is_some() {
-                    return Err(at(call.span, format!("a second {META_CALL}({{...}}) call: a file declares one skill")));
+                    return Err(at(
+                        call.span,
+                        format!("a second {META_CALL}({{...}}) call: a file declares one skill"),
+                    ));
                 }
-                scanned.meta = Some(read_meta(call, &lines).map_err(|(span, message)| at(span, message))?);
+                scanned.meta =
+                    Some(read_meta(call, &lines).map_err(|(span, message)| at(span, message))?);
             }
             _ => {}
         }
@@ -126,22 +150,39 @@ pub fn scan(source: &str) -> Result<ScannedFile, ScanError> {
 
 fn read_meta(call: &CallExpression, lines: &LineIndex) -> Result<ScannedMeta, (Span, String)> {
     let [argument] = call.arguments.as_slice() else {
-        return Err((call.span, format!("{META_CALL}(...) takes one object literal")));
+        return Err((
+            call.span,
+            format!("{META_CALL}(...) takes one object literal"),
+        ));
     };
     let Some(Expression::ObjectExpression(object)) = argument.as_expression() else {
-        return Err((call.span, format!("{META_CALL}(...) takes one object literal")));
+        return Err((
+            call.span,
+            format!("{META_CALL}(...) takes one object literal"),
+        ));
     };
     let mut requirement_lines = Vec::new();
     for property in &object.properties {
         if let ObjectPropertyKind::ObjectProperty(property) = property
-            && property.key.static_name().is_some_and(|name| name == "requires")
+            && property
+                .key
+                .static_name()
+                .is_some_and(|name| name == "requires")
             && let Expression::ArrayExpression(array) = &property.value
         {
-            requirement_lines = array.elements.iter().map(|element| lines.locate(element_span(element).start).0).collect();
+            requirement_lines = array
+                .elements
+                .iter()
+                .map(|element| lines.locate(element_span(element).start).0)
+                .collect();
         }
     }
     let value = literal(argument.as_expression().expect("checked above"))?;
-    Ok(ScannedMeta { value, line: lines.locate(call.span.start).0, requirement_lines })
+    Ok(ScannedMeta {
+        value,
+        line: lines.locate(call.span.start).0,
+        requirement_lines,
+    })
 }
 
 fn element_span(element: &ArrayExpressionElement) -> Span {
@@ -154,20 +195,32 @@ fn element_span(element: &ArrayExpressionElement) -> Span {
 fn literal(expression: &Expression) -> Result<serde_json::Value, (Span, String)> {
     use oxc_span::GetSpan;
     use serde_json::Value;
-    let not_plain = |span: Span| (span, "skill metadata must be plain data (strings, numbers, booleans, arrays, objects)".to_string());
+    let not_plain = |span: Span| {
+        (
+            span,
+            "skill metadata must be plain data (strings, numbers, booleans, arrays, objects)"
+                .to_string(),
+        )
+    };
     Ok(match expression {
-        Expression::StringLiteral(string) => Value::String(js_string(string.value.as_str(), string.span)?),
+        Expression::StringLiteral(string) => {
+            Value::String(js_string(string.value.as_str(), string.span)?)
+        }
         Expression::TemplateLiteral(template) => {
-            let text = template.single_quasi().ok_or_else(|| not_plain(template.span))?;
+            let text = template
+                .single_quasi()
+                .ok_or_else(|| not_plain(template.span))?;
             Value::String(js_string(text.as_str(), template.span)?)
         }
         // Whole numbers stay integers, so counts read as counts.
-        Expression::NumericLiteral(number) if number.value.fract() == 0.0 && number.value.abs() < 9.0e15 => {
+        Expression::NumericLiteral(number)
+            if number.value.fract() == 0.0 && number.value.abs() < 9.0e15 =>
+        {
             Value::from(number.value as i64)
         }
-        Expression::NumericLiteral(number) => {
-            serde_json::Number::from_f64(number.value).map(Value::Number).ok_or_else(|| not_plain(number.span))?
-        }
+        Expression::NumericLiteral(number) => serde_json::Number::from_f64(number.value)
+            .map(Value::Number)
+            .ok_or_else(|| not_plain(number.span))?,
         Expression::BooleanLiteral(boolean) => Value::Bool(boolean.value),
         Expression::NullLiteral(_) => Value::Null,
         Expression::ParenthesizedExpression(inner) => literal(&inner.expression)?,
@@ -181,14 +234,24 @@ fn literal(expression: &Expression) -> Result<serde_json::Value, (Span, String)>
             array
                 .elements
                 .iter()
-                .map(|element| element.as_expression().ok_or_else(|| not_plain(element.span())).and_then(literal))
+                .map(|element| {
+                    element
+                        .as_expression()
+                        .ok_or_else(|| not_plain(element.span()))
+                        .and_then(literal)
+                })
                 .collect::<Result<_, _>>()?,
         ),
         Expression::ObjectExpression(object) => {
             let mut map = serde_json::Map::new();
             for property in &object.properties {
-                let ObjectPropertyKind::ObjectProperty(property) = property else { return Err(not_plain(property.span())) };
-                let key = property.key.static_name().ok_or_else(|| not_plain(property.span))?;
+                let ObjectPropertyKind::ObjectProperty(property) = property else {
+                    return Err(not_plain(property.span()));
+                };
+                let key = property
+                    .key
+                    .static_name()
+                    .ok_or_else(|| not_plain(property.span))?;
                 map.insert(key.display().to_string(), literal(&property.value)?);
             }
             Value::Object(map)
@@ -198,7 +261,8 @@ fn literal(expression: &Expression) -> Result<serde_json::Value, (Span, String)>
 }
 
 fn js_string(text: Option<&str>, span: Span) -> Result<String, (Span, String)> {
-    text.map(str::to_string).ok_or((span, "a string with a lone surrogate".to_string()))
+    text.map(str::to_string)
+        .ok_or((span, "a string with a lone surrogate".to_string()))
 }
 
 /// Names declared at the top level other than by function declarations (those are skills,
@@ -239,7 +303,14 @@ impl Uses {
             let called = self.callees.contains(&offset);
             free.entry(name.clone())
                 .and_modify(|(_, seen)| seen.called |= called)
-                .or_insert((order, FreeName { name, line: lines.locate(offset).0, called }));
+                .or_insert((
+                    order,
+                    FreeName {
+                        name,
+                        line: lines.locate(offset).0,
+                        called,
+                    },
+                ));
         }
         let mut free: Vec<_> = free.into_values().collect();
         free.sort_by_key(|(order, _)| *order);
@@ -248,12 +319,19 @@ impl Uses {
 
     fn bot_members(&self, lines: &LineIndex) -> Vec<BotMember> {
         let mut seen = HashSet::new();
-        let mut members: Vec<(u32, &Vec<String>)> = self.bot_members.iter().map(|(path, offset)| (*offset, path)).collect();
+        let mut members: Vec<(u32, &Vec<String>)> = self
+            .bot_members
+            .iter()
+            .map(|(path, offset)| (*offset, path))
+            .collect();
         members.sort();
         members
             .into_iter()
             .filter(|(_, path)| seen.insert(path.to_vec()))
-            .map(|(offset, path)| BotMember { path: path.clone(), line: lines.locate(offset).0 })
+            .map(|(offset, path)| BotMember {
+                path: path.clone(),
+                line: lines.locate(offset).0,
+            })
             .collect()
     }
 }
@@ -261,11 +339,14 @@ impl Uses {
 /// `bot.a` as `["a"]` and `bot.a.b` as `["a", "b"]`; None for anything else.
 fn bot_member_path(member: &StaticMemberExpression) -> Option<Vec<String>> {
     match member.object.without_parentheses() {
-        Expression::Identifier(id) if id.name == BOT => Some(vec![member.property.name.to_string()]),
+        Expression::Identifier(id) if id.name == BOT => {
+            Some(vec![member.property.name.to_string()])
+        }
         Expression::StaticMemberExpression(inner) => match inner.object.without_parentheses() {
-            Expression::Identifier(id) if id.name == BOT => {
-                Some(vec![inner.property.name.to_string(), member.property.name.to_string()])
-            }
+            Expression::Identifier(id) if id.name == BOT => Some(vec![
+                inner.property.name.to_string(),
+                member.property.name.to_string(),
+            ]),
             _ => None,
         },
         _ => None,
@@ -303,7 +384,9 @@ struct LineIndex {
 
 impl LineIndex {
     fn new(source: &str) -> LineIndex {
-        let starts = std::iter::once(0).chain(source.match_indices('\n').map(|(at, _)| at as u32 + 1)).collect();
+        let starts = std::iter::once(0)
+            .chain(source.match_indices('\n').map(|(at, _)| at as u32 + 1))
+            .collect();
         LineIndex { starts }
     }
 
@@ -336,16 +419,38 @@ async function craftSticks(bot) {
 }
 "#;
         let scanned = scan(source).unwrap();
-        let [function] = scanned.functions.as_slice() else { panic!("one function") };
+        let [function] = scanned.functions.as_slice() else {
+            panic!("one function")
+        };
         assert_eq!(function.name, "craftSticks");
         assert_eq!(function.line, 9);
         assert_eq!(function.params, ["bot"]);
-        let free: Vec<(&str, u32, bool)> =
-            function.free_names.iter().map(|f| (f.name.as_str(), f.line, f.called)).collect();
-        assert_eq!(free, [("craftWoodenPlanks", 11, true), ("craftItem", 13, true), ("Vec3", 14, false)]);
-        let members: Vec<(Vec<&str>, u32)> =
-            function.bot_members.iter().map(|m| (m.path.iter().map(String::as_str).collect(), m.line)).collect();
-        assert_eq!(members, [(vec!["inventory"], 10), (vec!["inventory", "items"], 10), (vec!["chat"], 14)]);
+        let free: Vec<(&str, u32, bool)> = function
+            .free_names
+            .iter()
+            .map(|f| (f.name.as_str(), f.line, f.called))
+            .collect();
+        assert_eq!(
+            free,
+            [
+                ("craftWoodenPlanks", 11, true),
+                ("craftItem", 13, true),
+                ("Vec3", 14, false)
+            ]
+        );
+        let members: Vec<(Vec<&str>, u32)> = function
+            .bot_members
+            .iter()
+            .map(|m| (m.path.iter().map(String::as_str).collect(), m.line))
+            .collect();
+        assert_eq!(
+            members,
+            [
+                (vec!["inventory"], 10),
+                (vec!["inventory", "items"], 10),
+                (vec!["chat"], 14)
+            ]
+        );
         let meta = scanned.meta.unwrap();
         assert_eq!(meta.line, 2);
         assert_eq!(meta.requirement_lines, [5]);
@@ -361,7 +466,8 @@ async function craftSticks(bot) {
 
     #[test]
     fn metadata_must_be_plain_data() {
-        let error = scan("skill({ requires: [makeList()] });\nasync function x(bot) {}\n").unwrap_err();
+        let error =
+            scan("skill({ requires: [makeList()] });\nasync function x(bot) {}\n").unwrap_err();
         assert_eq!((error.line, error.column), (1, 20));
         assert!(error.message.contains("plain data"), "{error}");
     }

@@ -74,7 +74,9 @@ pub fn next_step(cached: Option<&CachedAccount>, now: u64) -> NextStep {
 }
 
 fn now() -> u64 {
-    SystemTime::now().duration_since(UNIX_EPOCH).map_or(0, |since| since.as_secs())
+    SystemTime::now()
+        .duration_since(UNIX_EPOCH)
+        .map_or(0, |since| since.as_secs())
 }
 
 /// The cached account of `email`, if the cache holds one.
@@ -84,18 +86,29 @@ pub async fn cached(cache_file: &Path, email: &str) -> Option<CachedAccount> {
 
 /// Stores `account` under `email`, in a file only its owner can read, in a folder only its
 /// owner can enter.
-pub async fn store(cache_file: &Path, email: &str, account: CachedAccount) -> Result<(), AccountError> {
-    let fail = |reason: String| AccountError::Cache { path: cache_file.to_path_buf(), reason };
+pub async fn store(
+    cache_file: &Path,
+    email: &str,
+    account: CachedAccount,
+) -> Result<(), AccountError> {
+    let fail = |reason: String| AccountError::Cache {
+        path: cache_file.to_path_buf(),
+        reason,
+    };
     if let Some(dir) = cache_file.parent() {
-        std::fs::create_dir_all(dir).map_err(|err| fail(format!("cannot create its folder: {err}")))?;
-        set_mode(dir, 0o700).map_err(|err| fail(format!("cannot make its folder private: {err}")))?;
+        std::fs::create_dir_all(dir)
+            .map_err(|err| fail(format!("cannot create its folder: {err}")))?;
+        set_mode(dir, 0o700)
+            .map_err(|err| fail(format!("cannot make its folder private: {err}")))?;
     }
     if !cache_file.exists() {
         // Created private before any token is written to it.
         std::fs::write(cache_file, "[]").map_err(|err| fail(format!("cannot create it: {err}")))?;
     }
     set_mode(cache_file, 0o600).map_err(|err| fail(format!("cannot make it private: {err}")))?;
-    azalea::auth::cache::set_account_in_cache(cache_file, email, account).await.map_err(|err| fail(err.to_string()))
+    azalea::auth::cache::set_account_in_cache(cache_file, email, account)
+        .await
+        .map_err(|err| fail(err.to_string()))
 }
 
 #[cfg(unix)]
@@ -134,34 +147,68 @@ async fn sign_in(email: &str, cache_file: &Path) -> Result<Session, AccountError
     let step = next_step(cached.as_ref(), now());
     tracing::debug!(email, ?step, "Microsoft account");
     if let (NextStep::Join, Some(account)) = (step, &cached) {
-        return Ok(Session { username: account.profile.name.clone(), uuid: account.profile.id, access_token: account.mca.data.access_token.clone() });
+        return Ok(Session {
+            username: account.profile.name.clone(),
+            uuid: account.profile.id,
+            access_token: account.mca.data.access_token.clone(),
+        });
     }
-    let refused = |reason: String| AccountError::SignInRefused { email: email.to_string(), reason };
+    let refused = |reason: String| AccountError::SignInRefused {
+        email: email.to_string(),
+        reason,
+    };
     let client = reqwest::Client::new();
     let msa = match (step, cached) {
         (NextStep::RenewMinecraftToken, Some(account)) => account.msa,
         (NextStep::RefreshMicrosoftToken, Some(account)) => {
-            match azalea::auth::refresh_ms_auth_token(&client, &account.msa.data.refresh_token, None, None).await {
+            match azalea::auth::refresh_ms_auth_token(
+                &client,
+                &account.msa.data.refresh_token,
+                None,
+                None,
+            )
+            .await
+            {
                 Ok(msa) => msa,
                 Err(err) => {
-                    tracing::warn!("the cached Microsoft sign-in for {email} could not be refreshed ({err}): signing in again");
+                    tracing::warn!(
+                        "the cached Microsoft sign-in for {email} could not be refreshed ({err}): signing in again"
+                    );
                     device_code(&client, email).await?
                 }
             }
         }
         _ => device_code(&client, email).await?,
     };
-    let minecraft = azalea::auth::get_minecraft_token(&client, &msa.data.access_token).await.map_err(|err| match err {
-        AuthError::GetMinecraftAuthToken(_) | AuthError::GetXboxLiveAuthToken(_) => {
-            AccountError::NoMinecraft { email: email.to_string(), reason: format!("Xbox Live or Minecraft refused it: {err}") }
-        }
-        other => refused(other.to_string()),
-    })?;
+    let minecraft = azalea::auth::get_minecraft_token(&client, &msa.data.access_token)
+        .await
+        .map_err(|err| match err {
+            AuthError::GetMinecraftAuthToken(_) | AuthError::GetXboxLiveAuthToken(_) => {
+                AccountError::NoMinecraft {
+                    email: email.to_string(),
+                    reason: format!("Xbox Live or Minecraft refused it: {err}"),
+                }
+            }
+            other => refused(other.to_string()),
+        })?;
     let profile = azalea::auth::get_profile(&client, &minecraft.minecraft_access_token)
         .await
-        .map_err(|err| AccountError::NoMinecraft { email: email.to_string(), reason: format!("it has no Minecraft profile ({err})") })?;
-    let session = Session { username: profile.name.clone(), uuid: profile.id, access_token: minecraft.minecraft_access_token.clone() };
-    let account = CachedAccount { cache_key: email.to_string(), msa, xbl: minecraft.xbl, mca: minecraft.mca, profile };
+        .map_err(|err| AccountError::NoMinecraft {
+            email: email.to_string(),
+            reason: format!("it has no Minecraft profile ({err})"),
+        })?;
+    let session = Session {
+        username: profile.name.clone(),
+        uuid: profile.id,
+        access_token: minecraft.minecraft_access_token.clone(),
+    };
+    let account = CachedAccount {
+        cache_key: email.to_string(),
+        msa,
+        xbl: minecraft.xbl,
+        mca: minecraft.mca,
+        profile,
+    };
     // A cache that cannot be written costs the next run a sign-in, not this one its join.
     if let Err(err) = store(cache_file, email, account).await {
         tracing::warn!("{err}");
@@ -170,9 +217,17 @@ async fn sign_in(email: &str, cache_file: &Path) -> Result<Session, AccountError
 }
 
 /// The device-code sign-in: the code and where to enter it go to stderr.
-async fn device_code(client: &reqwest::Client, email: &str) -> Result<ExpiringValue<AccessTokenResponse>, AccountError> {
-    let refused = |reason: String| AccountError::SignInRefused { email: email.to_string(), reason };
-    let code = azalea::auth::get_ms_link_code(client, None, None).await.map_err(|err| refused(err.to_string()))?;
+async fn device_code(
+    client: &reqwest::Client,
+    email: &str,
+) -> Result<ExpiringValue<AccessTokenResponse>, AccountError> {
+    let refused = |reason: String| AccountError::SignInRefused {
+        email: email.to_string(),
+        reason,
+    };
+    let code = azalea::auth::get_ms_link_code(client, None, None)
+        .await
+        .map_err(|err| refused(err.to_string()))?;
     eprintln!(
         "odyssey: to sign in to Microsoft as {email}, open {} and enter the code {} (within {} minutes)",
         code.verification_uri,
@@ -182,7 +237,12 @@ async fn device_code(client: &reqwest::Client, email: &str) -> Result<ExpiringVa
     let limit = SIGN_IN_LIMIT.min(Duration::from_secs(code.expires_in.max(1)));
     match tokio::time::timeout(limit, azalea::auth::get_ms_auth_token(client, code, None)).await {
         Ok(Ok(msa)) => Ok(msa),
-        Ok(Err(azalea::auth::GetMicrosoftAuthTokenError::Timeout)) | Err(_) => Err(AccountError::SignInTimedOut { email: email.to_string(), limit }),
+        Ok(Err(azalea::auth::GetMicrosoftAuthTokenError::Timeout)) | Err(_) => {
+            Err(AccountError::SignInTimedOut {
+                email: email.to_string(),
+                limit,
+            })
+        }
         Ok(Err(err)) => Err(refused(err.to_string())),
     }
 }
@@ -244,7 +304,15 @@ impl AccountTrait for MicrosoftAccount {
                 let session = self.session.lock();
                 (session.access_token.clone(), session.uuid)
             };
-            sessionserver::join(SessionServerJoinOpts { access_token: &access_token, public_key, private_key, uuid: &uuid, server_id, proxy }).await
+            sessionserver::join(SessionServerJoinOpts {
+                access_token: &access_token,
+                public_key,
+                private_key,
+                uuid: &uuid,
+                server_id,
+                proxy,
+            })
+            .await
         })
     }
 }
@@ -272,24 +340,56 @@ mod tests {
     fn the_cache_decides_between_joining_renewing_refreshing_and_signing_in() {
         let now = 1_800_000_000;
         assert_eq!(next_step(None, now), NextStep::SignIn);
-        assert_eq!(next_step(Some(&entry("a@b", now + 3600, now + 3600)), now), NextStep::Join);
-        assert_eq!(next_step(Some(&entry("a@b", now + 3600, now - 1)), now), NextStep::RenewMinecraftToken);
-        assert_eq!(next_step(Some(&entry("a@b", now - 1, now - 1)), now), NextStep::RefreshMicrosoftToken);
+        assert_eq!(
+            next_step(Some(&entry("a@b", now + 3600, now + 3600)), now),
+            NextStep::Join
+        );
+        assert_eq!(
+            next_step(Some(&entry("a@b", now + 3600, now - 1)), now),
+            NextStep::RenewMinecraftToken
+        );
+        assert_eq!(
+            next_step(Some(&entry("a@b", now - 1, now - 1)), now),
+            NextStep::RefreshMicrosoftToken
+        );
         // A token about to run out is treated as run out.
-        assert_eq!(next_step(Some(&entry("a@b", now + 3600, now + 30)), now), NextStep::RenewMinecraftToken);
+        assert_eq!(
+            next_step(Some(&entry("a@b", now + 3600, now + 30)), now),
+            NextStep::RenewMinecraftToken
+        );
     }
 
     #[tokio::test]
     async fn the_cache_is_private_keeps_each_account_and_reads_back() {
         let dir = tempfile::tempdir().unwrap();
         let cache = dir.path().join("odyssey").join("microsoft-accounts.json");
-        assert!(cached(&cache, "a@example.org").await.is_none(), "no file yet");
-        store(&cache, "a@example.org", entry("a@example.org", 10, 20)).await.unwrap();
-        store(&cache, "b@example.org", entry("b@example.org", 30, 40)).await.unwrap();
-        store(&cache, "a@example.org", entry("a@example.org", 50, 60)).await.unwrap();
+        assert!(
+            cached(&cache, "a@example.org").await.is_none(),
+            "no file yet"
+        );
+        store(&cache, "a@example.org", entry("a@example.org", 10, 20))
+            .await
+            .unwrap();
+        store(&cache, "b@example.org", entry("b@example.org", 30, 40))
+            .await
+            .unwrap();
+        store(&cache, "a@example.org", entry("a@example.org", 50, 60))
+            .await
+            .unwrap();
         let a = cached(&cache, "a@example.org").await.unwrap();
-        assert_eq!((a.msa.expires_at, a.mca.expires_at, a.profile.name.as_str()), (50, 60, "Notch"), "replaced, not added");
-        assert_eq!(cached(&cache, "b@example.org").await.unwrap().mca.expires_at, 40);
+        assert_eq!(
+            (a.msa.expires_at, a.mca.expires_at, a.profile.name.as_str()),
+            (50, 60, "Notch"),
+            "replaced, not added"
+        );
+        assert_eq!(
+            cached(&cache, "b@example.org")
+                .await
+                .unwrap()
+                .mca
+                .expires_at,
+            40
+        );
         assert!(cached(&cache, "c@example.org").await.is_none());
         #[cfg(unix)]
         {
@@ -305,17 +405,43 @@ mod tests {
         let dir = tempfile::tempdir().unwrap();
         let blocker = dir.path().join("not-a-folder");
         std::fs::write(&blocker, "").unwrap();
-        let err = store(&blocker.join("accounts.json"), "a@b", entry("a@b", 1, 1)).await.unwrap_err();
-        assert!(err.to_string().starts_with(&format!("the account cache {}: cannot create its folder", blocker.join("accounts.json").display())), "{err}");
+        let err = store(&blocker.join("accounts.json"), "a@b", entry("a@b", 1, 1))
+            .await
+            .unwrap_err();
+        assert!(
+            err.to_string().starts_with(&format!(
+                "the account cache {}: cannot create its folder",
+                blocker.join("accounts.json").display()
+            )),
+            "{err}"
+        );
     }
 
     #[test]
     fn sign_in_errors_name_the_account_and_what_to_do() {
-        let timed_out = AccountError::SignInTimedOut { email: "a@b".into(), limit: SIGN_IN_LIMIT };
-        assert_eq!(timed_out.to_string(), "the Microsoft sign-in for a@b was not finished within 15 minutes: run again for a new code");
-        let refused = AccountError::SignInRefused { email: "a@b".into(), reason: "authorization_declined".into() };
-        assert_eq!(refused.to_string(), "the Microsoft sign-in for a@b was refused: authorization_declined");
-        let no_game = AccountError::NoMinecraft { email: "a@b".into(), reason: "it has no Minecraft profile (404)".into() };
-        assert_eq!(no_game.to_string(), "a@b signed in, but it has no Minecraft profile (404)");
+        let timed_out = AccountError::SignInTimedOut {
+            email: "a@b".into(),
+            limit: SIGN_IN_LIMIT,
+        };
+        assert_eq!(
+            timed_out.to_string(),
+            "the Microsoft sign-in for a@b was not finished within 15 minutes: run again for a new code"
+        );
+        let refused = AccountError::SignInRefused {
+            email: "a@b".into(),
+            reason: "authorization_declined".into(),
+        };
+        assert_eq!(
+            refused.to_string(),
+            "the Microsoft sign-in for a@b was refused: authorization_declined"
+        );
+        let no_game = AccountError::NoMinecraft {
+            email: "a@b".into(),
+            reason: "it has no Minecraft profile (404)".into(),
+        };
+        assert_eq!(
+            no_game.to_string(),
+            "a@b signed in, but it has no Minecraft profile (404)"
+        );
     }
 }

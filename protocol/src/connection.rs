@@ -71,17 +71,22 @@ impl Bot {
     pub async fn connect(opts: ConnectOptions) -> Result<Bot, ProtocolError> {
         // azalea reports a refused connection only through an event it may send before anyone
         // listens; a plain TCP connect first gives the clear error at once.
-        tokio::time::timeout(TCP_TIMEOUT, tokio::net::TcpStream::connect(opts.address.as_str()))
-            .await
-            .map_err(|_| connect_error(&opts.address, format!("no answer within {TCP_TIMEOUT:?}")))?
-            .map_err(|err| connect_error(&opts.address, err))?;
+        tokio::time::timeout(
+            TCP_TIMEOUT,
+            tokio::net::TcpStream::connect(opts.address.as_str()),
+        )
+        .await
+        .map_err(|_| connect_error(&opts.address, format!("no answer within {TCP_TIMEOUT:?}")))?
+        .map_err(|err| connect_error(&opts.address, err))?;
         let (client_tx, client_rx) = oneshot::channel();
         let (link_tx, mut link) = watch::channel(LinkState::default());
         let events = Arc::new(crate::events::EventHub::default());
         let event_sink = events.clone();
         let account = match &opts.auth {
             crate::account::Auth::Offline => Account::offline(&opts.username),
-            crate::account::Auth::Microsoft { cache_file } => crate::account::microsoft(&opts.username, cache_file).await?,
+            crate::account::Auth::Microsoft { cache_file } => {
+                crate::account::microsoft(&opts.username, cache_file).await?
+            }
         };
         let username = account.username().to_string();
         let address = opts.address.clone();
@@ -105,7 +110,10 @@ impl Bot {
                 timeout: opts.spawn_timeout,
             }),
             Ok(Err(_)) => Some(connect_error(&opts.address, "the client thread stopped")),
-            Ok(Ok(state)) => state.lost.clone().map(|reason| connect_error(&opts.address, reason)),
+            Ok(Ok(state)) => state
+                .lost
+                .clone()
+                .map(|reason| connect_error(&opts.address, reason)),
         };
         if let Some(err) = failure {
             client.exit();
@@ -121,7 +129,8 @@ impl Bot {
             seen_containers: Default::default(),
             closed: Default::default(),
         };
-        bot.wait_for_nearby_chunks(opts.spawn_timeout.min(CHUNK_WAIT)).await;
+        bot.wait_for_nearby_chunks(opts.spawn_timeout.min(CHUNK_WAIT))
+            .await;
         Ok(bot)
     }
 
@@ -131,12 +140,17 @@ impl Bot {
     async fn wait_for_nearby_chunks(&self, limit: Duration) {
         let started = std::time::Instant::now();
         while started.elapsed() < limit && self.is_connected() {
-            let Ok(centre) = self.position().map(crate::BlockPos::from) else { return };
-            let Ok(world) = self.shared_world() else { return };
+            let Ok(centre) = self.position().map(crate::BlockPos::from) else {
+                return;
+            };
+            let Ok(world) = self.shared_world() else {
+                return;
+            };
             let loaded = {
                 let world = world.read();
                 let blocks = f64::from(NEARBY_CHUNKS * 16);
-                crate::world::chunks_around(centre, blocks).all(|pos| world.chunks.get(&pos).is_some())
+                crate::world::chunks_around(centre, blocks)
+                    .all(|pos| world.chunks.get(&pos).is_some())
             };
             if loaded {
                 return;
@@ -176,7 +190,10 @@ impl Bot {
     }
 
     pub(crate) fn lost(&self, reason: impl std::fmt::Display) -> ProtocolError {
-        ProtocolError::Disconnected { address: self.address.clone(), reason: reason.to_string() }
+        ProtocolError::Disconnected {
+            address: self.address.clone(),
+            reason: reason.to_string(),
+        }
     }
 
     /// Waits for `ticks` game ticks (a twentieth of a second each on a healthy server).
@@ -221,7 +238,10 @@ impl Drop for Bot {
 }
 
 fn connect_error(address: &str, reason: impl std::fmt::Display) -> ProtocolError {
-    ProtocolError::Connect { address: address.to_string(), reason: reason.to_string() }
+    ProtocolError::Connect {
+        address: address.to_string(),
+        reason: reason.to_string(),
+    }
 }
 
 /// Owns the azalea client: its ECS runs on this thread's LocalSet until the client exits.
@@ -232,7 +252,10 @@ fn run_client(
     link_tx: watch::Sender<LinkState>,
     events: Arc<crate::events::EventHub>,
 ) {
-    let runtime = match tokio::runtime::Builder::new_current_thread().enable_all().build() {
+    let runtime = match tokio::runtime::Builder::new_current_thread()
+        .enable_all()
+        .build()
+    {
         Ok(runtime) => runtime,
         Err(err) => {
             let _ = client_tx.send(Err(format!("cannot start the client runtime: {err}")));
@@ -249,7 +272,10 @@ fn run_client(
             }
         };
         // A bot framework reports a lost connection; reconnecting is the caller's decision.
-        client.ecs.write().remove_resource::<azalea::auto_reconnect::AutoReconnectDelay>();
+        client
+            .ecs
+            .write()
+            .remove_resource::<azalea::auto_reconnect::AutoReconnectDelay>();
         let _ = client_tx.send(Ok(client));
         while let Some(event) = client_events.recv().await {
             match event {
@@ -259,7 +285,10 @@ fn run_client(
                 }
                 Event::Chat(message) => {
                     let (username, text) = message.split_sender_and_content();
-                    events.push(BotEvent::Chat { username, message: text });
+                    events.push(BotEvent::Chat {
+                        username,
+                        message: text,
+                    });
                 }
                 Event::Death(_) => events.push(BotEvent::Death),
                 Event::Packet(packet) => events.on_packet(&packet),
@@ -270,7 +299,9 @@ fn run_client(
                     let reason = reason
                         .map(|text| format!("disconnected: {text}"))
                         .unwrap_or_else(|| "the server closed the connection".to_string());
-                    events.push(BotEvent::End { reason: reason.clone() });
+                    events.push(BotEvent::End {
+                        reason: reason.clone(),
+                    });
                     link_tx.send_modify(|state| {
                         state.lost.get_or_insert(reason);
                     });
@@ -279,7 +310,9 @@ fn run_client(
             }
         }
         link_tx.send_modify(|state| {
-            state.lost.get_or_insert_with(|| "the client stopped".to_string());
+            state
+                .lost
+                .get_or_insert_with(|| "the client stopped".to_string());
         });
         events.close();
     });

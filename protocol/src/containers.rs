@@ -36,11 +36,25 @@ impl Bot {
             .client
             .open_container_at(to_azalea(pos))
             .await
-            .ok_or_else(|| ProtocolError::Container(format!("the container at {pos} did not open (is it within reach?)")))?;
-        let size = handle.slots().map(|slots| slots.len().saturating_sub(PLAYER_SLOTS)).unwrap_or_default();
-        self.events.window_data.lock().expect("window data lock").clear();
+            .ok_or_else(|| {
+                ProtocolError::Container(format!(
+                    "the container at {pos} did not open (is it within reach?)"
+                ))
+            })?;
+        let size = handle
+            .slots()
+            .map(|slots| slots.len().saturating_sub(PLAYER_SLOTS))
+            .unwrap_or_default();
+        self.events
+            .window_data
+            .lock()
+            .expect("window data lock")
+            .clear();
         *self.open_window.lock().expect("window lock") = Some(handle);
-        self.seen_containers.lock().expect("seen containers lock").open_at = Some(pos);
+        self.seen_containers
+            .lock()
+            .expect("seen containers lock")
+            .open_at = Some(pos);
         self.remember_open_container();
         Ok(size)
     }
@@ -53,14 +67,24 @@ impl Bot {
             .iter()
             .enumerate()
             .filter(|(_, stack)| stack.is_present())
-            .map(|(slot, stack)| ItemSlot::new(slot as u16, stack.kind().to_u32(), stack.count().max(0) as u32))
+            .map(|(slot, stack)| {
+                ItemSlot::new(
+                    slot as u16,
+                    stack.kind().to_u32(),
+                    stack.count().max(0) as u32,
+                )
+            })
             .collect())
     }
 
     /// The open window's data properties by id (a furnace: 0 fuel left, 1 fuel total,
     /// 2 cook progress, 3 cook total, in ticks).
     pub fn window_data(&self) -> std::collections::HashMap<u16, u16> {
-        self.events.window_data.lock().expect("window data lock").clone()
+        self.events
+            .window_data
+            .lock()
+            .expect("window data lock")
+            .clone()
     }
 
     /// Moves `count` of item `id` (all of it when `None`) between the open container and the
@@ -77,7 +101,11 @@ impl Bot {
         let size = slots.len() - PLAYER_SLOTS;
         let container = match slot {
             Some(slot) if slot < size => slot..slot + 1,
-            Some(slot) => return Err(ProtocolError::Container(format!("the container has no slot {slot}"))),
+            Some(slot) => {
+                return Err(ProtocolError::Container(format!(
+                    "the container has no slot {slot}"
+                )));
+            }
             None => 0..size,
         };
         let (from, to) = match direction {
@@ -86,22 +114,36 @@ impl Bot {
         };
         // Shift-clicking lets the server choose the slot: only right for "anywhere".
         let exact = slot.is_some() && direction == Transfer::Deposit;
-        let count_in = |range: &std::ops::Range<usize>, slots: &[azalea::inventory::ItemStack]| -> u32 {
-            slots[range.clone()].iter().filter(|s| s.is_present() && s.kind().to_u32() == id).map(|s| s.count() as u32).sum()
-        };
+        let count_in =
+            |range: &std::ops::Range<usize>, slots: &[azalea::inventory::ItemStack]| -> u32 {
+                slots[range.clone()]
+                    .iter()
+                    .filter(|s| s.is_present() && s.kind().to_u32() == id)
+                    .map(|s| s.count() as u32)
+                    .sum()
+            };
         let available = count_in(&from, &slots);
         let wanted = count.unwrap_or(available);
         if wanted > available {
             let name = crate::inventory::item_name(id);
-            let place = if direction == Transfer::Withdraw { "the container" } else { "the inventory" };
-            return Err(ProtocolError::Container(format!("{place} holds {available} {name}, not {wanted}")));
+            let place = if direction == Transfer::Withdraw {
+                "the container"
+            } else {
+                "the inventory"
+            };
+            return Err(ProtocolError::Container(format!(
+                "{place} holds {available} {name}, not {wanted}"
+            )));
         }
         let target_before = count_in(&to, &slots);
         let window = self.window_handle()?;
         let mut left = wanted;
         while left > 0 {
             let slots = self.open_window_slots()?;
-            let Some(source) = from.clone().find(|&s| slots[s].is_present() && slots[s].kind().to_u32() == id) else {
+            let Some(source) = from
+                .clone()
+                .find(|&s| slots[s].is_present() && slots[s].kind().to_u32() == id)
+            else {
                 break;
             };
             let stack = slots[source].count() as u32;
@@ -111,7 +153,11 @@ impl Bot {
             } else {
                 let target = to
                     .clone()
-                    .find(|&s| slots[s].is_present() && slots[s].kind().to_u32() == id && (slots[s].count() as u32) + left <= 64)
+                    .find(|&s| {
+                        slots[s].is_present()
+                            && slots[s].kind().to_u32() == id
+                            && (slots[s].count() as u32) + left <= 64
+                    })
                     .or_else(|| to.clone().find(|&s| !slots[s].is_present()))
                     .ok_or_else(|| ProtocolError::Container("there is no room for it".into()))?;
                 let moved = left.min(stack);
@@ -130,17 +176,28 @@ impl Bot {
                 Ok((moved >= wanted).then_some(moved))
             })
             .await?;
-        moved.ok_or_else(|| ProtocolError::Container(format!("the server did not move {wanted} {}", crate::inventory::item_name(id))))
+        moved.ok_or_else(|| {
+            ProtocolError::Container(format!(
+                "the server did not move {wanted} {}",
+                crate::inventory::item_name(id)
+            ))
+        })
     }
 
     /// What each container the bot has opened held when it last saw it open (its contents
     /// are known only from inside), by position.
     pub fn seen_containers(&self) -> std::collections::BTreeMap<BlockPos, Vec<ItemSlot>> {
-        self.seen_containers.lock().expect("seen containers lock").contents.clone()
+        self.seen_containers
+            .lock()
+            .expect("seen containers lock")
+            .contents
+            .clone()
     }
 
     fn remember_open_container(&self) {
-        let Ok(items) = self.container_items() else { return };
+        let Ok(items) = self.container_items() else {
+            return;
+        };
         let mut seen = self.seen_containers.lock().expect("seen containers lock");
         if let Some(pos) = seen.open_at {
             seen.contents.insert(pos, items);
@@ -150,7 +207,10 @@ impl Bot {
     /// Closes the open container window, if any.
     pub fn close_window(&self) {
         self.remember_open_container();
-        self.seen_containers.lock().expect("seen containers lock").open_at = None;
+        self.seen_containers
+            .lock()
+            .expect("seen containers lock")
+            .open_at = None;
         if let Some(handle) = self.open_window.lock().expect("window lock").take() {
             handle.close();
         }
@@ -158,13 +218,20 @@ impl Bot {
 
     fn window_handle(&self) -> Result<azalea::container::ContainerHandleRef, ProtocolError> {
         let guard = self.open_window.lock().expect("window lock");
-        let handle: &ContainerHandle = guard.as_ref().ok_or_else(|| ProtocolError::Container("no container is open".into()))?;
-        Ok(azalea::container::ContainerHandleRef::new(handle.id(), self.client.clone()))
+        let handle: &ContainerHandle = guard
+            .as_ref()
+            .ok_or_else(|| ProtocolError::Container("no container is open".into()))?;
+        Ok(azalea::container::ContainerHandleRef::new(
+            handle.id(),
+            self.client.clone(),
+        ))
     }
 
     fn open_window_slots(&self) -> Result<Vec<azalea::inventory::ItemStack>, ProtocolError> {
         self.ensure_connected()?;
         let handle = self.window_handle()?;
-        handle.slots().ok_or_else(|| ProtocolError::Container("the container window was closed".into()))
+        handle
+            .slots()
+            .ok_or_else(|| ProtocolError::Container("the container window was closed".into()))
     }
 }

@@ -21,20 +21,43 @@ impl Bot {
     /// Digs the block at `pos` and waits until the server has removed it. Fails when the block
     /// is out of reach, is air already, is refused by the server, or takes longer than `limit`.
     pub async fn dig(&self, pos: BlockPos, limit: Duration) -> Result<(), ProtocolError> {
-        let block = self.block_at(pos)?.ok_or(ProtocolError::ChunkNotLoaded(pos))?.name;
-        let fail = |reason: String| ProtocolError::Dig { pos, block: block.clone(), reason };
+        let block = self
+            .block_at(pos)?
+            .ok_or(ProtocolError::ChunkNotLoaded(pos))?
+            .name;
+        let fail = |reason: String| ProtocolError::Dig {
+            pos,
+            block: block.clone(),
+            reason,
+        };
         if is_air(&block) {
             return Err(fail("there is no block there".into()));
         }
         let eyes = self.client.eye_position();
-        let distance = distance_to_block(crate::Vec3 { x: eyes.x, y: eyes.y, z: eyes.z }, pos);
+        let distance = distance_to_block(
+            crate::Vec3 {
+                x: eyes.x,
+                y: eyes.y,
+                z: eyes.z,
+            },
+            pos,
+        );
         if distance > REACH {
-            return Err(fail(format!("it is {distance:.1} blocks away; reach is {REACH}")));
+            return Err(fail(format!(
+                "it is {distance:.1} blocks away; reach is {REACH}"
+            )));
         }
 
         // azalea mines what the crosshair meets, so aim at a face the bot can see: the centre
         // of a block in a wall niche is hidden behind the block above it.
-        let aim = self.visible_face_center(pos, crate::Vec3 { x: eyes.x, y: eyes.y, z: eyes.z });
+        let aim = self.visible_face_center(
+            pos,
+            crate::Vec3 {
+                x: eyes.x,
+                y: eyes.y,
+                z: eyes.z,
+            },
+        );
         let start = || {
             self.client.look_at(azalea::Vec3::new(aim.x, aim.y, aim.z));
             self.client.start_mining(to_azalea(pos));
@@ -53,13 +76,19 @@ impl Bot {
             }
             if started.elapsed() > limit {
                 self.stop_digging();
-                return Err(ProtocolError::Timeout { action: format!("digging {block} at {pos}"), timeout: limit });
+                return Err(ProtocolError::Timeout {
+                    action: format!("digging {block} at {pos}"),
+                    timeout: limit,
+                });
             }
             if !self.client.is_mining() && since_start.elapsed() > START_GRACE {
                 // azalea gives a dig up when the held item changes (an item picked up into an
                 // empty hand) or the look moves; a player would keep the button down.
                 if restarts == MAX_RESTARTS {
-                    return Err(fail("the server did not break it (out of reach, protected, or wrong game mode)".into()));
+                    return Err(fail(
+                        "the server did not break it (out of reach, protected, or wrong game mode)"
+                            .into(),
+                    ));
                 }
                 restarts += 1;
                 start();
@@ -71,7 +100,14 @@ impl Bot {
     /// The centre of the nearest face of the block at `pos` that faces `eyes` and opens onto
     /// air; the block's centre when none does.
     fn visible_face_center(&self, pos: BlockPos, eyes: crate::Vec3) -> crate::Vec3 {
-        const FACES: [(i32, i32, i32); 6] = [(0, 1, 0), (0, -1, 0), (1, 0, 0), (-1, 0, 0), (0, 0, 1), (0, 0, -1)];
+        const FACES: [(i32, i32, i32); 6] = [
+            (0, 1, 0),
+            (0, -1, 0),
+            (1, 0, 0),
+            (-1, 0, 0),
+            (0, 0, 1),
+            (0, 0, -1),
+        ];
         let center = pos.center();
         FACES
             .iter()
@@ -91,7 +127,9 @@ impl Bot {
     pub fn stop_digging(&self) {
         // azalea panics on a stop event when nothing is being mined.
         if self.is_connected() && self.client.is_mining() {
-            self.client.ecs.write().write_message(StopMiningBlockEvent { entity: self.client.entity });
+            self.client.ecs.write().write_message(StopMiningBlockEvent {
+                entity: self.client.entity,
+            });
         }
     }
 }
@@ -103,7 +141,11 @@ fn is_air(name: &str) -> bool {
 /// Distance from `point` to the nearest point of the block's cube.
 fn distance_to_block(point: crate::Vec3, pos: BlockPos) -> f64 {
     let axis = |p: f64, min: i32| p - p.clamp(min as f64, min as f64 + 1.0);
-    let (dx, dy, dz) = (axis(point.x, pos.x), axis(point.y, pos.y), axis(point.z, pos.z));
+    let (dx, dy, dz) = (
+        axis(point.x, pos.x),
+        axis(point.y, pos.y),
+        axis(point.z, pos.z),
+    );
     (dx * dx + dy * dy + dz * dz).sqrt()
 }
 
@@ -114,8 +156,39 @@ mod tests {
     #[test]
     fn distance_is_measured_to_the_nearest_face() {
         let block = BlockPos::new(0, 0, 0);
-        assert_eq!(distance_to_block(crate::Vec3 { x: 0.5, y: 0.5, z: 0.5 }, block), 0.0);
-        assert_eq!(distance_to_block(crate::Vec3 { x: 3.0, y: 0.5, z: 0.5 }, block), 2.0);
-        assert!((distance_to_block(crate::Vec3 { x: 2.0, y: 2.0, z: 0.5 }, block) - 2f64.sqrt()).abs() < 1e-9);
+        assert_eq!(
+            distance_to_block(
+                crate::Vec3 {
+                    x: 0.5,
+                    y: 0.5,
+                    z: 0.5
+                },
+                block
+            ),
+            0.0
+        );
+        assert_eq!(
+            distance_to_block(
+                crate::Vec3 {
+                    x: 3.0,
+                    y: 0.5,
+                    z: 0.5
+                },
+                block
+            ),
+            2.0
+        );
+        assert!(
+            (distance_to_block(
+                crate::Vec3 {
+                    x: 2.0,
+                    y: 2.0,
+                    z: 0.5
+                },
+                block
+            ) - 2f64.sqrt())
+            .abs()
+                < 1e-9
+        );
     }
 }

@@ -2,14 +2,14 @@
 
 use azalea::buf::AzBufVar;
 use azalea::core::entity_id::MinecraftEntityId;
-use azalea::protocol::packets::game::s_interact::InteractionHand;
-use azalea::protocol::packets::game::{ServerboundAttack, ServerboundGamePacket, ServerboundSwing};
-use azalea::protocol::write::serialize_packet;
 use azalea::ecs::entity::Entity;
 use azalea::ecs::query::Without;
 use azalea::entity::metadata::{Biting, Health, ItemItem};
 use azalea::entity::{EntityKindComponent, EntityUuid, LocalEntity, Physics, Position};
 use azalea::player::GameProfileComponent;
+use azalea::protocol::packets::game::s_interact::InteractionHand;
+use azalea::protocol::packets::game::{ServerboundAttack, ServerboundGamePacket, ServerboundSwing};
+use azalea::protocol::write::serialize_packet;
 use azalea::world::WorldName;
 use serde::Serialize;
 
@@ -50,8 +50,13 @@ impl Bot {
     /// Every loaded entity in the bot's world except the bot.
     pub fn entities(&self) -> Result<Vec<EntityInfo>, ProtocolError> {
         self.ensure_connected()?;
-        let world = self.client.get_component::<WorldName>().map(|name| name.clone());
-        let Some(world) = world else { return Err(self.lost("the bot is in no world")) };
+        let world = self
+            .client
+            .get_component::<WorldName>()
+            .map(|name| name.clone());
+        let Some(world) = world else {
+            return Err(self.lost("the bot is in no world"));
+        };
         // One direct query: azalea's nearest_entities_by takes two read guards in a row,
         // which can deadlock against the client's writer.
         let mut ecs = self.client.ecs.write();
@@ -70,22 +75,36 @@ impl Bot {
         Ok(query
             .iter(&ecs)
             .filter(|(_, _, _, _, _, name, ..)| **name == world)
-            .map(|(id, uuid, kind, position, physics, _, health, profile, item, biting)| EntityInfo {
-                id: id.0,
-                uuid: uuid.map(|uuid| uuid.to_string()),
-                name: bare_name(kind.0.to_str()).to_string(),
-                username: profile.map(|profile| profile.name.clone()),
-                position: Vec3 { x: position.x, y: position.y, z: position.z },
-                velocity: physics
-                    .map(|physics| Vec3 { x: physics.velocity.x, y: physics.velocity.y, z: physics.velocity.z })
-                    .unwrap_or_default(),
-                health: health.map(|health| **health),
-                item: item.filter(|item| item.is_present()).map(|item| DroppedItem {
-                    name: bare_name(item.kind().to_str()).to_string(),
-                    count: item.count().max(0) as u32,
-                }),
-                biting: biting.map(|biting| biting.0),
-            })
+            .map(
+                |(id, uuid, kind, position, physics, _, health, profile, item, biting)| {
+                    EntityInfo {
+                        id: id.0,
+                        uuid: uuid.map(|uuid| uuid.to_string()),
+                        name: bare_name(kind.0.to_str()).to_string(),
+                        username: profile.map(|profile| profile.name.clone()),
+                        position: Vec3 {
+                            x: position.x,
+                            y: position.y,
+                            z: position.z,
+                        },
+                        velocity: physics
+                            .map(|physics| Vec3 {
+                                x: physics.velocity.x,
+                                y: physics.velocity.y,
+                                z: physics.velocity.z,
+                            })
+                            .unwrap_or_default(),
+                        health: health.map(|health| **health),
+                        item: item
+                            .filter(|item| item.is_present())
+                            .map(|item| DroppedItem {
+                                name: bare_name(item.kind().to_str()).to_string(),
+                                count: item.count().max(0) as u32,
+                            }),
+                        biting: biting.map(|biting| biting.0),
+                    }
+                },
+            )
             .collect())
     }
 
@@ -95,17 +114,25 @@ impl Bot {
         // azalea 0.16's ServerboundAttack writes the entity id as a fixed-width int where the
         // protocol has a VarInt (servers then read id 0), so the packet is written by hand:
         // azalea's own packet id, then the id as a VarInt.
-        let template = ServerboundGamePacket::Attack(ServerboundAttack { entity_id: MinecraftEntityId(0) });
-        let encoded = serialize_packet(&template).map_err(|err| self.lost(format!("cannot encode an attack: {err}")))?;
+        let template = ServerboundGamePacket::Attack(ServerboundAttack {
+            entity_id: MinecraftEntityId(0),
+        });
+        let encoded = serialize_packet(&template)
+            .map_err(|err| self.lost(format!("cannot encode an attack: {err}")))?;
         let mut packet = encoded[..encoded.len() - 4].to_vec();
-        id.azalea_write_var(&mut packet).expect("writing to a Vec cannot fail");
+        id.azalea_write_var(&mut packet)
+            .expect("writing to a Vec cannot fail");
         let sent = self.client.with_raw_connection_mut(|mut connection| {
-            connection.net_conn().map(|network| network.write_raw(&packet).is_ok())
+            connection
+                .net_conn()
+                .map(|network| network.write_raw(&packet).is_ok())
         });
         if sent != Some(true) {
             return Err(self.lost("the attack could not be sent"));
         }
-        self.client.write_packet(ServerboundSwing { hand: InteractionHand::MainHand });
+        self.client.write_packet(ServerboundSwing {
+            hand: InteractionHand::MainHand,
+        });
         self.wait_ticks(1).await
     }
 
@@ -117,12 +144,26 @@ impl Bot {
     }
 
     fn entity_in_reach(&self, id: i32) -> Result<Entity, ProtocolError> {
-        let target = self.entities()?.into_iter().find(|entity| entity.id == id).ok_or(ProtocolError::NoEntity(id))?;
+        let target = self
+            .entities()?
+            .into_iter()
+            .find(|entity| entity.id == id)
+            .ok_or(ProtocolError::NoEntity(id))?;
         let eyes = self.client.eye_position();
-        let distance = target.position.distance_to(Vec3 { x: eyes.x, y: eyes.y, z: eyes.z });
+        let distance = target.position.distance_to(Vec3 {
+            x: eyes.x,
+            y: eyes.y,
+            z: eyes.z,
+        });
         if distance > ENTITY_REACH + 1.0 {
-            return Err(ProtocolError::EntityOutOfReach { id, name: target.name, distance });
+            return Err(ProtocolError::EntityOutOfReach {
+                id,
+                name: target.name,
+                distance,
+            });
         }
-        self.client.entity_id_by_minecraft_id(MinecraftEntityId(id)).ok_or(ProtocolError::NoEntity(id))
+        self.client
+            .entity_id_by_minecraft_id(MinecraftEntityId(id))
+            .ok_or(ProtocolError::NoEntity(id))
     }
 }

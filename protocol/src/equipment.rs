@@ -42,7 +42,10 @@ impl Destination {
         match self {
             Destination::Hand | Destination::OffHand => true,
             Destination::Head => {
-                name.ends_with("_helmet") || name.ends_with("_head") || name.ends_with("_skull") || name == "carved_pumpkin"
+                name.ends_with("_helmet")
+                    || name.ends_with("_head")
+                    || name.ends_with("_skull")
+                    || name == "carved_pumpkin"
             }
             Destination::Torso => name.ends_with("_chestplate") || name == "elytra",
             Destination::Legs => name.ends_with("_leggings"),
@@ -66,9 +69,14 @@ impl Bot {
     /// Equips the item in player-window slot `from` at `destination` and waits until the
     /// server shows it there.
     pub async fn equip(&self, from: u16, destination: Destination) -> Result<(), ProtocolError> {
-        let item = self.slot_item(from)?.ok_or_else(|| equip_error(destination, format!("slot {from} is empty")))?;
+        let item = self
+            .slot_item(from)?
+            .ok_or_else(|| equip_error(destination, format!("slot {from} is empty")))?;
         if !destination.accepts(&item.name) {
-            return Err(equip_error(destination, format!("{} cannot be worn there", item.name)));
+            return Err(equip_error(
+                destination,
+                format!("{} cannot be worn there", item.name),
+            ));
         }
         let selected = self.client.selected_hotbar_slot();
         let target = destination.slot(selected);
@@ -81,7 +89,10 @@ impl Bot {
         } else {
             self.move_slot(from, target)?;
         }
-        self.confirm(destination, |slot| slot.is_some_and(|held| held.name == item.name)).await
+        self.confirm(destination, |slot| {
+            slot.is_some_and(|held| held.name == item.name)
+        })
+        .await
     }
 
     /// Moves what is at `destination` into the first free inventory slot.
@@ -114,7 +125,10 @@ impl Bot {
         }
         window.left_click(from as usize);
         window.left_click(to as usize);
-        let carrying = self.client.get_component::<Inventory>().is_some_and(|inventory| inventory.carried.is_present());
+        let carrying = self
+            .client
+            .get_component::<Inventory>()
+            .is_some_and(|inventory| inventory.carried.is_present());
         if carrying {
             window.left_click(from as usize);
         }
@@ -127,15 +141,28 @@ impl Bot {
         done: impl Fn(Option<ItemSlot>) -> bool,
     ) -> Result<(), ProtocolError> {
         let shown = self
-            .until_server_shows(|| Ok(done(self.slot_item(destination.slot(self.client.selected_hotbar_slot()))?).then_some(())))
+            .until_server_shows(|| {
+                Ok(
+                    done(self.slot_item(destination.slot(self.client.selected_hotbar_slot()))?)
+                        .then_some(()),
+                )
+            })
             .await?;
-        shown.ok_or_else(|| equip_error(
-            destination,
-            format!("the server did not confirm within {:?}", Duration::from_millis(50) * CONFIRM_TICKS),
-        ))
+        shown.ok_or_else(|| {
+            equip_error(
+                destination,
+                format!(
+                    "the server did not confirm within {:?}",
+                    Duration::from_millis(50) * CONFIRM_TICKS
+                ),
+            )
+        })
     }
 }
 
 fn equip_error(destination: Destination, reason: String) -> ProtocolError {
-    ProtocolError::Equip { destination: destination.name(), reason }
+    ProtocolError::Equip {
+        destination: destination.name(),
+        reason,
+    }
 }

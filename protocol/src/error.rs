@@ -20,9 +20,16 @@ pub enum ProtocolError {
     #[error("the chunk holding {0} is not loaded")]
     ChunkNotLoaded(BlockPos),
     #[error("cannot dig {block} at {pos}: {reason}")]
-    Dig { pos: BlockPos, block: String, reason: String },
+    Dig {
+        pos: BlockPos,
+        block: String,
+        reason: String,
+    },
     #[error("cannot equip to {destination}: {reason}")]
-    Equip { destination: &'static str, reason: String },
+    Equip {
+        destination: &'static str,
+        reason: String,
+    },
     #[error("cannot craft {item}: {reason}")]
     Craft { item: String, reason: String },
     #[error("container: {0}")]
@@ -34,7 +41,11 @@ pub enum ProtocolError {
     #[error("no entity with id {0} is loaded")]
     NoEntity(i32),
     #[error("{name} (entity {id}) is {distance:.1} blocks away, out of reach")]
-    EntityOutOfReach { id: i32, name: String, distance: f64 },
+    EntityOutOfReach {
+        id: i32,
+        name: String,
+        distance: f64,
+    },
     #[error("no path to {goal}: {reason}")]
     NoPath { goal: String, reason: String },
     #[error("{action} did not finish within {timeout:?}")]

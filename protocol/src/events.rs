@@ -19,17 +19,38 @@ const QUEUE_LIMIT: usize = 1024;
 pub enum BotEvent {
     /// A chat line; `username` is set when a player said it.
     #[serde(rename_all = "camelCase")]
-    Chat { username: Option<String>, message: String },
+    Chat {
+        username: Option<String>,
+        message: String,
+    },
     Spawn,
     Death,
-    Health { health: f32, food: u32 },
-    EntitySpawn { id: i32, name: String, position: Vec3 },
-    EntityGone { id: i32, name: String },
+    Health {
+        health: f32,
+        food: u32,
+    },
+    EntitySpawn {
+        id: i32,
+        name: String,
+        position: Vec3,
+    },
+    EntityGone {
+        id: i32,
+        name: String,
+    },
     /// An entity's death (its body stays a moment before it is gone).
-    EntityDead { id: i32 },
-    PlayerCollect { collector: i32, collected: i32, count: u32 },
+    EntityDead {
+        id: i32,
+    },
+    PlayerCollect {
+        collector: i32,
+        collected: i32,
+        count: u32,
+    },
     /// The connection ended.
-    End { reason: String },
+    End {
+        reason: String,
+    },
 }
 
 /// The world's clock, from the server's time updates.
@@ -83,10 +104,14 @@ impl EventHub {
     pub(crate) fn push(&self, event: BotEvent) {
         match &event {
             BotEvent::Chat { username, message } => {
-                let _ = self.chat.send(ChatLine { username: username.clone(), message: message.clone() });
+                let _ = self.chat.send(ChatLine {
+                    username: username.clone(),
+                    message: message.clone(),
+                });
             }
             BotEvent::Death => {
-                self.deaths.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                self.deaths
+                    .fetch_add(1, std::sync::atomic::Ordering::Relaxed);
             }
             _ => {}
         }
@@ -109,41 +134,72 @@ impl EventHub {
         match packet {
             ClientboundGamePacket::AddEntity(add) => {
                 let name = bare_name(add.entity_type.to_str()).to_string();
-                self.names.lock().expect("names lock").insert(add.id.0, name.clone());
-                let position = Vec3 { x: add.position.x, y: add.position.y, z: add.position.z };
-                self.push(BotEvent::EntitySpawn { id: add.id.0, name, position });
+                self.names
+                    .lock()
+                    .expect("names lock")
+                    .insert(add.id.0, name.clone());
+                let position = Vec3 {
+                    x: add.position.x,
+                    y: add.position.y,
+                    z: add.position.z,
+                };
+                self.push(BotEvent::EntitySpawn {
+                    id: add.id.0,
+                    name,
+                    position,
+                });
             }
             ClientboundGamePacket::RemoveEntities(remove) => {
                 for id in &remove.entity_ids {
-                    let name = self.names.lock().expect("names lock").remove(&id.0).unwrap_or_default();
+                    let name = self
+                        .names
+                        .lock()
+                        .expect("names lock")
+                        .remove(&id.0)
+                        .unwrap_or_default();
                     self.push(BotEvent::EntityGone { id: id.0, name });
                 }
             }
             // Entity event 3 is a living entity's death.
             ClientboundGamePacket::EntityEvent(event) if event.event_id == 3 => {
-                self.push(BotEvent::EntityDead { id: event.entity_id.0 })
+                self.push(BotEvent::EntityDead {
+                    id: event.entity_id.0,
+                })
             }
             ClientboundGamePacket::TakeItemEntity(take) => self.push(BotEvent::PlayerCollect {
                 collector: take.player_id.0,
                 collected: take.item_id as i32,
                 count: take.amount,
             }),
-            ClientboundGamePacket::SetHealth(health) => {
-                self.push(BotEvent::Health { health: health.health, food: health.food })
-            }
+            ClientboundGamePacket::SetHealth(health) => self.push(BotEvent::Health {
+                health: health.health,
+                food: health.food,
+            }),
             ClientboundGamePacket::ContainerSetData(data) => {
-                self.window_data.lock().expect("window data lock").insert(data.id, data.value);
+                self.window_data
+                    .lock()
+                    .expect("window data lock")
+                    .insert(data.id, data.value);
             }
             ClientboundGamePacket::SetTime(time) => {
                 // The overworld's clock is the first the server registers.
-                let day = time.clock_updates.values().next().map(|clock| clock.total_ticks % 24_000);
+                let day = time
+                    .clock_updates
+                    .values()
+                    .next()
+                    .map(|clock| clock.total_ticks % 24_000);
                 let mut current = self.time.lock().expect("time lock");
                 let time_of_day = day.or(current.map(|t| t.time_of_day)).unwrap_or_default();
-                *current = Some(WorldTime { age: time.game_time, time_of_day });
+                *current = Some(WorldTime {
+                    age: time.game_time,
+                    time_of_day,
+                });
             }
             ClientboundGamePacket::RecipeBookAdd(_)
             | ClientboundGamePacket::RecipeBookRemove(_)
-            | ClientboundGamePacket::UpdateAdvancements(_) => self.unlocks.lock().expect("unlocks lock").on_packet(packet),
+            | ClientboundGamePacket::UpdateAdvancements(_) => {
+                self.unlocks.lock().expect("unlocks lock").on_packet(packet)
+            }
             _ => {}
         }
     }
@@ -177,7 +233,9 @@ impl Bot {
 
     /// How often the player has died on this connection.
     pub fn deaths(&self) -> u32 {
-        self.events.deaths.load(std::sync::atomic::Ordering::Relaxed)
+        self.events
+            .deaths
+            .load(std::sync::atomic::Ordering::Relaxed)
     }
 
     /// The world's time, once the server has sent it.

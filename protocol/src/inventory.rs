@@ -20,7 +20,13 @@ impl Bot {
             .iter()
             .enumerate()
             .filter(|(_, stack)| stack.is_present())
-            .map(|(slot, stack)| ItemSlot::new(slot as u16, stack.kind().to_u32(), stack.count().max(0) as u32))
+            .map(|(slot, stack)| {
+                ItemSlot::new(
+                    slot as u16,
+                    stack.kind().to_u32(),
+                    stack.count().max(0) as u32,
+                )
+            })
             .collect())
     }
 }
@@ -32,5 +38,8 @@ pub(crate) fn bare_name(name: &str) -> &str {
 
 /// An item's registry name by id, or the id itself when unknown.
 pub(crate) fn item_name(id: u32) -> String {
-    crate::registry::registry().item_by_id(id).map(|item| item.name.clone()).unwrap_or_else(|| id.to_string())
+    crate::registry::registry()
+        .item_by_id(id)
+        .map(|item| item.name.clone())
+        .unwrap_or_else(|| id.to_string())
 }

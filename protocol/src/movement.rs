@@ -76,7 +76,11 @@ impl std::fmt::Display for Goal {
 }
 
 fn list(goals: &[Goal]) -> String {
-    goals.iter().map(Goal::to_string).collect::<Vec<_>>().join(", ")
+    goals
+        .iter()
+        .map(Goal::to_string)
+        .collect::<Vec<_>>()
+        .join(", ")
 }
 
 /// Within `range` of a column: mineflayer's GoalNearXZ, which azalea lacks.
@@ -89,7 +93,11 @@ struct NearXZGoal {
 
 impl goals::Goal for NearXZGoal {
     fn heuristic(&self, n: azalea::BlockPos) -> f32 {
-        XZGoal { x: self.x, z: self.z }.heuristic(n)
+        XZGoal {
+            x: self.x,
+            z: self.z,
+        }
+        .heuristic(n)
     }
     fn success(&self, n: azalea::BlockPos) -> bool {
         let (dx, dz) = ((n.x - self.x) as f32, (n.z - self.z) as f32);
@@ -150,25 +158,38 @@ const POLL: Duration = Duration::from_millis(50);
 impl Bot {
     /// Walks to `goal`. Fails when the pathfinder finds no path or the bot has not arrived
     /// within `limit`; in both cases the bot stops where it is.
-    pub async fn goto(&self, goal: &Goal, movements: &Movements, limit: Duration) -> Result<(), ProtocolError> {
+    pub async fn goto(
+        &self,
+        goal: &Goal,
+        movements: &Movements,
+        limit: Duration,
+    ) -> Result<(), ProtocolError> {
         self.ensure_connected()?;
         let target = self.azalea_goal(goal)?;
-        let opts = PathfinderOpts::new().retry_on_no_path(false).allow_mining(movements.can_dig);
+        let opts = PathfinderOpts::new()
+            .retry_on_no_path(false)
+            .allow_mining(movements.can_dig);
         let started = Instant::now();
         let goto_id = self.goto_id();
-        self.client.start_goto_with_opts(ArcGoal(target.clone()), opts);
+        self.client
+            .start_goto_with_opts(ArcGoal(target.clone()), opts);
         loop {
             tokio::time::sleep(POLL).await;
             self.ensure_connected()?;
             // The goto event is handled on the client's next update; until its id moves on,
             // "no goal" means "not started yet" (or already there).
             let started_search = self.goto_id() != goto_id;
-            if self.client.is_goto_target_reached() && (started_search || started.elapsed() > POLL * 4) {
+            if self.client.is_goto_target_reached()
+                && (started_search || started.elapsed() > POLL * 4)
+            {
                 break;
             }
             if started.elapsed() > limit {
                 self.stop_moving();
-                return Err(ProtocolError::Timeout { action: format!("walking to {goal}"), timeout: limit });
+                return Err(ProtocolError::Timeout {
+                    action: format!("walking to {goal}"),
+                    timeout: limit,
+                });
             }
         }
         let feet = azalea::BlockPos::from(self.client.position());
@@ -178,7 +199,10 @@ impl Bot {
             let here = self.position()?;
             Err(ProtocolError::NoPath {
                 goal: goal.to_string(),
-                reason: format!("the pathfinder stopped at ({:.1}, {:.1}, {:.1})", here.x, here.y, here.z),
+                reason: format!(
+                    "the pathfinder stopped at ({:.1}, {:.1}, {:.1})",
+                    here.x, here.y, here.z
+                ),
             })
         }
     }
@@ -189,16 +213,19 @@ impl Bot {
             return;
         }
         self.client.force_stop_pathfinding();
-        let _ = self.client.try_query_self::<&mut Pathfinder, _>(|mut pathfinder| {
-            pathfinder.goal = None;
-            pathfinder.opts = None;
-            pathfinder.is_calculating = false;
-        });
+        let _ = self
+            .client
+            .try_query_self::<&mut Pathfinder, _>(|mut pathfinder| {
+                pathfinder.goal = None;
+                pathfinder.opts = None;
+                pathfinder.is_calculating = false;
+            });
     }
 
     /// Whether the pathfinder is computing or following a path.
     pub fn is_moving(&self) -> bool {
-        self.is_connected() && (self.client.is_executing_path() || self.client.is_calculating_path())
+        self.is_connected()
+            && (self.client.is_executing_path() || self.client.is_calculating_path())
     }
 
     fn goto_id(&self) -> usize {
@@ -220,21 +247,35 @@ impl Bot {
             Goal::NearXZ { x, z, range } => std::sync::Arc::new(NearXZGoal { x, z, range }),
             Goal::Y { y } => std::sync::Arc::new(YGoal { y }),
             Goal::GetToBlock { x, y, z } => std::sync::Arc::new(AdjacentGoal(block(x, y, z))),
-            Goal::LookAtBlock { x, y, z } => {
-                std::sync::Arc::new(ReachBlockPosGoal::new(block(x, y, z), self.shared_world()?.read().chunks.clone()))
-            }
+            Goal::LookAtBlock { x, y, z } => std::sync::Arc::new(ReachBlockPosGoal::new(
+                block(x, y, z),
+                self.shared_world()?.read().chunks.clone(),
+            )),
             Goal::PlaceBlock { x, y, z } => {
-                let reach = ReachBlockPosGoal::new(block(x, y, z), self.shared_world()?.read().chunks.clone());
-                std::sync::Arc::new(PlaceSpotGoal { reach, cell: block(x, y, z) })
+                let reach = ReachBlockPosGoal::new(
+                    block(x, y, z),
+                    self.shared_world()?.read().chunks.clone(),
+                );
+                std::sync::Arc::new(PlaceSpotGoal {
+                    reach,
+                    cell: block(x, y, z),
+                })
             }
             Goal::Invert { ref goal } => std::sync::Arc::new(AwayGoal(self.azalea_goal(goal)?)),
-            Goal::CompositeAny { ref goals } => std::sync::Arc::new(OrGoals(self.azalea_goals(goals)?)),
-            Goal::CompositeAll { ref goals } => std::sync::Arc::new(AndGoals(self.azalea_goals(goals)?)),
+            Goal::CompositeAny { ref goals } => {
+                std::sync::Arc::new(OrGoals(self.azalea_goals(goals)?))
+            }
+            Goal::CompositeAll { ref goals } => {
+                std::sync::Arc::new(AndGoals(self.azalea_goals(goals)?))
+            }
         })
     }
 
     fn azalea_goals(&self, goals: &[Goal]) -> Result<Vec<ArcGoal>, ProtocolError> {
-        goals.iter().map(|goal| self.azalea_goal(goal).map(ArcGoal)).collect()
+        goals
+            .iter()
+            .map(|goal| self.azalea_goal(goal).map(ArcGoal))
+            .collect()
     }
 }
 

@@ -60,15 +60,25 @@ pub struct UnknownName {
 }
 
 fn closest_hint(closest: &Option<String>) -> String {
-    closest.as_ref().map(|name| format!("; did you mean {name}?")).unwrap_or_default()
+    closest
+        .as_ref()
+        .map(|name| format!("; did you mean {name}?"))
+        .unwrap_or_default()
 }
 
 /// The registry of the Minecraft version odyssey speaks.
 pub fn registry() -> &'static Registry {
     static REGISTRY: OnceLock<Registry> = OnceLock::new();
     REGISTRY.get_or_init(|| {
-        let file: RegistryFile = serde_json::from_str(REGISTRY_JSON).expect("the bundled registry is valid JSON");
-        let index = |names: Vec<&String>| names.into_iter().enumerate().map(|(i, n)| (n.clone(), i)).collect();
+        let file: RegistryFile =
+            serde_json::from_str(REGISTRY_JSON).expect("the bundled registry is valid JSON");
+        let index = |names: Vec<&String>| {
+            names
+                .into_iter()
+                .enumerate()
+                .map(|(i, n)| (n.clone(), i))
+                .collect()
+        };
         Registry {
             version: file.version,
             item_by_name: index(file.items.iter().map(|item| &item.name).collect()),
@@ -136,14 +146,23 @@ mod tests {
 
     #[test]
     fn old_names_resolve_through_aliases() {
-        assert_eq!(registry().item("leather_cap").unwrap().name, "leather_helmet");
-        assert_eq!(registry().block("lapis_lazuli_ore").unwrap().name, "lapis_ore");
+        assert_eq!(
+            registry().item("leather_cap").unwrap().name,
+            "leather_helmet"
+        );
+        assert_eq!(
+            registry().block("lapis_lazuli_ore").unwrap().name,
+            "lapis_ore"
+        );
     }
 
     #[test]
     fn an_unknown_name_suggests_the_closest() {
         let err = registry().item("diamond_pickax").unwrap_err();
         assert_eq!(err.closest.as_deref(), Some("diamond_pickaxe"));
-        assert!(err.to_string().contains("no item is named diamond_pickax"), "{err}");
+        assert!(
+            err.to_string().contains("no item is named diamond_pickax"),
+            "{err}"
+        );
     }
 }

@@ -42,23 +42,43 @@ impl Bot {
             .get_component::<LookDirection>()
             .map(|look| (look.y_rot(), look.x_rot()))
             .ok_or_else(|| missing("look direction"))?;
-        let health = client.get_component::<Health>().map(|health| **health).unwrap_or(20.0);
-        let (food, food_saturation) =
-            client.get_component::<Hunger>().map(|hunger| (hunger.food, hunger.saturation)).unwrap_or((20, 5.0));
-        let oxygen = client.get_component::<AirSupply>().map(|air| **air).filter(|air| *air > 0).unwrap_or(300);
-        let game_mode = client.get_component::<LocalGameMode>().map(|mode| mode.current.name()).unwrap_or("survival");
+        let health = client
+            .get_component::<Health>()
+            .map(|health| **health)
+            .unwrap_or(20.0);
+        let (food, food_saturation) = client
+            .get_component::<Hunger>()
+            .map(|hunger| (hunger.food, hunger.saturation))
+            .unwrap_or((20, 5.0));
+        let oxygen = client
+            .get_component::<AirSupply>()
+            .map(|air| **air)
+            .filter(|air| *air > 0)
+            .unwrap_or(300);
+        let game_mode = client
+            .get_component::<LocalGameMode>()
+            .map(|mode| mode.current.name())
+            .unwrap_or("survival");
         Ok(SelfState {
             entity_id: self.entity_id()?,
             username: self.username().to_string(),
             position,
-            velocity: Vec3 { x: velocity.x, y: velocity.y, z: velocity.z },
+            velocity: Vec3 {
+                x: velocity.x,
+                y: velocity.y,
+                z: velocity.z,
+            },
             yaw,
             pitch,
             on_ground,
             health,
             food,
             // Some servers send NaN (flying-squid did); JSON has no NaN.
-            food_saturation: if food_saturation.is_finite() { food_saturation } else { 0.0 },
+            food_saturation: if food_saturation.is_finite() {
+                food_saturation
+            } else {
+                0.0
+            },
             oxygen,
             game_mode,
             quick_bar_slot: client.selected_hotbar_slot(),
@@ -68,7 +88,8 @@ impl Bot {
     /// Turns the head toward `point` (sent to the server on the next tick).
     pub async fn look_at(&self, point: Vec3) -> Result<(), ProtocolError> {
         self.ensure_connected()?;
-        self.client.look_at(azalea::Vec3::new(point.x, point.y, point.z));
+        self.client
+            .look_at(azalea::Vec3::new(point.x, point.y, point.z));
         self.wait_ticks(1).await
     }
 
@@ -79,4 +100,3 @@ impl Bot {
         self.wait_ticks(1).await
     }
 }
-

@@ -13,7 +13,9 @@ pub struct Vec3 {
 }
 
 /// The integer coordinates of a block.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
+#[derive(
+    Clone, Copy, Debug, Default, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize,
+)]
 pub struct BlockPos {
     pub x: i32,
     pub y: i32,
@@ -27,7 +29,11 @@ impl BlockPos {
 
     /// The centre of the block.
     pub fn center(self) -> Vec3 {
-        Vec3 { x: self.x as f64 + 0.5, y: self.y as f64 + 0.5, z: self.z as f64 + 0.5 }
+        Vec3 {
+            x: self.x as f64 + 0.5,
+            y: self.y as f64 + 0.5,
+            z: self.z as f64 + 0.5,
+        }
     }
 }
 
@@ -45,7 +51,8 @@ impl From<Vec3> for BlockPos {
 
 impl Vec3 {
     pub fn distance_to(self, other: Vec3) -> f64 {
-        ((self.x - other.x).powi(2) + (self.y - other.y).powi(2) + (self.z - other.z).powi(2)).sqrt()
+        ((self.x - other.x).powi(2) + (self.y - other.y).powi(2) + (self.z - other.z).powi(2))
+            .sqrt()
     }
 }
 
@@ -72,10 +79,14 @@ impl ItemSlot {
         let info = crate::registry::registry().item_by_id(id);
         ItemSlot {
             slot,
-            name: info.map(|item| item.name.clone()).unwrap_or_else(|| format!("item_{id}")),
+            name: info
+                .map(|item| item.name.clone())
+                .unwrap_or_else(|| format!("item_{id}")),
             id,
             count,
-            display_name: info.map(|item| item.display_name.clone()).unwrap_or_default(),
+            display_name: info
+                .map(|item| item.display_name.clone())
+                .unwrap_or_default(),
             stack_size: info.map(|item| item.stack_size).unwrap_or(64),
         }
     }

@@ -24,7 +24,8 @@ impl Unlocks {
                 if add.replace {
                     self.recipes.clear();
                 }
-                self.recipes.extend(add.entries.iter().map(|entry| entry.contents.id));
+                self.recipes
+                    .extend(add.entries.iter().map(|entry| entry.contents.id));
             }
             ClientboundGamePacket::RecipeBookRemove(remove) => {
                 for id in &remove.recipes {
@@ -37,7 +38,8 @@ impl Unlocks {
                     self.met.clear();
                 }
                 for holder in &update.added {
-                    self.advancements.insert(holder.id.to_string(), holder.value.requirements.clone());
+                    self.advancements
+                        .insert(holder.id.to_string(), holder.value.requirements.clone());
                 }
                 for id in &update.removed {
                     self.advancements.remove(&id.to_string());
@@ -61,16 +63,29 @@ impl Unlocks {
         let done = |id: &String, requirements: &Vec<Vec<String>>| {
             let met = self.met.get(id);
             !requirements.is_empty()
-                && requirements.iter().all(|group| group.iter().any(|criterion| met.is_some_and(|met| met.contains(criterion))))
+                && requirements.iter().all(|group| {
+                    group
+                        .iter()
+                        .any(|criterion| met.is_some_and(|met| met.contains(criterion)))
+                })
         };
-        self.advancements.iter().filter(|(id, requirements)| done(id, requirements)).map(|(id, _)| id.clone()).collect()
+        self.advancements
+            .iter()
+            .filter(|(id, requirements)| done(id, requirements))
+            .map(|(id, _)| id.clone())
+            .collect()
     }
 }
 
 impl Bot {
     /// How many recipes the player's recipe book holds.
     pub fn recipes_unlocked(&self) -> usize {
-        self.events.unlocks.lock().expect("unlocks lock").recipes.len()
+        self.events
+            .unlocks
+            .lock()
+            .expect("unlocks lock")
+            .recipes
+            .len()
     }
 
     /// The advancements the player has made (every requirement met), by id, sorted.

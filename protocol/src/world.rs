@@ -20,12 +20,21 @@ impl Bot {
             .get_component::<Position>()
             .map(|position| **position)
             .ok_or_else(|| self.lost("the bot has no position"))?;
-        Ok(Vec3 { x: position.x, y: position.y, z: position.z })
+        Ok(Vec3 {
+            x: position.x,
+            y: position.y,
+            z: position.z,
+        })
     }
 
     /// The distinct names of the loaded blocks other than air within `dx`, `dy` and `dz`
     /// blocks of the bot's feet along each axis (a box, read under one lock).
-    pub fn block_names_around(&self, dx: i32, dy: i32, dz: i32) -> Result<std::collections::BTreeSet<String>, ProtocolError> {
+    pub fn block_names_around(
+        &self,
+        dx: i32,
+        dy: i32,
+        dz: i32,
+    ) -> Result<std::collections::BTreeSet<String>, ProtocolError> {
         let centre = BlockPos::from(self.position()?);
         let world = self.shared_world()?;
         let world = world.read();
@@ -56,14 +65,16 @@ impl Bot {
 /// The chunk columns holding any block within `distance` (horizontally) of `centre`.
 pub(crate) fn chunks_around(centre: BlockPos, distance: f64) -> impl Iterator<Item = ChunkPos> {
     let reach = distance.max(0.0).ceil() as i32;
-    let (xs, zs) = ((centre.x - reach).div_euclid(16)..=(centre.x + reach).div_euclid(16), (centre.z - reach).div_euclid(16)..=(centre.z + reach).div_euclid(16));
+    let (xs, zs) = (
+        (centre.x - reach).div_euclid(16)..=(centre.x + reach).div_euclid(16),
+        (centre.z - reach).div_euclid(16)..=(centre.z + reach).div_euclid(16),
+    );
     xs.flat_map(move |x| zs.clone().map(move |z| ChunkPos::new(x, z)))
 }
 
 pub(crate) fn to_azalea(pos: BlockPos) -> azalea::BlockPos {
     azalea::BlockPos::new(pos.x, pos.y, pos.z)
 }
-
 
 /// A block named or numbered as in Mineflayer's `matching` option, or one exact state
 /// (what a `matching` predicate picked).
@@ -84,13 +95,20 @@ impl Bot {
         max_distance: f64,
         count: usize,
     ) -> Result<Vec<BlockPos>, ProtocolError> {
-        let mut states = azalea::block::BlockStates { set: Default::default() };
+        let mut states = azalea::block::BlockStates {
+            set: Default::default(),
+        };
         for block in matching {
             match block {
                 BlockRef::State { state } => {
-                    states.set.insert(BlockState::try_from(*state).map_err(|_| ProtocolError::UnknownBlockId(*state))?);
+                    states.set.insert(
+                        BlockState::try_from(*state)
+                            .map_err(|_| ProtocolError::UnknownBlockId(*state))?,
+                    );
                 }
-                other => states.set.extend(azalea::block::BlockStates::from(block_kind(other)?).set),
+                other => states
+                    .set
+                    .extend(azalea::block::BlockStates::from(block_kind(other)?).set),
             }
         }
         let origin = self.position()?;
@@ -98,7 +116,9 @@ impl Bot {
         let chunks = &world.read().chunks;
         let mut found = Vec::new();
         for chunk_pos in chunks_around(BlockPos::from(origin), max_distance) {
-            let Some(chunk) = chunks.get(&chunk_pos) else { continue };
+            let Some(chunk) = chunks.get(&chunk_pos) else {
+                continue;
+            };
             find_blocks_in_chunk(&states, chunk_pos, &chunk.read(), chunks.min_y(), |pos| {
                 let pos = BlockPos::new(pos.x, pos.y, pos.z);
                 let distance = pos.center().distance_to(origin);
@@ -111,7 +131,9 @@ impl Bot {
         Ok(found.into_iter().take(count).map(|(_, pos)| pos).collect())
     }
 
-    pub(crate) fn shared_world(&self) -> Result<std::sync::Arc<parking_lot::RwLock<azalea::world::World>>, ProtocolError> {
+    pub(crate) fn shared_world(
+        &self,
+    ) -> Result<std::sync::Arc<parking_lot::RwLock<azalea::world::World>>, ProtocolError> {
         self.ensure_connected()?;
         self.client
             .get_component::<azalea::local_player::WorldHolder>()
@@ -140,14 +162,19 @@ impl Bot {
     /// The biome at `pos`, or `None` where the chunk is not loaded.
     pub fn biome_at(&self, pos: BlockPos) -> Result<Option<BiomeInfo>, ProtocolError> {
         use azalea::registry::DataRegistry;
-        let Some(biome) = self.shared_world()?.read().chunks.get_biome(to_azalea(pos)) else { return Ok(None) };
+        let Some(biome) = self.shared_world()?.read().chunks.get_biome(to_azalea(pos)) else {
+            return Ok(None);
+        };
         let id = biome.protocol_id();
         let name = self.client.with_registry_holder(|registries| {
             registries
                 .protocol_id_to_identifier(azalea::Identifier::from("minecraft:worldgen/biome"), id)
                 .map(|identifier| bare_name(&identifier.to_string()).to_string())
         });
-        Ok(Some(BiomeInfo { id, name: name.unwrap_or_else(|| format!("biome_{id}")) }))
+        Ok(Some(BiomeInfo {
+            id,
+            name: name.unwrap_or_else(|| format!("biome_{id}")),
+        }))
     }
 
     /// The distinct block states in loaded chunks within `max_distance` of the bot (whole
@@ -159,7 +186,9 @@ impl Bot {
         let reach = max_distance.max(0.0).ceil() as i32;
         let mut seen = std::collections::BTreeSet::new();
         for chunk_pos in chunks_around(centre, max_distance) {
-            let Some(chunk) = chunks.get(&chunk_pos) else { continue };
+            let Some(chunk) = chunks.get(&chunk_pos) else {
+                continue;
+            };
             let chunk = chunk.read();
             for (index, section) in chunk.sections.iter().enumerate() {
                 let bottom = chunks.min_y() + 16 * index as i32;
@@ -170,12 +199,20 @@ impl Bot {
                     Palette::SingleValue(state) => {
                         seen.insert(state.id());
                     }
-                    Palette::Linear(states) | Palette::Hashmap(states) => seen.extend(states.iter().map(|s| s.id())),
-                    Palette::Global => seen.extend((0..4096).map(|i| section.states.get_at_index(i).id())),
+                    Palette::Linear(states) | Palette::Hashmap(states) => {
+                        seen.extend(states.iter().map(|s| s.id()))
+                    }
+                    Palette::Global => {
+                        seen.extend((0..4096).map(|i| section.states.get_at_index(i).id()))
+                    }
                 }
             }
         }
-        Ok(seen.into_iter().filter_map(|id| BlockState::try_from(id).ok()).map(block_info).collect())
+        Ok(seen
+            .into_iter()
+            .filter_map(|id| BlockState::try_from(id).ok())
+            .map(block_info)
+            .collect())
     }
 }
 
@@ -186,6 +223,10 @@ fn block_info(state: BlockState) -> BlockInfo {
         name: block.id().to_string(),
         id: BlockKind::from(state).to_u32(),
         state_id: state.id() as u32,
-        properties: block.property_map().into_iter().map(|(k, v)| (k.to_string(), v.to_string())).collect(),
+        properties: block
+            .property_map()
+            .into_iter()
+            .map(|(k, v)| (k.to_string(), v.to_string()))
+            .collect(),
     }
 }

@@ -14,8 +14,15 @@ fn bench<T: serde::de::DeserializeOwned>(args: &[&str]) -> (T, String) {
     all.extend(["--json", json.to_str().unwrap()]);
     let output = odyssey(&all);
     let table = String::from_utf8_lossy(&output.stdout).to_string();
-    assert!(output.status.success(), "{table}\n{}", String::from_utf8_lossy(&output.stderr));
-    (serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap(), table)
+    assert!(
+        output.status.success(),
+        "{table}\n{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    (
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap(),
+        table,
+    )
 }
 
 fn assert_named(provenance: &Provenance, seeds: &[i64]) {
@@ -26,53 +33,145 @@ fn assert_named(provenance: &Provenance, seeds: &[i64]) {
 
 #[test]
 fn the_programmatic_benchmark_writes_results_that_parse_back() {
-    let (results, table): (programmatic::Results, _) = bench(&["tasks", "--runs", "1", "--first-seed", "3", "--tasks", "crafting-table"]);
+    let (results, table): (programmatic::Results, _) = bench(&[
+        "tasks",
+        "--runs",
+        "1",
+        "--first-seed",
+        "3",
+        "--tasks",
+        "crafting-table",
+    ]);
     assert_named(&results.provenance, &[3]);
     assert_eq!(results.runs.len(), 1);
     assert!(results.runs[0].success, "{:?}", results.runs[0]);
     assert_eq!(results.runs[0].llm_calls, 0);
     let row = &results.summary[0];
-    assert_eq!((row.task.as_str(), row.runs, row.successes), ("crafting table", 1, 1));
-    assert!(table.starts_with("| Task | Time (min) | 2min | 5min | 10min | 15min |"), "{table}");
+    assert_eq!(
+        (row.task.as_str(), row.runs, row.successes),
+        ("crafting table", 1, 1)
+    );
+    assert!(
+        table.starts_with("| Task | Time (min) | 2min | 5min | 10min | 15min |"),
+        "{table}"
+    );
     assert!(table.contains("| crafting table | "), "{table}");
 }
 
 #[test]
 fn the_programmatic_benchmark_runs_through_an_odyssey_format_library() {
     let fixtures = format!("{}/../tests/fixtures/libraries", env!("CARGO_MANIFEST_DIR"));
-    let (primitives, library) = (format!("{fixtures}/control_primitives"), format!("{fixtures}/odyssey"));
-    let (results, table): (programmatic::Results, _) =
-        bench(&["tasks", "--runs", "1", "--first-seed", "3", "--tasks", "wooden-tool", "--skills", &primitives, "--skills", &library]);
+    let (primitives, library) = (
+        format!("{fixtures}/control_primitives"),
+        format!("{fixtures}/odyssey"),
+    );
+    let (results, table): (programmatic::Results, _) = bench(&[
+        "tasks",
+        "--runs",
+        "1",
+        "--first-seed",
+        "3",
+        "--tasks",
+        "wooden-tool",
+        "--skills",
+        &primitives,
+        "--skills",
+        &library,
+    ]);
     assert!(results.runs[0].success, "{:?}", results.runs[0]);
     assert_eq!(results.provenance.skills, [primitives, library]);
-    assert!(table.contains("| wooden tool | ") && table.contains("skills: "), "{table}");
+    assert!(
+        table.contains("| wooden tool | ") && table.contains("skills: "),
+        "{table}"
+    );
 }
 
 #[test]
 fn the_farming_benchmark_runs_its_tasks_and_names_what_the_server_leaves_out() {
-    let (results, table): (farming::Results, _) = bench(&["farming", "--runs", "1", "--first-seed", "2", "--tasks", "collect-seeds,make-sugar,hoe-farmland"]);
+    let (results, table): (farming::Results, _) = bench(&[
+        "farming",
+        "--runs",
+        "1",
+        "--first-seed",
+        "2",
+        "--tasks",
+        "collect-seeds,make-sugar,hoe-farmland",
+    ]);
     assert_named(&results.provenance, &[2]);
-    let done: Vec<(&str, bool)> = results.runs.iter().map(|run| (run.task.as_str(), run.success)).collect();
-    assert_eq!(done, [("collect seeds", true), ("make sugar", true), ("hoe farmland", true)], "{:#?}", results.runs);
-    assert!(results.provenance.not_emulated.iter().any(|gap| gap.contains("animals neither wander")));
-    assert!(table.starts_with("| Task | Success | Time (min) | LLM calls |"), "{table}");
-    assert!(table.contains("| make sugar | 100.0% |") && table.contains("not emulated by this server: "), "{table}");
+    let done: Vec<(&str, bool)> = results
+        .runs
+        .iter()
+        .map(|run| (run.task.as_str(), run.success))
+        .collect();
+    assert_eq!(
+        done,
+        [
+            ("collect seeds", true),
+            ("make sugar", true),
+            ("hoe farmland", true)
+        ],
+        "{:#?}",
+        results.runs
+    );
+    assert!(
+        results
+            .provenance
+            .not_emulated
+            .iter()
+            .any(|gap| gap.contains("animals neither wander"))
+    );
+    assert!(
+        table.starts_with("| Task | Success | Time (min) | LLM calls |"),
+        "{table}"
+    );
+    assert!(
+        table.contains("| make sugar | 100.0% |")
+            && table.contains("not emulated by this server: "),
+        "{table}"
+    );
 }
 
 #[test]
 fn the_exploration_benchmark_draws_its_curves() {
     let dir = tempfile::tempdir().unwrap();
     let svg = dir.path().join("curves.svg");
-    let (results, table): (exploration::Results, _) =
-        bench(&["explore", "--runs", "1", "--first-seed", "4", "--iterations", "3", "--plot", svg.to_str().unwrap()]);
+    let (results, table): (exploration::Results, _) = bench(&[
+        "explore",
+        "--runs",
+        "1",
+        "--first-seed",
+        "4",
+        "--iterations",
+        "3",
+        "--plot",
+        svg.to_str().unwrap(),
+    ]);
     assert_named(&results.provenance, &[4]);
     let progress = &results.runs[0].progress;
     assert_eq!(progress.len(), 3, "{:#?}", results.runs[0]);
-    assert!(progress.windows(2).all(|pair| pair[1].distinct_items >= pair[0].distinct_items && pair[1].distance >= pair[0].distance));
+    assert!(
+        progress
+            .windows(2)
+            .all(|pair| pair[1].distinct_items >= pair[0].distinct_items
+                && pair[1].distance >= pair[0].distance)
+    );
     assert!(progress[2].distinct_items >= 2, "{progress:?}");
-    assert!(progress[2].recipes_unlocked > 0, "what the bot gathered unlocked recipes: {progress:?}");
-    assert!(progress.windows(2).all(|pair| pair[1].recipes_unlocked >= pair[0].recipes_unlocked));
-    assert!(results.provenance.not_emulated.iter().any(|gap| gap.contains("advancements")));
+    assert!(
+        progress[2].recipes_unlocked > 0,
+        "what the bot gathered unlocked recipes: {progress:?}"
+    );
+    assert!(
+        progress
+            .windows(2)
+            .all(|pair| pair[1].recipes_unlocked >= pair[0].recipes_unlocked)
+    );
+    assert!(
+        results
+            .provenance
+            .not_emulated
+            .iter()
+            .any(|gap| gap.contains("advancements"))
+    );
     assert!(
         table.starts_with("| Iteration | Distinct items | Items crafted | Recipes unlocked | Advancements | Distance (blocks) |"),
         "{table}"
@@ -83,17 +182,45 @@ fn the_exploration_benchmark_draws_its_curves() {
 
 #[test]
 fn the_combat_benchmark_prepares_builds_the_arena_and_fights() {
-    let (results, table): (combat::Results, _) = bench(&["combat", "--runs", "1", "--first-seed", "6", "--tasks", "1-zombie", "--rounds", "2"]);
+    let (results, table): (combat::Results, _) = bench(&[
+        "combat",
+        "--runs",
+        "1",
+        "--first-seed",
+        "6",
+        "--tasks",
+        "1-zombie",
+        "--rounds",
+        "2",
+    ]);
     assert_named(&results.provenance, &[6]);
     let run = &results.runs[0];
     assert!(run.success, "{run:#?}");
     // Rounds stop at the first won.
-    assert!(run.rounds.iter().rev().skip(1).all(|round| !round.success), "{run:#?}");
+    assert!(
+        run.rounds.iter().rev().skip(1).all(|round| !round.success),
+        "{run:#?}"
+    );
     let round = run.rounds.last().unwrap();
     assert_eq!(round.kills, [("zombie".to_string(), true)]);
-    assert!(round.equipment.contains(&"stone_sword".to_string()), "{round:?}");
-    assert!(round.health > 0.0 && round.health < 20.0, "the monsters fought back: {round:?}");
-    assert!(results.provenance.not_emulated.iter().any(|gap| gap.contains("no pathfinding")));
-    assert!(table.starts_with("| Task | Success | Health left | Time (min) | LLM calls | Rounds |"), "{table}");
+    assert!(
+        round.equipment.contains(&"stone_sword".to_string()),
+        "{round:?}"
+    );
+    assert!(
+        round.health > 0.0 && round.health < 20.0,
+        "the monsters fought back: {round:?}"
+    );
+    assert!(
+        results
+            .provenance
+            .not_emulated
+            .iter()
+            .any(|gap| gap.contains("no pathfinding"))
+    );
+    assert!(
+        table.starts_with("| Task | Success | Health left | Time (min) | LLM calls | Rounds |"),
+        "{table}"
+    );
     assert!(table.contains("| 1 zombie | 100.0% |"), "{table}");
 }

@@ -73,7 +73,10 @@ async function walkGoals(bot) {
 #[test]
 fn pathfinder_goals_and_background_goals_work_on_the_test_server() {
     let result = run_skill("walker", "walkGoals", WALK, Duration::from_secs(60));
-    assert_eq!(result, json!({ "near": true, "outsideSpot": true, "moving": true, "stopped": true }));
+    assert_eq!(
+        result,
+        json!({ "near": true, "outsideSpot": true, "moving": true, "stopped": true })
+    );
 }
 
 #[test]
@@ -81,17 +84,36 @@ fn state_equipment_placing_and_entities_work_on_the_test_server() {
     let result = run_skill("builder", "gearUp", GEAR_UP, Duration::from_secs(30));
     assert_eq!(result["head"], "iron_helmet");
     assert_eq!(result["held"], "dirt");
-    assert_eq!(result["placed"], "dirt", "the server placed the block: {result}");
+    assert_eq!(
+        result["placed"], "dirt",
+        "the server placed the block: {result}"
+    );
     assert_eq!(result["dirt"], 4);
-    assert!(result["wrong"].as_str().unwrap().contains("dirt cannot be worn there"), "{result}");
+    assert!(
+        result["wrong"]
+            .as_str()
+            .unwrap()
+            .contains("dirt cannot be worn there"),
+        "{result}"
+    );
     assert_eq!(result["health"], 20);
     assert_eq!(result["mode"], "survival");
-    assert_eq!(result["groundProperties"], json!({ "snowy": false }), "grass_block's state, typed");
-    assert_eq!(result["bareGrass"], 5, "a predicate over block states finds the ground");
+    assert_eq!(
+        result["groundProperties"],
+        json!({ "snowy": false }),
+        "grass_block's state, typed"
+    );
+    assert_eq!(
+        result["bareGrass"], 5,
+        "a predicate over block states finds the ground"
+    );
     assert_eq!(result["biome"], "plains", "superflat is plains");
 
     let result = run_skill("spotter", "findGolem", FIND_GOLEM, Duration::from_secs(30));
-    assert_eq!(result, json!({ "name": "iron_golem", "type": "mob", "listed": true }));
+    assert_eq!(
+        result,
+        json!({ "name": "iron_golem", "type": "mob", "listed": true })
+    );
 }
 
 const LISTEN: &str = r#"
@@ -112,7 +134,9 @@ fn skills_hear_chat_and_entity_events_from_the_server() {
     let runtime = runtime();
     let bot = Arc::new(connect(&runtime, &server.address(), "listener"));
     let operator = connect(&runtime, &server.address(), "speaker");
-    let engine = Arc::new(Engine::start(bot.clone(), SkillLibrary::load_dir(skills.path()).unwrap()).unwrap());
+    let engine = Arc::new(
+        Engine::start(bot.clone(), SkillLibrary::load_dir(skills.path()).unwrap()).unwrap(),
+    );
     let running = {
         let engine = engine.clone();
         runtime.spawn(async move { engine.run("listen", vec![], Duration::from_secs(20)).await })
@@ -120,7 +144,12 @@ fn skills_hear_chat_and_entity_events_from_the_server() {
     std::thread::sleep(Duration::from_secs(2));
     operator.chat("hello there").unwrap();
     let outcome = runtime.block_on(running).unwrap().unwrap();
-    assert!(outcome.success, "{:?}\nserver log:\n{}", outcome.error, server.log());
+    assert!(
+        outcome.success,
+        "{:?}\nserver log:\n{}",
+        outcome.error,
+        server.log()
+    );
     assert_eq!(
         outcome.result,
         json!({ "golem": "iron_golem", "said": { "username": "speaker", "message": "hello there" }, "timeKnown": true, "dayTime": true })
@@ -159,10 +188,20 @@ async function unreachable(bot) {
 
 #[test]
 fn an_unreachable_goal_is_an_error_not_a_hang() {
-    let result = run_skill("climber", "unreachable", UNREACHABLE, Duration::from_secs(60));
-    let error = result["error"].as_str().unwrap_or_else(|| panic!("the bot claims to have arrived: {result}"));
+    let result = run_skill(
+        "climber",
+        "unreachable",
+        UNREACHABLE,
+        Duration::from_secs(60),
+    );
+    let error = result["error"]
+        .as_str()
+        .unwrap_or_else(|| panic!("the bot claims to have arrived: {result}"));
     assert!(error.starts_with("no path to block"), "{error}");
-    assert!(result["seconds"].as_u64().unwrap() < 30, "it gave up in time: {result}");
+    assert!(
+        result["seconds"].as_u64().unwrap() < 30,
+        "it gave up in time: {result}"
+    );
 }
 
 const DIG_DOWN: &str = r#"
@@ -209,7 +248,10 @@ async function digStone(bot) {
 
 #[test]
 fn stone_drops_cobblestone_only_to_a_pickaxe() {
-    assert_eq!(run_skill("quarry", "digStone", DIG_STONE, Duration::from_secs(60)), json!([0, 1]));
+    assert_eq!(
+        run_skill("quarry", "digStone", DIG_STONE, Duration::from_secs(60)),
+        json!([0, 1])
+    );
 }
 
 // In odyssey's format: the plain bot.sleep, without the waits Voyager's harness adds around it.
@@ -232,5 +274,13 @@ async function sleepTheNight(bot) {
 
 #[test]
 fn the_bot_sleeps_through_the_night_in_a_bed() {
-    assert_eq!(run_skill("sleeper", "sleepTheNight", SLEEP_THE_NIGHT, Duration::from_secs(60)), json!(["red_bed", true, false, true]));
+    assert_eq!(
+        run_skill(
+            "sleeper",
+            "sleepTheNight",
+            SLEEP_THE_NIGHT,
+            Duration::from_secs(60)
+        ),
+        json!(["red_bed", true, false, true])
+    );
 }

@@ -45,9 +45,17 @@ async function killZombie(bot) {
 
 #[test]
 fn a_summoned_zombie_is_killed_and_its_drop_picked_up() {
-    let result = run_skill("fighter", "killZombie", KILL_ZOMBIE, Duration::from_secs(60));
+    let result = run_skill(
+        "fighter",
+        "killZombie",
+        KILL_ZOMBIE,
+        Duration::from_secs(60),
+    );
     // 20 health, 6 damage a hit with an iron sword: the fourth hit kills.
-    assert_eq!(result, json!({ "dead": true, "gone": true, "hits": 4, "flesh": 1 }));
+    assert_eq!(
+        result,
+        json!({ "dead": true, "gone": true, "hits": 4, "flesh": 1 })
+    );
 }
 
 const PVP_ZOMBIE: &str = r#"
@@ -102,15 +110,29 @@ async function bowFight(bot) {
 fn a_bow_kills_a_skeleton_from_a_distance() {
     let dir = tempfile::tempdir().unwrap();
     std::fs::write(dir.path().join("bowFight.js"), BOW_FIGHT).unwrap();
-    let dirs = [std::path::PathBuf::from(graph::builtin::DIR), dir.path().to_path_buf()];
+    let dirs = [
+        std::path::PathBuf::from(graph::builtin::DIR),
+        dir.path().to_path_buf(),
+    ];
     let server = agent::bundled_server::BundledServer::start().unwrap();
     let runtime = crate::support::runtime();
-    let bot = std::sync::Arc::new(crate::support::connect(&runtime, &server.address(), "archer"));
+    let bot = std::sync::Arc::new(crate::support::connect(
+        &runtime,
+        &server.address(),
+        "archer",
+    ));
     let engine = engine::Engine::start(bot, engine::SkillLibrary::load(&dirs).unwrap()).unwrap();
-    let outcome = runtime.block_on(engine.run("bowFight", vec![], Duration::from_secs(90))).unwrap();
+    let outcome = runtime
+        .block_on(engine.run("bowFight", vec![], Duration::from_secs(90)))
+        .unwrap();
     assert!(outcome.success, "{:?}\n{:?}", outcome.error, outcome.chat);
     // Killed by arrows (shoot says so), the shooting stopped once, arrows were used.
-    assert_eq!(outcome.result, json!([true, 1, true, false]), "{:?}", outcome.chat);
+    assert_eq!(
+        outcome.result,
+        json!([true, 1, true, false]),
+        "{:?}",
+        outcome.chat
+    );
 }
 
 const ARENA_ROUND: &str = r#"
@@ -139,22 +161,43 @@ async function arenaRound(bot) {
 fn an_arena_round_builds_the_arena_summons_into_it_and_resets_the_bot() {
     let skills = tempfile::tempdir().unwrap();
     std::fs::write(skills.path().join("arenaRound.js"), ARENA_ROUND).unwrap();
-    let dirs = [std::path::PathBuf::from(graph::builtin::DIR), skills.path().to_path_buf()];
+    let dirs = [
+        std::path::PathBuf::from(graph::builtin::DIR),
+        skills.path().to_path_buf(),
+    ];
     let server = agent::bundled_server::BundledServer::start().unwrap();
     let runtime = crate::support::runtime();
-    let bot = std::sync::Arc::new(crate::support::connect(&runtime, &server.address(), "gladiator"));
+    let bot = std::sync::Arc::new(crate::support::connect(
+        &runtime,
+        &server.address(),
+        "gladiator",
+    ));
     let engine = engine::Engine::start(bot, engine::SkillLibrary::load(&dirs).unwrap()).unwrap();
-    let outcome = runtime.block_on(engine.run("arenaRound", vec![], Duration::from_secs(180))).unwrap();
-    assert!(outcome.success, "{:?}\nserver log:\n{}", outcome.error, server.log());
+    let outcome = runtime
+        .block_on(engine.run("arenaRound", vec![], Duration::from_secs(180)))
+        .unwrap();
+    assert!(
+        outcome.success,
+        "{:?}\nserver log:\n{}",
+        outcome.error,
+        server.log()
+    );
     let blocks = json!({ "floor": "sea_lantern", "wall": "sea_lantern", "roof": "sea_lantern", "inside": "air", "outside": "air" });
-    assert_eq!(outcome.result["refused"], "combatEnv: the arena would be 68921 blocks, more than 32768");
+    assert_eq!(
+        outcome.result["refused"],
+        "combatEnv: the arena would be 68921 blocks, more than 32768"
+    );
     assert_eq!(outcome.result["blocks"], blocks);
     assert_eq!(outcome.result["summoned"], 2);
     assert_eq!(outcome.result["inArena"], 2);
     assert_eq!(outcome.result["killed"], json!([true, true]));
     assert_eq!(outcome.result["cleared"], true);
     assert_eq!(outcome.result["carried"], 0);
-    assert!(outcome.result["moved"].as_u64().unwrap() >= 140, "{}", outcome.result);
+    assert!(
+        outcome.result["moved"].as_u64().unwrap() >= 140,
+        "{}",
+        outcome.result
+    );
     assert_eq!(outcome.result["mode"], "survival");
 }
 
@@ -192,10 +235,18 @@ async function foughtBack(bot) {
 /// a bot it kills respawns where it died, with its world around it.
 #[test]
 fn a_zombie_fights_back_armor_softens_its_hits_and_a_killed_bot_respawns() {
-    let result = run_skill("gladiator", "foughtBack", FOUGHT_BACK, Duration::from_secs(120));
+    let result = run_skill(
+        "gladiator",
+        "foughtBack",
+        FOUGHT_BACK,
+        Duration::from_secs(120),
+    );
     assert_eq!(result["bare"], json!([2.5, 2.5]), "{result}");
     assert_eq!(result["armoured"], json!([1.125, 1.125]), "{result}");
     assert_eq!(result["died"], true, "{result}");
     assert_eq!(result["health"], 20, "{result}");
-    assert_eq!(result["ground"], "grass_block", "the chunks came back after the respawn: {result}");
+    assert_eq!(
+        result["ground"], "grass_block",
+        "the chunks came back after the respawn: {result}"
+    );
 }

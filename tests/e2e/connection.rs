@@ -14,9 +14,14 @@ fn a_dropped_connection_is_an_error_naming_the_address() {
     let bot = connect(&runtime, &address, "dropped");
     assert!(bot.position().is_ok());
     drop(server);
-    wait_until("the bot notices", Duration::from_secs(30), || !bot.is_connected());
+    wait_until("the bot notices", Duration::from_secs(30), || {
+        !bot.is_connected()
+    });
     let err = bot.position().unwrap_err().to_string();
-    assert!(err.contains(&format!("the connection to {address} was lost")), "{err}");
+    assert!(
+        err.contains(&format!("the connection to {address} was lost")),
+        "{err}"
+    );
     let err = runtime.block_on(bot.wait_ticks(1)).unwrap_err().to_string();
     assert!(err.contains(&address), "{err}");
 }

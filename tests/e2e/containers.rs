@@ -30,5 +30,8 @@ async function useChest(bot) {
 #[test]
 fn a_chest_keeps_what_is_deposited_and_gives_it_back() {
     let result = run_skill("keeper", "useChest", USE_CHEST, Duration::from_secs(60));
-    assert_eq!(result, json!({ "inside": [["cobblestone", 8]], "carried": 12 }));
+    assert_eq!(
+        result,
+        json!({ "inside": [["cobblestone", 8]], "carried": 12 })
+    );
 }

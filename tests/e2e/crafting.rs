@@ -35,7 +35,12 @@ async function craftPickaxe(bot) {
 
 #[test]
 fn planks_sticks_a_table_and_a_pickaxe_are_crafted_on_the_test_server() {
-    let result = run_skill("crafter", "craftPickaxe", CRAFT_PICKAXE, Duration::from_secs(60));
+    let result = run_skill(
+        "crafter",
+        "craftPickaxe",
+        CRAFT_PICKAXE,
+        Duration::from_secs(60),
+    );
     assert_eq!(
         result,
         json!({

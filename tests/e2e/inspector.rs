@@ -25,9 +25,14 @@ impl Viewer {
         let url = format!("{}events", page.replacen("http://", "ws://", 1));
         let (socket, _) = tungstenite::connect(url).expect("the inspector takes WebSocket viewers");
         if let tungstenite::stream::MaybeTlsStream::Plain(stream) = socket.get_ref() {
-            stream.set_read_timeout(Some(Duration::from_secs(120))).unwrap();
+            stream
+                .set_read_timeout(Some(Duration::from_secs(120)))
+                .unwrap();
         }
-        Viewer { socket, seen: Vec::new() }
+        Viewer {
+            socket,
+            seen: Vec::new(),
+        }
     }
 
     /// The next event; `None` once the bot has gone.
@@ -35,12 +40,15 @@ impl Viewer {
         loop {
             match self.socket.read() {
                 Ok(Message::Text(text)) => {
-                    let event: Value = serde_json::from_str(&text).unwrap_or_else(|err| panic!("not JSON ({err}): {text}"));
+                    let event: Value = serde_json::from_str(&text)
+                        .unwrap_or_else(|err| panic!("not JSON ({err}): {text}"));
                     self.seen.push(event.clone());
                     return Some(event);
                 }
                 Ok(_) => continue,
-                Err(tungstenite::Error::Io(err)) if err.kind() == std::io::ErrorKind::WouldBlock => {
+                Err(tungstenite::Error::Io(err))
+                    if err.kind() == std::io::ErrorKind::WouldBlock =>
+                {
                     panic!("no event for 120 s; seen: {:?}", self.types())
                 }
                 Err(_) => return None,
@@ -55,16 +63,24 @@ impl Viewer {
                 return event;
             }
         }
-        panic!("the stream ended before a {kind} event; seen: {:?}", self.types())
+        panic!(
+            "the stream ended before a {kind} event; seen: {:?}",
+            self.types()
+        )
     }
 
     fn command(&mut self, command: Value) -> Value {
-        self.socket.send(Message::Text(command.to_string().into())).unwrap();
+        self.socket
+            .send(Message::Text(command.to_string().into()))
+            .unwrap();
         self.until("reply", |_| true)
     }
 
     fn types(&self) -> Vec<String> {
-        self.seen.iter().map(|event| event["type"].as_str().unwrap_or("?").to_string()).collect()
+        self.seen
+            .iter()
+            .map(|event| event["type"].as_str().unwrap_or("?").to_string())
+            .collect()
     }
 }
 
@@ -80,23 +96,67 @@ fn write(dir: &Path, name: &str, source: &str) {
 fn serve_streams_runs_plans_inventory_chat_and_reloads_and_obeys_run_stop_and_reload() {
     let server = BundledServer::start().unwrap();
     let skills = tempfile::tempdir().unwrap();
-    write(skills.path(), "say", "async function say(bot, text) {\n  bot.chat(text);\n  return text.length;\n}\n");
-    write(skills.path(), "broken", "async function broken(bot) {\n  throw new Error('no pickaxe');\n}\n");
-    write(skills.path(), "hang", "async function hang(bot) {\n  await bot.waitForTicks(1000000);\n}\n");
-    let serve = Serve::start(&["serve"], &server, skills.path(), &["--username", "inspected", "--inspect", "127.0.0.1:0"]);
-    let page = serve.ready["inspector"].as_str().expect("ready names the inspector's address").to_string();
+    write(
+        skills.path(),
+        "say",
+        "async function say(bot, text) {\n  bot.chat(text);\n  return text.length;\n}\n",
+    );
+    write(
+        skills.path(),
+        "broken",
+        "async function broken(bot) {\n  throw new Error('no pickaxe');\n}\n",
+    );
+    write(
+        skills.path(),
+        "hang",
+        "async function hang(bot) {\n  await bot.waitForTicks(1000000);\n}\n",
+    );
+    let serve = Serve::start(
+        &["serve"],
+        &server,
+        skills.path(),
+        &["--username", "inspected", "--inspect", "127.0.0.1:0"],
+    );
+    let page = serve.ready["inspector"]
+        .as_str()
+        .expect("ready names the inspector's address")
+        .to_string();
 
-    let graph: Value = runtime().block_on(async { reqwest::get(format!("{page}graph.json")).await.unwrap().json().await.unwrap() });
-    let names: Vec<&str> = graph["skills"].as_array().unwrap().iter().map(|skill| skill["name"].as_str().unwrap()).collect();
+    let graph: Value = runtime().block_on(async {
+        reqwest::get(format!("{page}graph.json"))
+            .await
+            .unwrap()
+            .json()
+            .await
+            .unwrap()
+    });
+    let names: Vec<&str> = graph["skills"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|skill| skill["name"].as_str().unwrap())
+        .collect();
     assert_eq!(names, ["broken", "hang", "say"]);
 
     let mut viewer = Viewer::connect(&page);
     let hello = viewer.next().unwrap();
-    assert_eq!((hello["type"].as_str(), hello["mode"].as_str(), hello["skills"].as_u64()), (Some("hello"), Some("serve"), Some(3)));
+    assert_eq!(
+        (
+            hello["type"].as_str(),
+            hello["mode"].as_str(),
+            hello["skills"].as_u64()
+        ),
+        (Some("hello"), Some("serve"), Some(3))
+    );
     assert_eq!(hello["commands"], json!(["run", "stop", "reload"]));
 
-    let reply = viewer.command(json!({"command": "run", "skill": "say", "args": ["hello viewers"], "id": 1}));
-    assert_eq!((reply["ok"].as_bool(), reply["id"].as_i64()), (Some(true), Some(1)), "{reply}");
+    let reply = viewer
+        .command(json!({"command": "run", "skill": "say", "args": ["hello viewers"], "id": 1}));
+    assert_eq!(
+        (reply["ok"].as_bool(), reply["id"].as_i64()),
+        (Some(true), Some(1)),
+        "{reply}"
+    );
     let plan = viewer.until("plan", about_skill("say"));
     assert_eq!(plan["steps"][0]["skill"], "say", "{plan}");
     let started = viewer.until("skill_started", about_skill("say"));
@@ -105,13 +165,29 @@ fn serve_streams_runs_plans_inventory_chat_and_reloads_and_obeys_run_stop_and_re
     assert_eq!(finished["result"], 13);
     assert!(finished["seconds"].as_f64().unwrap() > 0.0);
     assert!(viewer.until("inventory", |_| true)["items"].is_object());
-    let chat = viewer.until("chat", |event| event["message"].as_str().is_some_and(|message| message.contains("hello viewers")));
+    let chat = viewer.until("chat", |event| {
+        event["message"]
+            .as_str()
+            .is_some_and(|message| message.contains("hello viewers"))
+    });
     assert!(chat["seq"].as_u64().unwrap() > plan["seq"].as_u64().unwrap());
 
     viewer.command(json!({"command": "run", "skill": "broken"}));
     let failed = viewer.until("skill_failed", about_skill("broken"));
-    assert_eq!((failed["error"]["kind"].as_str(), failed["error"]["line"].as_u64()), (Some("threw"), Some(2)), "{failed}");
-    assert!(failed["error"]["message"].as_str().unwrap().contains("no pickaxe"));
+    assert_eq!(
+        (
+            failed["error"]["kind"].as_str(),
+            failed["error"]["line"].as_u64()
+        ),
+        (Some("threw"), Some(2)),
+        "{failed}"
+    );
+    assert!(
+        failed["error"]["message"]
+            .as_str()
+            .unwrap()
+            .contains("no pickaxe")
+    );
 
     viewer.command(json!({"command": "run", "skill": "hang"}));
     viewer.until("skill_started", about_skill("hang"));
@@ -120,20 +196,45 @@ fn serve_streams_runs_plans_inventory_chat_and_reloads_and_obeys_run_stop_and_re
     let stopped = viewer.until("skill_failed", about_skill("hang"));
     assert_eq!(stopped["error"]["kind"], "stopped", "{stopped}");
 
-    write(skills.path(), "say", "async function say(bot, text) {\n  bot.chat(`${text}!`);\n  return 0;\n}\n");
+    write(
+        skills.path(),
+        "say",
+        "async function say(bot, text) {\n  bot.chat(`${text}!`);\n  return 0;\n}\n",
+    );
     assert_eq!(viewer.command(json!({"command": "reload"}))["ok"], true);
     let reload = viewer.until("reload", |_| true);
-    assert_eq!((reload["outcome"].as_str(), reload["changed"].clone()), (Some("reloaded"), json!(["say"])), "{reload}");
+    assert_eq!(
+        (reload["outcome"].as_str(), reload["changed"].clone()),
+        (Some("reloaded"), json!(["say"])),
+        "{reload}"
+    );
     viewer.command(json!({"command": "run", "skill": "say", "args": ["again"]}));
-    assert_eq!(viewer.until("skill_finished", about_skill("say"))["result"], 0, "the reloaded code ran");
+    assert_eq!(
+        viewer.until("skill_finished", about_skill("say"))["result"],
+        0,
+        "the reloaded code ran"
+    );
 }
 
 #[test]
 fn run_streams_the_agents_observations_tasks_choices_and_verdicts() {
-    let (mut child, page) = inspected(&["run", "--goal", "collect 1 dirt", "--world", "flat", "--max-iterations", "3", "--username", "watched"]);
+    let (mut child, page) = inspected(&[
+        "run",
+        "--goal",
+        "collect 1 dirt",
+        "--world",
+        "flat",
+        "--max-iterations",
+        "3",
+        "--username",
+        "watched",
+    ]);
     let mut viewer = Viewer::connect(&page);
     let hello = viewer.until("hello", |_| true);
-    assert_eq!((hello["mode"].as_str(), hello["commands"].clone()), (Some("run"), json!(["stop"])));
+    assert_eq!(
+        (hello["mode"].as_str(), hello["commands"].clone()),
+        (Some("run"), json!(["stop"]))
+    );
     let observation = viewer.until("observation", |_| true);
     assert_eq!(observation["iteration"], 1);
     assert_eq!(observation["observation"]["status"]["name"], "watched");
@@ -144,7 +245,11 @@ fn run_streams_the_agents_observations_tasks_choices_and_verdicts() {
     assert_eq!(choice["chosen_by"], "planner", "{choice}");
     viewer.until("skill_finished", about_skill(&skill));
     let verdict = viewer.until("verdict", |_| true);
-    assert_eq!((verdict["success"].as_bool(), verdict["task"].clone()), (Some(true), task["task"].clone()), "{verdict}");
+    assert_eq!(
+        (verdict["success"].as_bool(), verdict["task"].clone()),
+        (Some(true), task["task"].clone()),
+        "{verdict}"
+    );
     let ended = viewer.until("run_ended", |_| true);
     assert_eq!(ended["goal_met"], true, "{ended}");
     assert!(child.wait().unwrap().success());
@@ -160,7 +265,9 @@ fn inspected(args: &[&str]) -> (std::process::Child, String) {
         .stderr(Stdio::piped())
         .spawn()
         .unwrap();
-    let mut stderr = BufReader::new(child.stderr.take().unwrap()).lines().map_while(Result::ok);
+    let mut stderr = BufReader::new(child.stderr.take().unwrap())
+        .lines()
+        .map_while(Result::ok);
     let page = stderr
         .find_map(|line| line.strip_prefix("inspector: ").map(str::to_string))
         .unwrap_or_else(|| panic!("odyssey {} says where its inspector is", args[0]));
@@ -171,14 +278,37 @@ fn inspected(args: &[&str]) -> (std::process::Child, String) {
 #[test]
 fn exec_streams_its_one_skill_and_takes_only_stop() {
     let skills = tempfile::tempdir().unwrap();
-    write(skills.path(), "slowSay", "async function slowSay(bot) {\n  await bot.waitForTicks(60);\n  bot.chat('done');\n  return 7;\n}\n");
-    let (mut child, page) = inspected(&["exec", "slowSay", "--skills", skills.path().to_str().unwrap(), "--username", "once"]);
+    write(
+        skills.path(),
+        "slowSay",
+        "async function slowSay(bot) {\n  await bot.waitForTicks(60);\n  bot.chat('done');\n  return 7;\n}\n",
+    );
+    let (mut child, page) = inspected(&[
+        "exec",
+        "slowSay",
+        "--skills",
+        skills.path().to_str().unwrap(),
+        "--username",
+        "once",
+    ]);
     let mut viewer = Viewer::connect(&page);
     let hello = viewer.until("hello", |_| true);
-    assert_eq!((hello["mode"].as_str(), hello["commands"].clone()), (Some("exec"), json!(["stop"])));
+    assert_eq!(
+        (hello["mode"].as_str(), hello["commands"].clone()),
+        (Some("exec"), json!(["stop"]))
+    );
     let refused = viewer.command(json!({"command": "reload"}));
-    assert!(refused["message"].as_str().unwrap().contains("exec takes only stop"), "{refused}");
-    assert_eq!(viewer.until("skill_finished", about_skill("slowSay"))["result"], 7);
+    assert!(
+        refused["message"]
+            .as_str()
+            .unwrap()
+            .contains("exec takes only stop"),
+        "{refused}"
+    );
+    assert_eq!(
+        viewer.until("skill_finished", about_skill("slowSay"))["result"],
+        7
+    );
     assert!(child.wait().unwrap().success());
 }
 
@@ -190,29 +320,54 @@ fn inspector_page_shows_the_graph_a_finished_skill_and_a_selected_skills_closure
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
     let script = root.join("tests/browser/check-inspector.mjs");
     assert!(
-        root.join("tests/browser/node_modules/playwright-core").is_dir() && Path::new("/usr/bin/chromium").exists(),
+        root.join("tests/browser/node_modules/playwright-core")
+            .is_dir()
+            && Path::new("/usr/bin/chromium").exists(),
         "the browser test needs Chromium and playwright-core: run scripts/setup"
     );
     let server = BundledServer::start().unwrap();
     let skills = Path::new(graph::builtin::DIR);
-    let mut serve = Serve::start(&["serve"], &server, skills, &["--username", "Odysseus", "--inspect", "127.0.0.1:0"]);
+    let mut serve = Serve::start(
+        &["serve"],
+        &server,
+        skills,
+        &["--username", "Odysseus", "--inspect", "127.0.0.1:0"],
+    );
     let page = serve.ready["inspector"].as_str().unwrap().to_string();
     let run = serve.run("collectDirt 2");
     assert_eq!(run["success"], true, "{run}");
     let screenshot = Path::new(env!("CARGO_TARGET_TMPDIR")).join("inspector.png");
     let output = Command::new("node")
         .arg(&script)
-        .args(["--url", &page, "--skill", "craftWoodenPickaxe", "--finished", "collectDirt"])
+        .args([
+            "--url",
+            &page,
+            "--skill",
+            "craftWoodenPickaxe",
+            "--finished",
+            "collectDirt",
+        ])
         .arg("--screenshot")
         .arg(&screenshot)
         .output()
         .unwrap();
     let stdout = String::from_utf8_lossy(&output.stdout);
-    assert!(output.status.success(), "the page check failed:\n{stdout}\n{}", String::from_utf8_lossy(&output.stderr));
+    assert!(
+        output.status.success(),
+        "the page check failed:\n{stdout}\n{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
     let report: Value = serde_json::from_str(stdout.lines().last().unwrap()).unwrap();
     assert_eq!(report["ok"], true);
-    assert_eq!(report["nodes"].as_u64(), Some(skills_in(skills)), "{report}");
-    assert!(report["closure"].as_u64().unwrap() >= 3, "craftWoodenPickaxe needs planks, sticks and a table: {report}");
+    assert_eq!(
+        report["nodes"].as_u64(),
+        Some(skills_in(skills)),
+        "{report}"
+    );
+    assert!(
+        report["closure"].as_u64().unwrap() >= 3,
+        "craftWoodenPickaxe needs planks, sticks and a table: {report}"
+    );
     assert!(std::fs::metadata(&screenshot).unwrap().len() > 10_000);
 }
 

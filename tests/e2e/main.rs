@@ -20,5 +20,5 @@ mod skill_graph;
 mod skill_library;
 mod skill_limits;
 mod smelting;
-mod using;
 mod support;
+mod using;

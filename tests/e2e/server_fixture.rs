@@ -16,9 +16,15 @@ fn the_server_listens_once_ready_and_stops_when_dropped() {
     let server = BundledServer::start().unwrap();
     let port = server.port();
     assert!(accepts_connections(port));
-    assert!(server.log().contains("odyssey-test-server ready"), "{}", server.log());
+    assert!(
+        server.log().contains("odyssey-test-server ready"),
+        "{}",
+        server.log()
+    );
     drop(server);
-    wait_until("the port is closed", Duration::from_secs(5), || !accepts_connections(port));
+    wait_until("the port is closed", Duration::from_secs(5), || {
+        !accepts_connections(port)
+    });
 }
 
 #[test]
@@ -30,15 +36,26 @@ fn a_panicking_test_leaves_no_server_behind() {
         panic!("a failing test");
     }));
     assert!(panicked.is_err());
-    wait_until("the port is closed", Duration::from_secs(5), || !accepts_connections(port));
+    wait_until("the port is closed", Duration::from_secs(5), || {
+        !accepts_connections(port)
+    });
 }
 
 #[test]
 fn a_server_that_dies_at_start_is_an_error_carrying_its_log() {
     let dir = tempfile::tempdir().unwrap();
     std::fs::create_dir(dir.path().join("node_modules")).unwrap();
-    std::fs::write(dir.path().join("start.js"), "console.error('world folder is read-only'); process.exit(3)").unwrap();
-    let err = BundledServer::start_in(dir.path(), agent::bundled_server::World::Flat).err().expect("start fails");
+    std::fs::write(
+        dir.path().join("start.js"),
+        "console.error('world folder is read-only'); process.exit(3)",
+    )
+    .unwrap();
+    let err = BundledServer::start_in(dir.path(), agent::bundled_server::World::Flat)
+        .err()
+        .expect("start fails");
     assert!(matches!(err, ServerError::Exited { .. }), "{err}");
-    assert!(err.to_string().contains("world folder is read-only"), "{err}");
+    assert!(
+        err.to_string().contains("world folder is read-only"),
+        "{err}"
+    );
 }

@@ -15,7 +15,18 @@ fn run(skill: &str, extra: Option<&Path>) -> serde_json::Value {
 }
 
 fn run_on(seed: &str, skill: &str, extra: Option<&Path>) -> serde_json::Value {
-    let mut args = vec!["exec", skill, "--world", "generated", "--seed", seed, "--timeout", "600", "--username", "librarian"];
+    let mut args = vec![
+        "exec",
+        skill,
+        "--world",
+        "generated",
+        "--seed",
+        seed,
+        "--timeout",
+        "600",
+        "--username",
+        "librarian",
+    ];
     let extra_dir;
     if let Some(dir) = extra {
         extra_dir = dir.display().to_string();
@@ -30,9 +41,16 @@ fn run_on(seed: &str, skill: &str, extra: Option<&Path>) -> serde_json::Value {
 /// Runs `skill` from an empty inventory and checks that it left at least `at_least` of `item`.
 fn from_empty(skill: &str, item: &str, at_least: u64) -> serde_json::Value {
     let report = run(skill, None);
-    assert_eq!(count_of(&report["inventory_before"], "*"), 0, "{skill} starts with nothing");
+    assert_eq!(
+        count_of(&report["inventory_before"], "*"),
+        0,
+        "{skill} starts with nothing"
+    );
     let have = count_of(&report["inventory_after"], item);
-    assert!(have >= at_least, "{skill} left {have} {item}, wanted {at_least}: {report:#}");
+    assert!(
+        have >= at_least,
+        "{skill} left {have} {item}, wanted {at_least}: {report:#}"
+    );
     report
 }
 
@@ -43,18 +61,30 @@ fn wrapped(name: &str, body: &str) -> serde_json::Value {
 
 fn wrapped_on(seed: &str, name: &str, body: &str) -> serde_json::Value {
     let dir = tempfile::tempdir().unwrap();
-    std::fs::write(dir.path().join(format!("{name}.js")), format!("async function {name}(bot) {{\n{body}\n}}\n")).unwrap();
+    std::fs::write(
+        dir.path().join(format!("{name}.js")),
+        format!("async function {name}(bot) {{\n{body}\n}}\n"),
+    )
+    .unwrap();
     run_on(seed, name, Some(dir.path()))
 }
 
 /// A wrapper body that gives the bot items with `/give`, then runs `skill`.
 fn given(items: &[(&str, u32)], skill: &str) -> String {
-    let gives: String = items.iter().map(|(item, count)| format!("  bot.chat(\"/give @s {item} {count}\");\n")).collect();
+    let gives: String = items
+        .iter()
+        .map(|(item, count)| format!("  bot.chat(\"/give @s {item} {count}\");\n"))
+        .collect();
     format!("{gives}  await bot.waitForTicks(10);\n  return await {skill}(bot);")
 }
 
 fn chat(report: &serde_json::Value) -> Vec<String> {
-    report["chat"].as_array().unwrap().iter().map(|line| line.as_str().unwrap().to_string()).collect()
+    report["chat"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|line| line.as_str().unwrap().to_string())
+        .collect()
 }
 
 // The chain to a diamond, one skill at a time; mineDiamond itself is in skill_graph.rs.
@@ -125,7 +155,11 @@ fn collect_wheat_seeds_from_empty() {
 #[test]
 fn collect_milk_with_a_bucket() {
     let report = wrapped("milkCow", &given(&[("bucket", 1)], "collectMilkWithBucket"));
-    assert_eq!(count_of(&report["inventory_after"], "milk_bucket"), 1, "{report:#}");
+    assert_eq!(
+        count_of(&report["inventory_after"], "milk_bucket"),
+        1,
+        "{report:#}"
+    );
 }
 
 /// On the world of seed 1 the nearest source lies behind sugar cane, which stops the bucket's
@@ -133,8 +167,16 @@ fn collect_milk_with_a_bucket() {
 /// beside the source.
 #[test]
 fn collect_water_with_a_bucket() {
-    let report = wrapped_on("1", "fetchWater", &given(&[("bucket", 1)], "collectWaterWithBucket"));
-    assert_eq!(count_of(&report["inventory_after"], "water_bucket"), 1, "{report:#}");
+    let report = wrapped_on(
+        "1",
+        "fetchWater",
+        &given(&[("bucket", 1)], "collectWaterWithBucket"),
+    );
+    assert_eq!(
+        count_of(&report["inventory_after"], "water_bucket"),
+        1,
+        "{report:#}"
+    );
 }
 
 #[test]
@@ -150,34 +192,58 @@ fn equip_sword_or_craft_one_from_empty() {
 
 #[test]
 fn smelt_sand_into_glass_with_a_furnace_and_coal() {
-    let report = wrapped("makeGlass", &given(&[("furnace", 1), ("coal", 1)], "smeltSandIntoGlass"));
-    assert!(count_of(&report["inventory_after"], "glass") >= 1, "{report:#}");
+    let report = wrapped(
+        "makeGlass",
+        &given(&[("furnace", 1), ("coal", 1)], "smeltSandIntoGlass"),
+    );
+    assert!(
+        count_of(&report["inventory_after"], "glass") >= 1,
+        "{report:#}"
+    );
 }
 
 #[test]
 fn cook_beef_with_a_furnace_and_coal() {
-    let report = wrapped("makeSteak", &given(&[("furnace", 1), ("coal", 1)], "cookBeef"));
-    assert!(count_of(&report["inventory_after"], "cooked_beef") >= 1, "{report:#}");
+    let report = wrapped(
+        "makeSteak",
+        &given(&[("furnace", 1), ("coal", 1)], "cookBeef"),
+    );
+    assert!(
+        count_of(&report["inventory_after"], "cooked_beef") >= 1,
+        "{report:#}"
+    );
 }
 
 #[test]
 fn place_chest_from_empty() {
     let report = from_empty("placeChest", "crafting_table", 1);
-    assert!(chat(&report).iter().any(|line| line == "I placed chest"), "{report:#}");
+    assert!(
+        chat(&report).iter().any(|line| line == "I placed chest"),
+        "{report:#}"
+    );
 }
 
 #[test]
 fn breed_cow_with_wheat() {
     let report = wrapped("twoCows", &given(&[("wheat", 2)], "breedCow"));
     assert_eq!(report["result"], true, "a calf appeared: {report:#}");
-    assert_eq!(count_of(&report["inventory_after"], "wheat"), 0, "{report:#}");
+    assert_eq!(
+        count_of(&report["inventory_after"], "wheat"),
+        0,
+        "{report:#}"
+    );
 }
 
 #[test]
 fn plant_wheat_seeds_from_empty() {
     let report = from_empty("plantWheatSeeds", "*_hoe", 1);
     assert_eq!(report["result"], true, "{report:#}");
-    assert!(chat(&report).iter().any(|line| line == "I planted wheat_seeds"), "{report:#}");
+    assert!(
+        chat(&report)
+            .iter()
+            .any(|line| line == "I planted wheat_seeds"),
+        "{report:#}"
+    );
 }
 
 #[test]
@@ -194,11 +260,19 @@ fn hoe_farmland_from_empty() {
 #[test]
 fn shear_one_sheep_with_shears() {
     let report = wrapped("shearSheep", &given(&[("shears", 1)], "shearOneSheep"));
-    assert!(count_of(&report["inventory_after"], "white_wool") >= 1, "{report:#}");
+    assert!(
+        count_of(&report["inventory_after"], "white_wool") >= 1,
+        "{report:#}"
+    );
 }
 
 #[test]
 fn catch_fish_with_a_rod() {
     let report = wrapped("goFishing", &given(&[("fishing_rod", 1)], "catchFish"));
-    assert!(count_of(&report["inventory_after"], "cod") + count_of(&report["inventory_after"], "salmon") >= 1, "{report:#}");
+    assert!(
+        count_of(&report["inventory_after"], "cod")
+            + count_of(&report["inventory_after"], "salmon")
+            >= 1,
+        "{report:#}"
+    );
 }

@@ -12,10 +12,19 @@ use crate::support::{connect, runtime};
 fn a_hanging_or_spinning_skill_is_stopped_and_the_same_connection_runs_the_next() {
     let skills = tempfile::tempdir().unwrap();
     for (name, source) in [
-        ("hang", "async function hang(bot) { await bot.waitForTicks(1000000); }"),
-        ("walkAway", "async function walkAway(bot) { await bot.pathfinder.goto(new GoalXZ(5000, 5000)); }"),
+        (
+            "hang",
+            "async function hang(bot) { await bot.waitForTicks(1000000); }",
+        ),
+        (
+            "walkAway",
+            "async function walkAway(bot) { await bot.pathfinder.goto(new GoalXZ(5000, 5000)); }",
+        ),
         ("spin", "async function spin(bot) { while (true) {} }"),
-        ("whereAmI", "async function whereAmI(bot) { const p = bot.entity.position; bot.chat(`at ${p.floored()}`); return p.y; }"),
+        (
+            "whereAmI",
+            "async function whereAmI(bot) { const p = bot.entity.position; bot.chat(`at ${p.floored()}`); return p.y; }",
+        ),
     ] {
         std::fs::write(skills.path().join(format!("{name}.js")), source).unwrap();
     }
@@ -23,13 +32,22 @@ fn a_hanging_or_spinning_skill_is_stopped_and_the_same_connection_runs_the_next(
     let runtime = runtime();
     let bot = Arc::new(connect(&runtime, &server.address(), "limits"));
     let entity_id = bot.entity_id().unwrap();
-    let engine = Engine::start(bot.clone(), SkillLibrary::load_dir(skills.path()).unwrap()).unwrap();
+    let engine =
+        Engine::start(bot.clone(), SkillLibrary::load_dir(skills.path()).unwrap()).unwrap();
 
     for stuck in ["hang", "walkAway", "spin"] {
-        let outcome = runtime.block_on(engine.run(stuck, vec![], Duration::from_secs(1))).unwrap();
-        assert_eq!(outcome.error.map(|e| e.kind), Some(SkillErrorKind::Timeout), "{stuck}");
+        let outcome = runtime
+            .block_on(engine.run(stuck, vec![], Duration::from_secs(1)))
+            .unwrap();
+        assert_eq!(
+            outcome.error.map(|e| e.kind),
+            Some(SkillErrorKind::Timeout),
+            "{stuck}"
+        );
         assert!(bot.is_connected(), "still connected after {stuck}");
-        let next = runtime.block_on(engine.run("whereAmI", vec![], Duration::from_secs(5))).unwrap();
+        let next = runtime
+            .block_on(engine.run("whereAmI", vec![], Duration::from_secs(5)))
+            .unwrap();
         assert!(next.success, "after {stuck}: {:?}", next.error);
         assert_eq!(next.chat.len(), 1);
     }

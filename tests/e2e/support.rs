@@ -11,7 +11,11 @@ use protocol::{Bot, ConnectOptions};
 use serde_json::Value;
 
 pub fn runtime() -> tokio::runtime::Runtime {
-    tokio::runtime::Builder::new_multi_thread().worker_threads(2).enable_all().build().unwrap()
+    tokio::runtime::Builder::new_multi_thread()
+        .worker_threads(2)
+        .enable_all()
+        .build()
+        .unwrap()
 }
 
 /// A bot the test itself drives, e.g. to set the scene with commands.
@@ -23,7 +27,10 @@ pub fn connect(runtime: &tokio::runtime::Runtime, address: &str, username: &str)
 
 /// Runs the `odyssey` binary built for these tests.
 pub fn odyssey(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_odyssey")).args(args).output().expect("odyssey runs")
+    Command::new(env!("CARGO_BIN_EXE_odyssey"))
+        .args(args)
+        .output()
+        .expect("odyssey runs")
 }
 
 /// The JSON report `odyssey exec` printed.
@@ -41,7 +48,11 @@ pub fn exec_report(output: &Output) -> serde_json::Value {
 /// match `pattern`: a name, or a glob with `*` such as `*_log`.
 pub fn count_of(inventory: &serde_json::Value, pattern: &str) -> u64 {
     let matches = |name: &str| match pattern.split_once('*') {
-        Some((prefix, suffix)) => name.len() >= prefix.len() + suffix.len() && name.starts_with(prefix) && name.ends_with(suffix),
+        Some((prefix, suffix)) => {
+            name.len() >= prefix.len() + suffix.len()
+                && name.starts_with(prefix)
+                && name.ends_with(suffix)
+        }
         None => name == pattern,
     };
     inventory
@@ -58,7 +69,9 @@ pub fn json_lines(path: &std::path::Path) -> Vec<serde_json::Value> {
     std::fs::read_to_string(path)
         .unwrap_or_default()
         .lines()
-        .map(|line| serde_json::from_str(line).unwrap_or_else(|err| panic!("not JSON ({err}): {line}")))
+        .map(|line| {
+            serde_json::from_str(line).unwrap_or_else(|err| panic!("not JSON ({err}): {line}"))
+        })
         .collect()
 }
 
@@ -66,7 +79,10 @@ pub fn json_lines(path: &std::path::Path) -> Vec<serde_json::Value> {
 pub fn wait_until(what: &str, limit: Duration, mut condition: impl FnMut() -> bool) {
     let started = Instant::now();
     while !condition() {
-        assert!(started.elapsed() < limit, "timed out after {limit:?} waiting until {what}");
+        assert!(
+            started.elapsed() < limit,
+            "timed out after {limit:?} waiting until {what}"
+        );
         std::thread::sleep(Duration::from_millis(50));
     }
 }
@@ -74,19 +90,41 @@ pub fn wait_until(what: &str, limit: Duration, mut condition: impl FnMut() -> bo
 /// Runs one skill, given as source, with a bot of its own on a fresh test server, and returns
 /// what it returned; a failing skill fails the test with the server's log.
 pub fn run_skill(username: &str, skill: &str, source: &str, limit: Duration) -> serde_json::Value {
-    run_skill_in(agent::bundled_server::World::Flat, username, skill, source, limit)
+    run_skill_in(
+        agent::bundled_server::World::Flat,
+        username,
+        skill,
+        source,
+        limit,
+    )
 }
 
 /// The same on the given world.
-pub fn run_skill_in(world: agent::bundled_server::World, username: &str, skill: &str, source: &str, limit: Duration) -> serde_json::Value {
+pub fn run_skill_in(
+    world: agent::bundled_server::World,
+    username: &str,
+    skill: &str,
+    source: &str,
+    limit: Duration,
+) -> serde_json::Value {
     let skills = tempfile::tempdir().unwrap();
     std::fs::write(skills.path().join(format!("{skill}.js")), source).unwrap();
-    let server = agent::bundled_server::BundledServer::start_in(&agent::bundled_server::BundledServer::default_dir(), world).unwrap();
+    let server = agent::bundled_server::BundledServer::start_in(
+        &agent::bundled_server::BundledServer::default_dir(),
+        world,
+    )
+    .unwrap();
     let runtime = runtime();
     let bot = std::sync::Arc::new(connect(&runtime, &server.address(), username));
-    let engine = engine::Engine::start(bot, engine::SkillLibrary::load_dir(skills.path()).unwrap()).unwrap();
+    let engine =
+        engine::Engine::start(bot, engine::SkillLibrary::load_dir(skills.path()).unwrap()).unwrap();
     let outcome = runtime.block_on(engine.run(skill, vec![], limit)).unwrap();
-    assert!(outcome.success, "{skill} failed: {:?}\nserver log:\n{}", outcome.error, server.log());
+    assert!(
+        outcome.success,
+        "{skill} failed: {:?}\nserver log:\n{}",
+        outcome.error,
+        server.log()
+    );
     outcome.result
 }
 
@@ -104,7 +142,12 @@ impl Serve {
     pub fn start(command: &[&str], server: &BundledServer, skills: &Path, extra: &[&str]) -> Serve {
         let mut child = Command::new(env!("CARGO_BIN_EXE_odyssey"))
             .args(command)
-            .args(["--server", &server.address(), "--skills", skills.to_str().unwrap()])
+            .args([
+                "--server",
+                &server.address(),
+                "--skills",
+                skills.to_str().unwrap(),
+            ])
             .args(extra)
             .stdin(Stdio::piped())
             .stdout(Stdio::piped())
@@ -115,19 +158,29 @@ impl Serve {
         let stdout = BufReader::new(child.stdout.take().unwrap());
         std::thread::spawn(move || {
             for line in stdout.lines().map_while(Result::ok) {
-                let value: Value = serde_json::from_str(&line).unwrap_or_else(|err| panic!("not JSON ({err}): {line}"));
+                let value: Value = serde_json::from_str(&line)
+                    .unwrap_or_else(|err| panic!("not JSON ({err}): {line}"));
                 if tx.send(value).is_err() {
                     return;
                 }
             }
         });
-        let ready = lines.recv_timeout(Duration::from_secs(60)).expect("odyssey serve printed a line");
+        let ready = lines
+            .recv_timeout(Duration::from_secs(60))
+            .expect("odyssey serve printed a line");
         assert_eq!(ready["event"], "ready");
-        Serve { child, stdin, lines, ready }
+        Serve {
+            child,
+            stdin,
+            lines,
+            ready,
+        }
     }
 
     pub fn next(&mut self) -> Value {
-        self.lines.recv_timeout(Duration::from_secs(60)).expect("odyssey serve printed a line")
+        self.lines
+            .recv_timeout(Duration::from_secs(60))
+            .expect("odyssey serve printed a line")
     }
 
     /// The next line with this event; others (e.g. `unchanged`) are skipped.
@@ -163,4 +216,3 @@ impl Drop for Serve {
         }
     }
 }
-

@@ -80,10 +80,20 @@ async function useThings(bot) {
 
 #[test]
 fn items_are_used_on_animals_blocks_and_water_and_fish_bite() {
-    let seen = run_skill_in(World::Generated { seed: 5 }, "farmer", "useThings", USE_THINGS, Duration::from_secs(240));
+    let seen = run_skill_in(
+        World::Generated { seed: 5 },
+        "farmer",
+        "useThings",
+        USE_THINGS,
+        Duration::from_secs(240),
+    );
     assert_eq!(seen["milk"], json!([1, 1]), "{seen}");
     let cows = seen["cows"].as_array().unwrap();
-    assert_eq!(cows[1].as_u64().unwrap(), cows[0].as_u64().unwrap() + 1, "a calf: {seen}");
+    assert_eq!(
+        cows[1].as_u64().unwrap(),
+        cows[0].as_u64().unwrap() + 1,
+        "a calf: {seen}"
+    );
     assert_eq!(cows[2], 0, "both wheat fed: {seen}");
     assert_eq!(seen["wool"], true, "{seen}");
     assert_eq!(seen["field"], json!(["farmland", "wheat"]), "{seen}");

@@ -5,7 +5,6 @@
 //! again on a fresh world after a lost round, the planner told how the last one went.
 //! Metrics: success, remaining health, time, language-model calls.
 
-
 use serde::{Deserialize, Serialize};
 use serde_json::json;
 
@@ -20,14 +19,38 @@ pub struct Task {
 }
 
 pub const TASKS: [Task; 8] = [
-    Task { name: "1 zombie", monsters: &[("zombie", 1)] },
-    Task { name: "1 skeleton", monsters: &[("skeleton", 1)] },
-    Task { name: "1 spider", monsters: &[("spider", 1)] },
-    Task { name: "1 zombified_piglin", monsters: &[("zombified_piglin", 1)] },
-    Task { name: "1 zombie, 1 skeleton", monsters: &[("zombie", 1), ("skeleton", 1)] },
-    Task { name: "1 zombie, 1 spider", monsters: &[("zombie", 1), ("spider", 1)] },
-    Task { name: "1 zombie, 1 skeleton, 1 spider", monsters: &[("zombie", 1), ("skeleton", 1), ("spider", 1)] },
-    Task { name: "3 zombie", monsters: &[("zombie", 3)] },
+    Task {
+        name: "1 zombie",
+        monsters: &[("zombie", 1)],
+    },
+    Task {
+        name: "1 skeleton",
+        monsters: &[("skeleton", 1)],
+    },
+    Task {
+        name: "1 spider",
+        monsters: &[("spider", 1)],
+    },
+    Task {
+        name: "1 zombified_piglin",
+        monsters: &[("zombified_piglin", 1)],
+    },
+    Task {
+        name: "1 zombie, 1 skeleton",
+        monsters: &[("zombie", 1), ("skeleton", 1)],
+    },
+    Task {
+        name: "1 zombie, 1 spider",
+        monsters: &[("zombie", 1), ("spider", 1)],
+    },
+    Task {
+        name: "1 zombie, 1 skeleton, 1 spider",
+        monsters: &[("zombie", 1), ("skeleton", 1), ("spider", 1)],
+    },
+    Task {
+        name: "3 zombie",
+        monsters: &[("zombie", 3)],
+    },
 ];
 
 const NOT_EMULATED: [&str; 2] = [
@@ -42,7 +65,10 @@ const SUMMON_RADIUS: u32 = 5;
 const KILL_SECONDS: u32 = 120;
 
 pub fn task_named(name: &str) -> Option<Task> {
-    TASKS.iter().copied().find(|task| task.name.replace(", ", "+").replace(' ', "-") == name)
+    TASKS
+        .iter()
+        .copied()
+        .find(|task| task.name.replace(", ", "+").replace(' ', "-") == name)
 }
 
 #[derive(Clone, Debug)]
@@ -100,13 +126,26 @@ pub struct Results {
 /// What the planner is asked to prepare.
 fn goal(setup: &Setup, task: &Task, last: Option<&Round>) -> String {
     let base = match setup.llm {
-        Some(_) => format!("get the weapons and armour to defeat {} in a closed arena", task.name),
+        Some(_) => format!(
+            "get the weapons and armour to defeat {} in a closed arena",
+            task.name
+        ),
         // The embedded planner plans items: one weapon that kills each of these in a few hits.
         None => "craft a stone sword".to_string(),
     };
-    match last.and_then(|round| round.critique.as_deref().map(|critique| (critique, &round.equipment))) {
-        Some((critique, equipment)) if equipment.is_empty() => format!("{base} (the last round, with no equipment: {critique})"),
-        Some((critique, equipment)) => format!("{base} (the last round, with {}: {critique})", equipment.join(", ")),
+    match last.and_then(|round| {
+        round
+            .critique
+            .as_deref()
+            .map(|critique| (critique, &round.equipment))
+    }) {
+        Some((critique, equipment)) if equipment.is_empty() => {
+            format!("{base} (the last round, with no equipment: {critique})")
+        }
+        Some((critique, equipment)) => format!(
+            "{base} (the last round, with {}: {critique})",
+            equipment.join(", ")
+        ),
         None => base,
     }
 }
@@ -114,9 +153,18 @@ fn goal(setup: &Setup, task: &Task, last: Option<&Round>) -> String {
 /// The arena, the monsters, the fight.
 fn finale(task: &Task) -> Vec<(String, Vec<serde_json::Value>)> {
     let (height, radius, y) = ARENA;
-    let mut steps = vec![("combatEnv".to_string(), vec![json!(height), json!(radius), json!(y)]), ("equipArmor".to_string(), vec![])];
+    let mut steps = vec![
+        (
+            "combatEnv".to_string(),
+            vec![json!(height), json!(radius), json!(y)],
+        ),
+        ("equipArmor".to_string(), vec![]),
+    ];
     for (monster, count) in task.monsters {
-        steps.push(("summonMob".into(), vec![json!(count), json!(SUMMON_RADIUS), json!(monster)]));
+        steps.push((
+            "summonMob".into(),
+            vec![json!(count), json!(SUMMON_RADIUS), json!(monster)],
+        ));
     }
     for (monster, count) in task.monsters {
         for _ in 0..*count {
@@ -127,32 +175,84 @@ fn finale(task: &Task) -> Vec<(String, Vec<serde_json::Value>)> {
 }
 
 fn is_equipment(item: &str) -> bool {
-    ["_sword", "_axe", "_helmet", "_chestplate", "_leggings", "_boots", "shield", "bow", "arrow"].iter().any(|kind| item.ends_with(kind))
+    [
+        "_sword",
+        "_axe",
+        "_helmet",
+        "_chestplate",
+        "_leggings",
+        "_boots",
+        "shield",
+        "bow",
+        "arrow",
+    ]
+    .iter()
+    .any(|kind| item.ends_with(kind))
 }
 
-async fn round(options: &Options, task: &Task, seed: i64, number: usize, last: Option<&Round>) -> anyhow::Result<Round> {
+async fn round(
+    options: &Options,
+    task: &Task,
+    seed: i64,
+    number: usize,
+    last: Option<&Round>,
+) -> anyhow::Result<Round> {
     let goal = goal(&options.suite.setup, task, last);
-    let mut run_options = options.suite.setup.run_options(Some(&goal), Mode::LongTerm, seed, 12, options.suite.limit);
+    let mut run_options =
+        options
+            .suite
+            .setup
+            .run_options(Some(&goal), Mode::LongTerm, seed, 12, options.suite.limit);
     run_options.finale = finale(task);
     let summary = crate::run::run(run_options).await?;
     let kills: Vec<(String, bool)> = summary
         .finale
         .iter()
         .filter(|outcome| outcome.skill == "killMob")
-        .zip(task.monsters.iter().flat_map(|(monster, count)| std::iter::repeat_n(*monster, *count as usize)))
-        .map(|(outcome, monster)| (monster.to_string(), outcome.success && outcome.result == json!(true)))
+        .zip(
+            task.monsters
+                .iter()
+                .flat_map(|(monster, count)| std::iter::repeat_n(*monster, *count as usize)),
+        )
+        .map(|(outcome, monster)| {
+            (
+                monster.to_string(),
+                outcome.success && outcome.result == json!(true),
+            )
+        })
         .collect();
     let expected: u32 = task.monsters.iter().map(|(_, count)| count).sum();
     // A bot that died respawns with full health: its deaths, not its health, say it lost.
-    let won = kills.len() == expected as usize && kills.iter().all(|(_, killed)| *killed) && summary.deaths == 0;
-    let set_up_error = summary.finale.iter().find(|outcome| !outcome.success).and_then(|outcome| outcome.error.as_ref());
+    let won = kills.len() == expected as usize
+        && kills.iter().all(|(_, killed)| *killed)
+        && summary.deaths == 0;
+    let set_up_error = summary
+        .finale
+        .iter()
+        .find(|outcome| !outcome.success)
+        .and_then(|outcome| outcome.error.as_ref());
     let critique = (!won).then(|| match set_up_error {
         Some(error) => format!("the fight could not be held: {}", error.message),
         None => {
-            let alive: Vec<&str> = kills.iter().filter(|(_, killed)| !killed).map(|(monster, _)| monster.as_str()).collect();
-            let alive = if alive.is_empty() { "none".into() } else { alive.join(", ") };
-            let died = if summary.deaths > 0 { "the bot died in the fight; " } else { "" };
-            format!("{died}health {:.0}/20 at the end; still alive: {alive}", summary.final_health)
+            let alive: Vec<&str> = kills
+                .iter()
+                .filter(|(_, killed)| !killed)
+                .map(|(monster, _)| monster.as_str())
+                .collect();
+            let alive = if alive.is_empty() {
+                "none".into()
+            } else {
+                alive.join(", ")
+            };
+            let died = if summary.deaths > 0 {
+                "the bot died in the fight; "
+            } else {
+                ""
+            };
+            format!(
+                "{died}health {:.0}/20 at the end; still alive: {alive}",
+                summary.final_health
+            )
         }
     });
     Ok(Round {
@@ -162,17 +262,41 @@ async fn round(options: &Options, task: &Task, seed: i64, number: usize, last: O
         seconds: summary.play_seconds(),
         llm_calls: summary.llm_calls,
         kills,
-        equipment: summary.final_inventory.keys().filter(|item| is_equipment(item)).cloned().collect(),
+        equipment: summary
+            .final_inventory
+            .keys()
+            .filter(|item| is_equipment(item))
+            .cloned()
+            .collect(),
         critique,
     })
 }
 
-pub async fn run(options: &Options, progress: impl FnMut(super::Step<'_, TaskRun>)) -> anyhow::Result<Results> {
+pub async fn run(
+    options: &Options,
+    progress: impl FnMut(super::Step<'_, TaskRun>),
+) -> anyhow::Result<Results> {
     let seeds = options.suite.seeds();
-    let runs = super::each_run(&options.suite.tasks, &seeds, |task: Task| task.name, |task, seed| rounds(options, task, seed), progress).await?;
-    let summary = options.suite.tasks.iter().map(|task| summarize(task.name, &runs)).collect();
+    let runs = super::each_run(
+        &options.suite.tasks,
+        &seeds,
+        |task: Task| task.name,
+        |task, seed| rounds(options, task, seed),
+        progress,
+    )
+    .await?;
+    let summary = options
+        .suite
+        .tasks
+        .iter()
+        .map(|task| summarize(task.name, &runs))
+        .collect();
     Ok(Results {
-        provenance: options.suite.setup.provenance("long-term planning: combat tasks (Odyssey)", seeds, &NOT_EMULATED),
+        provenance: options.suite.setup.provenance(
+            "long-term planning: combat tasks (Odyssey)",
+            seeds,
+            &NOT_EMULATED,
+        ),
         rounds: options.rounds.max(1),
         runs,
         summary,
@@ -182,20 +306,35 @@ pub async fn run(options: &Options, progress: impl FnMut(super::Step<'_, TaskRun
 /// Rounds until one is won or the rounds allowed are spent.
 async fn rounds(options: &Options, task: Task, seed: i64) -> anyhow::Result<TaskRun> {
     let mut rounds: Vec<Round> = Vec::new();
-    while rounds.len() < options.rounds.max(1) && !rounds.last().is_some_and(|round| round.success) {
+    while rounds.len() < options.rounds.max(1) && !rounds.last().is_some_and(|round| round.success)
+    {
         let next = round(options, &task, seed, rounds.len() + 1, rounds.last()).await?;
         rounds.push(next);
     }
-    Ok(TaskRun { task: task.name.into(), seed, success: rounds.last().is_some_and(|round| round.success), rounds })
+    Ok(TaskRun {
+        task: task.name.into(),
+        seed,
+        success: rounds.last().is_some_and(|round| round.success),
+        rounds,
+    })
 }
 
 pub fn summarize(task: &str, runs: &[TaskRun]) -> TaskSummary {
     let mine: Vec<&TaskRun> = runs.iter().filter(|run| run.task == task).collect();
     let won: Vec<&TaskRun> = mine.iter().copied().filter(|run| run.success).collect();
-    let minutes: Vec<f64> = won.iter().map(|run| run.rounds.iter().map(|round| round.seconds).sum::<f64>() / 60.0).collect();
+    let minutes: Vec<f64> = won
+        .iter()
+        .map(|run| run.rounds.iter().map(|round| round.seconds).sum::<f64>() / 60.0)
+        .collect();
     let (mean_minutes, std_minutes) = super::mean_std(&minutes);
-    let health: Vec<f64> = won.iter().filter_map(|run| run.rounds.last()).map(|round| f64::from(round.health)).collect();
-    let per_run = |value: fn(&TaskRun) -> f64| super::mean(&mine.iter().map(|run| value(run)).collect::<Vec<_>>()).unwrap_or(0.0);
+    let health: Vec<f64> = won
+        .iter()
+        .filter_map(|run| run.rounds.last())
+        .map(|round| f64::from(round.health))
+        .collect();
+    let per_run = |value: fn(&TaskRun) -> f64| {
+        super::mean(&mine.iter().map(|run| value(run)).collect::<Vec<_>>()).unwrap_or(0.0)
+    };
     TaskSummary {
         task: task.into(),
         runs: mine.len(),
@@ -203,19 +342,31 @@ pub fn summarize(task: &str, runs: &[TaskRun]) -> TaskSummary {
         mean_health: super::mean(&health),
         mean_minutes,
         std_minutes,
-        mean_llm_calls: per_run(|run| run.rounds.iter().map(|round| round.llm_calls).sum::<usize>() as f64),
+        mean_llm_calls: per_run(|run| {
+            run.rounds
+                .iter()
+                .map(|round| round.llm_calls)
+                .sum::<usize>() as f64
+        }),
         mean_rounds: per_run(|run| run.rounds.len() as f64),
     }
 }
 
 /// Task, success rate, remaining health, time, LLM calls, rounds.
 pub fn markdown(results: &Results) -> String {
-    let mut out = String::from("| Task | Success | Health left | Time (min) | LLM calls | Rounds |\n|---|---|---|---|---|---|\n");
+    let mut out = String::from(
+        "| Task | Success | Health left | Time (min) | LLM calls | Rounds |\n|---|---|---|---|---|---|\n",
+    );
     for row in &results.summary {
         let rate = super::success_rate(row.successes, row.runs);
-        let health = row.mean_health.map_or("-".into(), |health| format!("{health:.1}"));
+        let health = row
+            .mean_health
+            .map_or("-".into(), |health| format!("{health:.1}"));
         let time = super::format_mean_std(row.mean_minutes, row.std_minutes);
-        out.push_str(&format!("| {} | {rate:.1}% | {health} | {time} | {:.1} | {:.1} |\n", row.task, row.mean_llm_calls, row.mean_rounds));
+        out.push_str(&format!(
+            "| {} | {rate:.1}% | {health} | {time} | {:.1} | {:.1} |\n",
+            row.task, row.mean_llm_calls, row.mean_rounds
+        ));
     }
     out.push_str(&format!("at most {} round(s) per run\n", results.rounds));
     out.push_str(&super::footnote(&results.provenance));
@@ -228,21 +379,35 @@ mod tests {
 
     #[test]
     fn the_fight_summons_every_monster_before_killing_each() {
-        let steps: Vec<String> = finale(&TASKS[7]).into_iter().map(|(skill, args)| format!("{skill}{args:?}")).collect();
+        let steps: Vec<String> = finale(&TASKS[7])
+            .into_iter()
+            .map(|(skill, args)| format!("{skill}{args:?}"))
+            .collect();
         assert_eq!(steps[0], "combatEnv[Number(10), Number(15), Number(100)]");
-        assert_eq!(&steps[1..], [
-            "equipArmor[]",
-            "summonMob[Number(3), Number(5), String(\"zombie\")]",
-            "killMob[String(\"zombie\"), Number(120)]",
-            "killMob[String(\"zombie\"), Number(120)]",
-            "killMob[String(\"zombie\"), Number(120)]",
-        ]);
-        assert_eq!(task_named("1-zombie+1-spider").map(|task| task.name), Some("1 zombie, 1 spider"));
+        assert_eq!(
+            &steps[1..],
+            [
+                "equipArmor[]",
+                "summonMob[Number(3), Number(5), String(\"zombie\")]",
+                "killMob[String(\"zombie\"), Number(120)]",
+                "killMob[String(\"zombie\"), Number(120)]",
+                "killMob[String(\"zombie\"), Number(120)]",
+            ]
+        );
+        assert_eq!(
+            task_named("1-zombie+1-spider").map(|task| task.name),
+            Some("1 zombie, 1 spider")
+        );
     }
 
     #[test]
     fn a_lost_round_tells_the_next_plan_its_equipment_and_critique() {
-        let setup = Setup { server: None, llm: None, skills_dirs: vec![], embedding_model: None };
+        let setup = Setup {
+            server: None,
+            llm: None,
+            skills_dirs: vec![],
+            embedding_model: None,
+        };
         let lost = Round {
             round: 1,
             success: false,
@@ -251,14 +416,20 @@ mod tests {
             llm_calls: 0,
             kills: vec![("zombie".into(), false)],
             equipment: vec!["stone_sword".into()],
-            critique: Some("the bot died in the fight; health 20/20 at the end; still alive: zombie".into()),
+            critique: Some(
+                "the bot died in the fight; health 20/20 at the end; still alive: zombie".into(),
+            ),
         };
         assert_eq!(goal(&setup, &TASKS[7], None), "craft a stone sword");
         assert_eq!(
             goal(&setup, &TASKS[7], Some(&lost)),
             "craft a stone sword (the last round, with stone_sword: the bot died in the fight; health 20/20 at the end; still alive: zombie)"
         );
-        let won = Round { success: true, critique: None, ..lost };
+        let won = Round {
+            success: true,
+            critique: None,
+            ..lost
+        };
         assert_eq!(goal(&setup, &TASKS[7], Some(&won)), "craft a stone sword");
     }
 }

@@ -51,16 +51,32 @@ pub async fn run(options: &Options, mut report: impl FnMut(&Run)) -> anyhow::Res
     let seeds = super::seeds(options.runs, options.first_seed);
     let mut runs = Vec::new();
     for &seed in &seeds {
-        let mut run_options = options.setup.run_options(None, Mode::Explore, seed, options.iterations, options.task_limit);
+        let mut run_options = options.setup.run_options(
+            None,
+            Mode::Explore,
+            seed,
+            options.iterations,
+            options.task_limit,
+        );
         // The budget is the iterations; each task has its own time limit.
         run_options.max_ticks = None;
         let summary = crate::run::run(run_options).await?;
-        let run = Run { seed, progress: summary.progress, completed: summary.completed, failed: summary.failed, ended: summary.ended };
+        let run = Run {
+            seed,
+            progress: summary.progress,
+            completed: summary.completed,
+            failed: summary.failed,
+            ended: summary.ended,
+        };
         report(&run);
         runs.push(run);
     }
     Ok(Results {
-        provenance: options.setup.provenance("autonomous exploration (Odyssey)", seeds, &NOT_EMULATED),
+        provenance: options.setup.provenance(
+            "autonomous exploration (Odyssey)",
+            seeds,
+            &NOT_EMULATED,
+        ),
         iterations: options.iterations,
         runs,
     })
@@ -78,11 +94,23 @@ struct Means {
 
 /// The mean over runs of each curve at each iteration that every run reached.
 fn means(results: &Results) -> Vec<Means> {
-    let reached = results.runs.iter().map(|run| run.progress.len()).min().unwrap_or(0);
+    let reached = results
+        .runs
+        .iter()
+        .map(|run| run.progress.len())
+        .min()
+        .unwrap_or(0);
     (0..reached)
         .map(|i| {
             let n = results.runs.len() as f64;
-            let mean = |value: fn(&Progress) -> f64| results.runs.iter().map(|run| value(&run.progress[i])).sum::<f64>() / n;
+            let mean = |value: fn(&Progress) -> f64| {
+                results
+                    .runs
+                    .iter()
+                    .map(|run| value(&run.progress[i]))
+                    .sum::<f64>()
+                    / n
+            };
             Means {
                 iteration: i + 1,
                 items: mean(|p| p.distinct_items as f64),
@@ -100,11 +128,25 @@ pub fn markdown(results: &Results) -> String {
     let mut out = String::from(
         "| Iteration | Distinct items | Items crafted | Recipes unlocked | Advancements | Distance (blocks) |\n|---|---|---|---|---|---|\n",
     );
-    for Means { iteration, items, crafted, recipes, advancements, distance } in means(results) {
+    for Means {
+        iteration,
+        items,
+        crafted,
+        recipes,
+        advancements,
+        distance,
+    } in means(results)
+    {
         out.push_str(&format!("| {iteration} | {items:.1} | {crafted:.1} | {recipes:.1} | {advancements:.1} | {distance:.0} |\n"));
     }
     for run in &results.runs {
-        out.push_str(&format!("\nseed {}: done {}; failed {}; ended: {}", run.seed, run.completed.join(", "), run.failed.join(", "), run.ended));
+        out.push_str(&format!(
+            "\nseed {}: done {}; failed {}; ended: {}",
+            run.seed,
+            run.completed.join(", "),
+            run.failed.join(", "),
+            run.ended
+        ));
     }
     out.push('\n');
     out.push_str(&super::footnote(&results.provenance));
@@ -116,13 +158,24 @@ pub fn markdown(results: &Results) -> String {
 pub fn plot(results: &Results, path: &Path) -> anyhow::Result<()> {
     let root = SVGBackend::new(path, (1000, 500)).into_drawing_area();
     root.fill(&WHITE)?;
-    let caption = format!("Exploration: {} ({})", results.provenance.model, results.provenance.commit);
+    let caption = format!(
+        "Exploration: {} ({})",
+        results.provenance.model, results.provenance.commit
+    );
     let root = root.titled(&caption, ("sans-serif", 20))?;
     let (left, right) = root.split_horizontally(560);
-    let items: [(&str, fn(&Progress) -> usize, u32); 3] =
-        [("distinct items", |p| p.distinct_items, 2), ("items crafted", |p| p.crafted_items, 1), ("advancements", |p| p.advancements, 1)];
+    let items: [(&str, fn(&Progress) -> usize, u32); 3] = [
+        ("distinct items", |p| p.distinct_items, 2),
+        ("items crafted", |p| p.crafted_items, 1),
+        ("advancements", |p| p.advancements, 1),
+    ];
     panel(&left, results, "items", &items)?;
-    panel(&right, results, "recipes unlocked", &[("recipes unlocked", |p| p.recipes_unlocked, 2)])?;
+    panel(
+        &right,
+        results,
+        "recipes unlocked",
+        &[("recipes unlocked", |p| p.recipes_unlocked, 2)],
+    )?;
     root.present()?;
     Ok(())
 }
@@ -130,24 +183,54 @@ pub fn plot(results: &Results, path: &Path) -> anyhow::Result<()> {
 type Area<'a> = plotters::drawing::DrawingArea<SVGBackend<'a>, plotters::coord::Shift>;
 
 /// One chart of `measures` (name, value, line width), each run in its colour.
-fn panel(area: &Area, results: &Results, y_label: &str, measures: &[(&str, fn(&Progress) -> usize, u32)]) -> anyhow::Result<()> {
-    let longest = results.runs.iter().map(|run| run.progress.len()).max().unwrap_or(0).max(1);
+fn panel(
+    area: &Area,
+    results: &Results,
+    y_label: &str,
+    measures: &[(&str, fn(&Progress) -> usize, u32)],
+) -> anyhow::Result<()> {
+    let longest = results
+        .runs
+        .iter()
+        .map(|run| run.progress.len())
+        .max()
+        .unwrap_or(0)
+        .max(1);
     let points = || results.runs.iter().flat_map(|run| run.progress.iter());
-    let highest = points().flat_map(|p| measures.iter().map(move |(_, value, _)| value(p))).max().unwrap_or(0).max(1);
-    let mut chart = ChartBuilder::on(area).margin(15).x_label_area_size(40).y_label_area_size(50).build_cartesian_2d(0..longest, 0..highest + 1)?;
-    chart.configure_mesh().x_desc("iteration").y_desc(y_label).draw()?;
+    let highest = points()
+        .flat_map(|p| measures.iter().map(move |(_, value, _)| value(p)))
+        .max()
+        .unwrap_or(0)
+        .max(1);
+    let mut chart = ChartBuilder::on(area)
+        .margin(15)
+        .x_label_area_size(40)
+        .y_label_area_size(50)
+        .build_cartesian_2d(0..longest, 0..highest + 1)?;
+    chart
+        .configure_mesh()
+        .x_desc("iteration")
+        .y_desc(y_label)
+        .draw()?;
     for (index, run) in results.runs.iter().enumerate() {
         let colour = Palette99::pick(index).to_rgba();
         for (rank, (name, value, width)) in measures.iter().enumerate() {
             let style = colour.mix(1.0 - 0.3 * rank as f64).stroke_width(*width);
-            let curve: Vec<(usize, usize)> = std::iter::once((0, 0)).chain(run.progress.iter().map(|p| (p.iteration, value(p)))).collect();
+            let curve: Vec<(usize, usize)> = std::iter::once((0, 0))
+                .chain(run.progress.iter().map(|p| (p.iteration, value(p))))
+                .collect();
             chart
                 .draw_series(LineSeries::new(curve, style))?
                 .label(format!("seed {}: {name}", run.seed))
                 .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], style));
         }
     }
-    chart.configure_series_labels().position(SeriesLabelPosition::UpperLeft).background_style(WHITE.mix(0.8)).border_style(BLACK).draw()?;
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::UpperLeft)
+        .background_style(WHITE.mix(0.8))
+        .border_style(BLACK)
+        .draw()?;
     Ok(())
 }
 
@@ -157,19 +240,37 @@ mod tests {
 
     fn results() -> Results {
         let progress = |items: &[usize]| {
-            items.iter().enumerate().map(|(i, &n)| Progress {
-                iteration: i + 1,
-                distinct_items: n,
-                crafted_items: n / 2,
-                distance: 10.0 * (i + 1) as f64,
-                recipes_unlocked: 3 * n,
-                advancements: n / 3,
-                seconds: 0.0,
-            }).collect()
+            items
+                .iter()
+                .enumerate()
+                .map(|(i, &n)| Progress {
+                    iteration: i + 1,
+                    distinct_items: n,
+                    crafted_items: n / 2,
+                    distance: 10.0 * (i + 1) as f64,
+                    recipes_unlocked: 3 * n,
+                    advancements: n / 3,
+                    seconds: 0.0,
+                })
+                .collect()
         };
-        let run = |seed, items: &[usize]| Run { seed, progress: progress(items), completed: vec![], failed: vec![], ended: "budget".into() };
+        let run = |seed, items: &[usize]| Run {
+            seed,
+            progress: progress(items),
+            completed: vec![],
+            failed: vec![],
+            ended: "budget".into(),
+        };
         Results {
-            provenance: Provenance { benchmark: "b".into(), commit: "c".into(), server: "s".into(), model: "m".into(), seeds: vec![1, 2], skills: vec![], not_emulated: vec![] },
+            provenance: Provenance {
+                benchmark: "b".into(),
+                commit: "c".into(),
+                server: "s".into(),
+                model: "m".into(),
+                seeds: vec![1, 2],
+                skills: vec![],
+                not_emulated: vec![],
+            },
             iterations: 3,
             runs: vec![run(1, &[1, 3, 4]), run(2, &[2, 5])],
         }
@@ -178,7 +279,12 @@ mod tests {
     #[test]
     fn the_table_averages_the_iterations_every_run_reached() {
         let table = markdown(&results());
-        assert!(table.contains("| 1 | 1.5 | 0.5 | 4.5 | 0.0 | 10 |\n| 2 | 4.0 | 1.5 | 12.0 | 1.0 | 20 |\n\n"), "{table}");
+        assert!(
+            table.contains(
+                "| 1 | 1.5 | 0.5 | 4.5 | 0.0 | 10 |\n| 2 | 4.0 | 1.5 | 12.0 | 1.0 | 20 |\n\n"
+            ),
+            "{table}"
+        );
     }
 
     #[test]
@@ -187,7 +293,11 @@ mod tests {
         let path = dir.path().join("curves.svg");
         plot(&results(), &path).unwrap();
         let svg = std::fs::read_to_string(&path).unwrap();
-        assert!(svg.starts_with("<svg") && svg.contains("seed 2: distinct items"), "{}", &svg[..200.min(svg.len())]);
+        assert!(
+            svg.starts_with("<svg") && svg.contains("seed 2: distinct items"),
+            "{}",
+            &svg[..200.min(svg.len())]
+        );
         assert!(svg.matches("<polyline").count() >= 8, "{svg}");
         assert!(svg.contains("seed 1: recipes unlocked") && svg.contains("seed 1: advancements"));
     }

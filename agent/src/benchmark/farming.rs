@@ -25,14 +25,51 @@ pub struct Task {
 }
 
 pub const TASKS: [Task; 8] = [
-    Task { name: "collect seeds", goal: "collect wheat seeds", proof: Proof::Holds(&["wheat_seeds"]) },
-    Task { name: "hoe farmland", goal: "hoe farmland", proof: Proof::Near("farmland") },
-    Task { name: "shear sheep", goal: "shear a sheep", proof: Proof::Holds(&["white_wool"]) },
-    Task { name: "milk cow", goal: "milk a cow", proof: Proof::Holds(&["milk_bucket"]) },
-    Task { name: "cook meat", goal: "cook meat", proof: Proof::Holds(&["cooked_beef", "cooked_mutton", "cooked_porkchop", "cooked_chicken"]) },
-    Task { name: "obtain leather", goal: "obtain leather", proof: Proof::Holds(&["leather"]) },
-    Task { name: "make sugar", goal: "make sugar", proof: Proof::Holds(&["sugar"]) },
-    Task { name: "collect water", goal: "collect water", proof: Proof::Holds(&["water_bucket"]) },
+    Task {
+        name: "collect seeds",
+        goal: "collect wheat seeds",
+        proof: Proof::Holds(&["wheat_seeds"]),
+    },
+    Task {
+        name: "hoe farmland",
+        goal: "hoe farmland",
+        proof: Proof::Near("farmland"),
+    },
+    Task {
+        name: "shear sheep",
+        goal: "shear a sheep",
+        proof: Proof::Holds(&["white_wool"]),
+    },
+    Task {
+        name: "milk cow",
+        goal: "milk a cow",
+        proof: Proof::Holds(&["milk_bucket"]),
+    },
+    Task {
+        name: "cook meat",
+        goal: "cook meat",
+        proof: Proof::Holds(&[
+            "cooked_beef",
+            "cooked_mutton",
+            "cooked_porkchop",
+            "cooked_chicken",
+        ]),
+    },
+    Task {
+        name: "obtain leather",
+        goal: "obtain leather",
+        proof: Proof::Holds(&["leather"]),
+    },
+    Task {
+        name: "make sugar",
+        goal: "make sugar",
+        proof: Proof::Holds(&["sugar"]),
+    },
+    Task {
+        name: "collect water",
+        goal: "collect water",
+        proof: Proof::Holds(&["water_bucket"]),
+    },
 ];
 
 /// What the test server leaves out of these tasks' world.
@@ -42,7 +79,10 @@ const NOT_EMULATED: [&str; 2] = [
 ];
 
 pub fn task_named(name: &str) -> Option<Task> {
-    TASKS.iter().copied().find(|task| task.name.replace(' ', "-") == name)
+    TASKS
+        .iter()
+        .copied()
+        .find(|task| task.name.replace(' ', "-") == name)
 }
 
 pub type Options = super::Options<Task>;
@@ -78,12 +118,30 @@ pub struct Results {
     pub summary: Vec<TaskSummary>,
 }
 
-pub async fn run(options: &Options, progress: impl FnMut(super::Step<'_, TaskRun>)) -> anyhow::Result<Results> {
+pub async fn run(
+    options: &Options,
+    progress: impl FnMut(super::Step<'_, TaskRun>),
+) -> anyhow::Result<Results> {
     let seeds = options.seeds();
-    let runs = super::each_run(&options.tasks, &seeds, |task: Task| task.name, |task, seed| run_once(task, seed, options), progress).await?;
-    let summary = options.tasks.iter().map(|task| summarize(task.name, &runs)).collect();
+    let runs = super::each_run(
+        &options.tasks,
+        &seeds,
+        |task: Task| task.name,
+        |task, seed| run_once(task, seed, options),
+        progress,
+    )
+    .await?;
+    let summary = options
+        .tasks
+        .iter()
+        .map(|task| summarize(task.name, &runs))
+        .collect();
     Ok(Results {
-        provenance: options.setup.provenance("dynamic-immediate planning: farming tasks (Odyssey)", seeds, &NOT_EMULATED),
+        provenance: options.setup.provenance(
+            "dynamic-immediate planning: farming tasks (Odyssey)",
+            seeds,
+            &NOT_EMULATED,
+        ),
         limit_minutes: options.limit.as_secs_f64() / 60.0,
         runs,
         summary,
@@ -91,10 +149,18 @@ pub async fn run(options: &Options, progress: impl FnMut(super::Step<'_, TaskRun
 }
 
 async fn run_once(task: Task, seed: i64, options: &Options) -> anyhow::Result<TaskRun> {
-    let run_options = options.setup.run_options(Some(task.goal), Mode::Dynamic, seed, 24, options.limit);
+    let run_options =
+        options
+            .setup
+            .run_options(Some(task.goal), Mode::Dynamic, seed, 24, options.limit);
     let summary = crate::run::run(run_options).await?;
     let proven = match task.proof {
-        Proof::Holds(items) => items.iter().any(|item| summary.final_inventory.get(*item).is_some_and(|count| *count > 0)),
+        Proof::Holds(items) => items.iter().any(|item| {
+            summary
+                .final_inventory
+                .get(*item)
+                .is_some_and(|count| *count > 0)
+        }),
         Proof::Near(block) => summary.goal_met && summary.final_nearby_blocks.contains(block),
     };
     let seconds = summary.play_seconds();
@@ -111,7 +177,11 @@ async fn run_once(task: Task, seed: i64, options: &Options) -> anyhow::Result<Ta
 
 pub fn summarize(task: &str, runs: &[TaskRun]) -> TaskSummary {
     let mine: Vec<&TaskRun> = runs.iter().filter(|run| run.task == task).collect();
-    let minutes: Vec<f64> = mine.iter().filter(|run| run.success).map(|run| run.seconds / 60.0).collect();
+    let minutes: Vec<f64> = mine
+        .iter()
+        .filter(|run| run.success)
+        .map(|run| run.seconds / 60.0)
+        .collect();
     let (mean_minutes, std_minutes) = super::mean_std(&minutes);
     let calls: Vec<f64> = mine.iter().map(|run| run.llm_calls as f64).collect();
     TaskSummary {
@@ -130,7 +200,10 @@ pub fn markdown(results: &Results) -> String {
     for row in &results.summary {
         let rate = super::success_rate(row.successes, row.runs);
         let time = super::format_mean_std(row.mean_minutes, row.std_minutes);
-        out.push_str(&format!("| {} | {rate:.1}% | {time} | {:.1} |\n", row.task, row.mean_llm_calls));
+        out.push_str(&format!(
+            "| {} | {rate:.1}% | {time} | {:.1} |\n",
+            row.task, row.mean_llm_calls
+        ));
     }
     out.push_str(&format!("limit {} min\n", results.limit_minutes));
     out.push_str(&super::footnote(&results.provenance));
@@ -143,18 +216,32 @@ mod tests {
 
     #[test]
     fn every_goal_is_planned_to_a_skill_of_the_library() {
-        let (library, _) = graph::Library::load(&[std::path::PathBuf::from(graph::builtin::DIR)]).unwrap();
+        let (library, _) =
+            graph::Library::load(&[std::path::PathBuf::from(graph::builtin::DIR)]).unwrap();
         let graph = graph::SkillGraph::build(library).0;
         let retriever = crate::retrieval::Retriever::bm25_only(&graph);
         let mut empty = crate::observation::Observation::for_tests(&["grass_block"]);
         empty.inventory.clear();
         for task in TASKS {
             let mut planner = crate::planner::Planner::new(Mode::Dynamic, Some(task.goal.into()));
-            let past = crate::prompts::History { completed: &[], failed: &[], critique: None };
-            let rt = tokio::runtime::Builder::new_current_thread().build().unwrap();
-            let decision = rt.block_on(planner.next(None, &graph, &retriever, &empty, &past, &mut Vec::new()));
-            let crate::planner::Decision::Do(planned) = decision else { panic!("{}: {decision:?}", task.name) };
-            assert!(graph.skill(planned.skill.as_deref().unwrap()).is_some(), "{}", task.name);
+            let past = crate::prompts::History {
+                completed: &[],
+                failed: &[],
+                critique: None,
+            };
+            let rt = tokio::runtime::Builder::new_current_thread()
+                .build()
+                .unwrap();
+            let decision =
+                rt.block_on(planner.next(None, &graph, &retriever, &empty, &past, &mut Vec::new()));
+            let crate::planner::Decision::Do(planned) = decision else {
+                panic!("{}: {decision:?}", task.name)
+            };
+            assert!(
+                graph.skill(planned.skill.as_deref().unwrap()).is_some(),
+                "{}",
+                task.name
+            );
         }
     }
 }

@@ -68,26 +68,52 @@ pub struct Setup {
 }
 
 impl Setup {
-    pub fn provenance(&self, benchmark: &str, seeds: Vec<i64>, not_emulated: &[&str]) -> Provenance {
+    pub fn provenance(
+        &self,
+        benchmark: &str,
+        seeds: Vec<i64>,
+        not_emulated: &[&str],
+    ) -> Provenance {
         let server = match &self.server {
             Some(address) => format!("{address} (seeds unused: the server's own world)"),
-            None => format!("bundled test server (flying-squid, Minecraft 26.1), generated worlds of seeds {seeds:?}"),
+            None => format!(
+                "bundled test server (flying-squid, Minecraft 26.1), generated worlds of seeds {seeds:?}"
+            ),
         };
         Provenance {
             benchmark: benchmark.into(),
             commit: commit(),
             server,
-            model: self.llm.as_ref().map(|llm| format!("{} at {}", llm.model, llm.base_url)).unwrap_or_else(|| "none: the embedded planner".into()),
+            model: self
+                .llm
+                .as_ref()
+                .map(|llm| format!("{} at {}", llm.model, llm.base_url))
+                .unwrap_or_else(|| "none: the embedded planner".into()),
             seeds,
-            skills: self.skills_dirs.iter().map(|dir| dir.display().to_string()).collect(),
+            skills: self
+                .skills_dirs
+                .iter()
+                .map(|dir| dir.display().to_string())
+                .collect(),
             // A real server emulates everything.
-            not_emulated: if self.server.is_none() { not_emulated.iter().map(|gap| gap.to_string()).collect() } else { Vec::new() },
+            not_emulated: if self.server.is_none() {
+                not_emulated.iter().map(|gap| gap.to_string()).collect()
+            } else {
+                Vec::new()
+            },
         }
     }
 
     /// One agent run toward `goal` (exploring when `None`) on the world of `seed`, within
     /// `limit` of game time (20 ticks a second).
-    pub fn run_options(&self, goal: Option<&str>, mode: Mode, seed: i64, max_iterations: usize, limit: Duration) -> RunOptions {
+    pub fn run_options(
+        &self,
+        goal: Option<&str>,
+        mode: Mode,
+        seed: i64,
+        max_iterations: usize,
+        limit: Duration,
+    ) -> RunOptions {
         RunOptions {
             goal: goal.map(str::to_string),
             mode: if goal.is_none() { Mode::Explore } else { mode },
@@ -116,7 +142,10 @@ impl Setup {
 /// Where a suite is, for a progress bar or log lines.
 pub enum Step<'a, R> {
     /// A run of the task of this name on the world of this seed starts.
-    Starting { task: &'static str, seed: i64 },
+    Starting {
+        task: &'static str,
+        seed: i64,
+    },
     Finished(&'a R),
 }
 
@@ -135,7 +164,10 @@ where
     let mut runs = Vec::new();
     for &task in tasks {
         for &seed in seeds {
-            progress(Step::Starting { task: name(task), seed });
+            progress(Step::Starting {
+                task: name(task),
+                seed,
+            });
             let run = one(task, seed).await?;
             progress(Step::Finished(&run));
             runs.push(run);
@@ -146,7 +178,11 @@ where
 
 /// The share of `runs` that succeeded, in percent (0 without runs).
 pub fn success_rate(successes: usize, runs: usize) -> f64 {
-    if runs == 0 { 0.0 } else { 100.0 * successes as f64 / runs as f64 }
+    if runs == 0 {
+        0.0
+    } else {
+        100.0 * successes as f64 / runs as f64
+    }
 }
 
 /// The mean; `None` for no values.
@@ -161,7 +197,11 @@ pub fn mean_std(values: &[f64]) -> (Option<f64>, Option<f64>) {
     }
     let mean = values.iter().sum::<f64>() / values.len() as f64;
     let n = values.len();
-    let std = if n < 2 { 0.0 } else { (values.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (n - 1) as f64).sqrt() };
+    let std = if n < 2 {
+        0.0
+    } else {
+        (values.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (n - 1) as f64).sqrt()
+    };
     (Some(mean), Some(std))
 }
 
@@ -195,7 +235,10 @@ pub fn footnote(provenance: &Provenance) -> String {
 /// The commit of the checkout the binary sits in (`target/debug/odyssey`), when git can tell;
 /// `unknown` for a binary copied out of one.
 fn commit() -> String {
-    let Some(exe_dir) = std::env::current_exe().ok().and_then(|exe| exe.parent().map(PathBuf::from)) else {
+    let Some(exe_dir) = std::env::current_exe()
+        .ok()
+        .and_then(|exe| exe.parent().map(PathBuf::from))
+    else {
         return "unknown".into();
     };
     std::process::Command::new("git")

@@ -20,11 +20,31 @@ pub struct Task {
 
 /// Table 1's tasks, in its order.
 pub const TASKS: [Task; 5] = [
-    Task { name: "crafting table", goal: "craft a crafting table", item: "crafting_table" },
-    Task { name: "wooden tool", goal: "craft a wooden pickaxe", item: "wooden_pickaxe" },
-    Task { name: "stone tool", goal: "craft a stone pickaxe", item: "stone_pickaxe" },
-    Task { name: "iron tool", goal: "craft an iron pickaxe", item: "iron_pickaxe" },
-    Task { name: "diamond", goal: "obtain a diamond", item: "diamond" },
+    Task {
+        name: "crafting table",
+        goal: "craft a crafting table",
+        item: "crafting_table",
+    },
+    Task {
+        name: "wooden tool",
+        goal: "craft a wooden pickaxe",
+        item: "wooden_pickaxe",
+    },
+    Task {
+        name: "stone tool",
+        goal: "craft a stone pickaxe",
+        item: "stone_pickaxe",
+    },
+    Task {
+        name: "iron tool",
+        goal: "craft an iron pickaxe",
+        item: "iron_pickaxe",
+    },
+    Task {
+        name: "diamond",
+        goal: "obtain a diamond",
+        item: "diamond",
+    },
 ];
 
 /// The success-rate columns, in minutes.
@@ -68,16 +88,35 @@ pub struct Results {
 }
 
 pub fn task_named(name: &str) -> Option<Task> {
-    TASKS.iter().copied().find(|task| task.name.replace(' ', "-") == name)
+    TASKS
+        .iter()
+        .copied()
+        .find(|task| task.name.replace(' ', "-") == name)
 }
 
 /// Runs every task `runs` times, one at a time, each on a world of its own.
-pub async fn run(options: &Options, progress: impl FnMut(super::Step<'_, TaskRun>)) -> anyhow::Result<Results> {
+pub async fn run(
+    options: &Options,
+    progress: impl FnMut(super::Step<'_, TaskRun>),
+) -> anyhow::Result<Results> {
     let seeds = options.seeds();
-    let runs = super::each_run(&options.tasks, &seeds, |task: Task| task.name, |task, seed| run_once(task, seed, options), progress).await?;
-    let summary = options.tasks.iter().map(|task| summarize(task.name, &runs)).collect();
+    let runs = super::each_run(
+        &options.tasks,
+        &seeds,
+        |task: Task| task.name,
+        |task, seed| run_once(task, seed, options),
+        progress,
+    )
+    .await?;
+    let summary = options
+        .tasks
+        .iter()
+        .map(|task| summarize(task.name, &runs))
+        .collect();
     Ok(Results {
-        provenance: options.setup.provenance("programmatic tasks (Odyssey, Table 1)", seeds, &[]),
+        provenance: options
+            .setup
+            .provenance("programmatic tasks (Odyssey, Table 1)", seeds, &[]),
         limit_minutes: options.limit.as_secs_f64() / 60.0,
         runs,
         summary,
@@ -87,9 +126,15 @@ pub async fn run(options: &Options, progress: impl FnMut(super::Step<'_, TaskRun
 async fn run_once(task: Task, seed: i64, options: &Options) -> anyhow::Result<TaskRun> {
     // Enough iterations for a plan to be made again after a failure or two; the time limit
     // is what ends a run that does not get there.
-    let run_options = options.setup.run_options(Some(task.goal), Mode::LongTerm, seed, 12, options.limit);
+    let run_options =
+        options
+            .setup
+            .run_options(Some(task.goal), Mode::LongTerm, seed, 12, options.limit);
     let summary = crate::run::run(run_options).await?;
-    let made = summary.final_inventory.get(task.item).is_some_and(|count| *count > 0);
+    let made = summary
+        .final_inventory
+        .get(task.item)
+        .is_some_and(|count| *count > 0);
     let error = (!made).then(|| format!("ended without a {}: {}", task.item, summary.ended));
     Ok(TaskRun {
         task: task.name.into(),
@@ -106,25 +151,52 @@ async fn run_once(task: Task, seed: i64, options: &Options) -> anyhow::Result<Ta
 /// Mean and sample standard deviation of the successful runs' minutes, and the success rates.
 pub fn summarize(task: &str, runs: &[TaskRun]) -> TaskSummary {
     let mine: Vec<&TaskRun> = runs.iter().filter(|run| run.task == task).collect();
-    let minutes: Vec<f64> = mine.iter().filter(|run| run.success).map(|run| run.seconds / 60.0).collect();
+    let minutes: Vec<f64> = mine
+        .iter()
+        .filter(|run| run.success)
+        .map(|run| run.seconds / 60.0)
+        .collect();
     let (mean, std) = super::mean_std(&minutes);
     let success_within = CHECKPOINTS
         .iter()
         .map(|&limit| {
             let done = minutes.iter().filter(|&&m| m <= limit as f64).count();
-            (limit, if mine.is_empty() { 0.0 } else { done as f64 / mine.len() as f64 })
+            (
+                limit,
+                if mine.is_empty() {
+                    0.0
+                } else {
+                    done as f64 / mine.len() as f64
+                },
+            )
         })
         .collect();
-    TaskSummary { task: task.into(), runs: mine.len(), successes: minutes.len(), mean_minutes: mean, std_minutes: std, success_within }
+    TaskSummary {
+        task: task.into(),
+        runs: mine.len(),
+        successes: minutes.len(),
+        mean_minutes: mean,
+        std_minutes: std,
+        success_within,
+    }
 }
 
 /// Table 1's layout: task, time in minutes (mean ± std), success within 2, 5, 10, 15 minutes.
 pub fn markdown(results: &Results) -> String {
-    let mut out = String::from("| Task | Time (min) | 2min | 5min | 10min | 15min |\n|---|---|---|---|---|---|\n");
+    let mut out = String::from(
+        "| Task | Time (min) | 2min | 5min | 10min | 15min |\n|---|---|---|---|---|---|\n",
+    );
     for row in &results.summary {
         let time = super::format_mean_std(row.mean_minutes, row.std_minutes);
-        let rates: Vec<String> = CHECKPOINTS.iter().map(|m| format!("{:.1}%", 100.0 * row.success_within[m])).collect();
-        out.push_str(&format!("| {} | {time} | {} |\n", row.task, rates.join(" | ")));
+        let rates: Vec<String> = CHECKPOINTS
+            .iter()
+            .map(|m| format!("{:.1}%", 100.0 * row.success_within[m]))
+            .collect();
+        out.push_str(&format!(
+            "| {} | {time} | {} |\n",
+            row.task,
+            rates.join(" | ")
+        ));
     }
     out.push_str(&format!("limit {} min\n", results.limit_minutes));
     out.push_str(&super::footnote(&results.provenance));
@@ -136,12 +208,26 @@ mod tests {
     use super::*;
 
     fn run(task: &str, success: bool, minutes: f64) -> TaskRun {
-        TaskRun { task: task.into(), goal: String::new(), seed: 0, success, seconds: minutes * 60.0, iterations: 1, llm_calls: 0, error: None }
+        TaskRun {
+            task: task.into(),
+            goal: String::new(),
+            seed: 0,
+            success,
+            seconds: minutes * 60.0,
+            iterations: 1,
+            llm_calls: 0,
+            error: None,
+        }
     }
 
     #[test]
     fn summaries_count_successes_within_each_checkpoint() {
-        let runs = [run("diamond", true, 4.0), run("diamond", true, 8.0), run("diamond", false, 15.0), run("iron tool", true, 1.0)];
+        let runs = [
+            run("diamond", true, 4.0),
+            run("diamond", true, 8.0),
+            run("diamond", false, 15.0),
+            run("iron tool", true, 1.0),
+        ];
         let summary = summarize("diamond", &runs);
         assert_eq!((summary.runs, summary.successes), (3, 2));
         assert_eq!(summary.mean_minutes, Some(6.0));

@@ -27,7 +27,10 @@ pub enum Command {
 /// A viewer's `run` or `reload`, for the mode that carries them out.
 #[derive(Clone, Debug, PartialEq)]
 pub enum ViewerRequest {
-    Run { skill: String, args: Vec<serde_json::Value> },
+    Run {
+        skill: String,
+        args: Vec<serde_json::Value>,
+    },
     Reload,
 }
 
@@ -54,7 +57,13 @@ impl Inspector {
         };
         let command = match serde_json::from_str::<Command>(text) {
             Ok(command) => command,
-            Err(err) => return reply(None, None, Err(format!("not a command ({err}); {EXPECTED}"))),
+            Err(err) => {
+                return reply(
+                    None,
+                    None,
+                    Err(format!("not a command ({err}); {EXPECTED}")),
+                );
+            }
         };
         match command {
             Command::Stop { id } => {
@@ -66,18 +75,33 @@ impl Inspector {
                 reply(id, Some("stop"), outcome)
             }
             Command::Run { skill, args, id } => {
-                let outcome = self.request(ViewerRequest::Run { skill: skill.clone(), args }).map(|()| format!("{skill} is queued"));
+                let outcome = self
+                    .request(ViewerRequest::Run {
+                        skill: skill.clone(),
+                        args,
+                    })
+                    .map(|()| format!("{skill} is queued"));
                 reply(id, Some("run"), outcome)
             }
-            Command::Reload { id } => reply(id, Some("reload"), self.request(ViewerRequest::Reload).map(|()| "reloading".into())),
+            Command::Reload { id } => reply(
+                id,
+                Some("reload"),
+                self.request(ViewerRequest::Reload)
+                    .map(|()| "reloading".into()),
+            ),
         }
     }
 
     fn request(&self, request: ViewerRequest) -> Result<(), String> {
         let mode = self.shared.hello.lock().mode;
         match &*self.shared.requests.lock() {
-            Some(requests) => requests.send(request).map_err(|_| "the bot is shutting down".to_string()),
-            None => Err(format!("{} takes only stop; run and reload are for `odyssey serve --inspect`", mode.name())),
+            Some(requests) => requests
+                .send(request)
+                .map_err(|_| "the bot is shutting down".to_string()),
+            None => Err(format!(
+                "{} takes only stop; run and reload are for `odyssey serve --inspect`",
+                mode.name()
+            )),
         }
     }
 }

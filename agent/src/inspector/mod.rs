@@ -106,17 +106,33 @@ pub struct InspectError {
 
 impl Inspector {
     /// Binds the address and serves the page and the socket in the background.
-    pub async fn start(options: &InspectOptions, mode: InspectedMode, username: &str, server: &str) -> Result<Inspector, InspectError> {
+    pub async fn start(
+        options: &InspectOptions,
+        mode: InspectedMode,
+        username: &str,
+        server: &str,
+    ) -> Result<Inspector, InspectError> {
         let listener = tokio::net::TcpListener::bind(options.address)
             .await
-            .map_err(|source| InspectError { address: options.address, source })?;
-        let address = listener.local_addr().map_err(|source| InspectError { address: options.address, source })?;
+            .map_err(|source| InspectError {
+                address: options.address,
+                source,
+            })?;
+        let address = listener.local_addr().map_err(|source| InspectError {
+            address: options.address,
+            source,
+        })?;
         let (events, _) = broadcast::channel(VIEWER_BUFFER);
         let shared = Arc::new(Shared {
             events,
             history: parking_lot::Mutex::new(std::collections::VecDeque::with_capacity(REPLAYED)),
             seq: AtomicU64::new(0),
-            hello: parking_lot::Mutex::new(Hello { mode, username: username.into(), server: server.into(), skills: 0 }),
+            hello: parking_lot::Mutex::new(Hello {
+                mode,
+                username: username.into(),
+                server: server.into(),
+                skills: 0,
+            }),
             token: options.token.clone(),
             engine: parking_lot::Mutex::new(std::sync::Weak::new()),
             requests: parking_lot::Mutex::new(None),
@@ -125,7 +141,11 @@ impl Inspector {
         server::spawn(listener, inspector.clone());
         // Where to look, for a person and for scripts (the e2e tests read it); the token is
         // the viewer's to add, never written out.
-        let query = if options.token.is_some() { "?token=<the token>" } else { "" };
+        let query = if options.token.is_some() {
+            "?token=<the token>"
+        } else {
+            ""
+        };
         eprintln!("inspector: http://{address}/{query}");
         Ok(inspector)
     }
@@ -150,7 +170,10 @@ impl Inspector {
     /// The latest events, and the stream of those after them.
     fn join(&self) -> (Vec<Utf8Bytes>, broadcast::Receiver<Utf8Bytes>) {
         let history = self.shared.history.lock();
-        (history.iter().cloned().collect(), self.shared.events.subscribe())
+        (
+            history.iter().cloned().collect(),
+            self.shared.events.subscribe(),
+        )
     }
 
     /// Follows `engine` and `bot` from now on: their runs, plans, inventory and chat reach the
@@ -161,7 +184,10 @@ impl Inspector {
         let inventory_bot = bot.clone();
         engine.on_event(move |event| {
             inspector.publish(event);
-            let ended = matches!(event, engine::EngineEvent::SkillFinished { .. } | engine::EngineEvent::SkillFailed { .. });
+            let ended = matches!(
+                event,
+                engine::EngineEvent::SkillFinished { .. } | engine::EngineEvent::SkillFailed { .. }
+            );
             if ended && let Ok(items) = inventory_bot.inventory() {
                 inspector.publish(&AgentEvent::inventory(&items));
             }
@@ -172,7 +198,10 @@ impl Inspector {
         tokio::spawn(async move {
             loop {
                 match chat.recv().await {
-                    Ok(line) => inspector.publish(&AgentEvent::Chat { username: line.username, message: line.message }),
+                    Ok(line) => inspector.publish(&AgentEvent::Chat {
+                        username: line.username,
+                        message: line.message,
+                    }),
                     Err(broadcast::error::RecvError::Lagged(_)) => continue,
                     Err(broadcast::error::RecvError::Closed) => return,
                 }
@@ -194,8 +223,18 @@ impl Inspector {
             bot: &'a Hello,
             commands: &'a [&'a str],
         }
-        let commands: &[&str] = if self.shared.requests.lock().is_some() { &["run", "stop", "reload"] } else { &["stop"] };
-        stamped(&Greeting { bot: &self.shared.hello.lock(), commands }, 0)
+        let commands: &[&str] = if self.shared.requests.lock().is_some() {
+            &["run", "stop", "reload"]
+        } else {
+            &["stop"]
+        };
+        stamped(
+            &Greeting {
+                bot: &self.shared.hello.lock(),
+                commands,
+            },
+            0,
+        )
     }
 
     fn engine(&self) -> Option<Arc<Engine>> {
@@ -213,7 +252,10 @@ fn stamped(event: &impl Serialize, seq: u64) -> Utf8Bytes {
 }
 
 fn now_millis() -> u64 {
-    std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map(|since| since.as_millis() as u64).unwrap_or(0)
+    std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map(|since| since.as_millis() as u64)
+        .unwrap_or(0)
 }
 
 #[cfg(test)]

@@ -21,27 +21,58 @@ const STYLE: &str = include_str!("../../inspector/style.css");
 
 pub(super) fn spawn(listener: tokio::net::TcpListener, inspector: Inspector) {
     let app = axum::Router::new()
-        .route("/", get(|| async { page(INDEX, "text/html; charset=utf-8") }))
-        .route("/app.js", get(|| async { page(SCRIPT, "text/javascript; charset=utf-8") }))
-        .route("/style.css", get(|| async { page(STYLE, "text/css; charset=utf-8") }))
+        .route(
+            "/",
+            get(|| async { page(INDEX, "text/html; charset=utf-8") }),
+        )
+        .route(
+            "/app.js",
+            get(|| async { page(SCRIPT, "text/javascript; charset=utf-8") }),
+        )
+        .route(
+            "/style.css",
+            get(|| async { page(STYLE, "text/css; charset=utf-8") }),
+        )
         .route("/graph.json", get(graph_json))
         .route("/events", get(events))
-        .layer(axum::middleware::from_fn_with_state(inspector.clone(), guard))
+        .layer(axum::middleware::from_fn_with_state(
+            inspector.clone(),
+            guard,
+        ))
         .with_state(inspector);
     tokio::spawn(async move {
-        if let Err(err) = axum::serve(listener, app.into_make_service_with_connect_info::<SocketAddr>()).await {
+        if let Err(err) = axum::serve(
+            listener,
+            app.into_make_service_with_connect_info::<SocketAddr>(),
+        )
+        .await
+        {
             tracing::error!("the inspector stopped serving: {err}");
         }
     });
 }
 
 fn page(body: &'static str, content_type: &'static str) -> Response {
-    ([(header::CONTENT_TYPE, content_type), (header::CACHE_CONTROL, "no-store")], body).into_response()
+    (
+        [
+            (header::CONTENT_TYPE, content_type),
+            (header::CACHE_CONTROL, "no-store"),
+        ],
+        body,
+    )
+        .into_response()
 }
 
 #[derive(serde::Deserialize)]
 struct TokenQuery {
     token: Option<String>,
+}
+
+/// Whether `given` is the token, compared in constant time so that the time a refusal takes
+/// says nothing of how much of a guess was right.
+fn same_token(given: Option<&str>, token: &str) -> bool {
+    use subtle::ConstantTimeEq;
+    given.is_some_and(|given| bool::from(given.as_bytes().ct_eq(token.as_bytes())))
 }
 
 /// With a token, every request must carry it; without one, only loopback peers are served.
@@ -53,10 +84,16 @@ async fn guard(
     next: Next,
 ) -> Response {
     match &inspector.shared.token {
-        Some(token) if query.token.as_deref() != Some(token.as_str()) => {
-            (StatusCode::UNAUTHORIZED, "this inspector wants ?token=...\n").into_response()
-        }
-        None if !peer.ip().is_loopback() => (StatusCode::FORBIDDEN, "this inspector serves only loopback\n").into_response(),
+        Some(token) if !same_token(query.token.as_deref(), token) => (
+            StatusCode::UNAUTHORIZED,
+            "this inspector wants ?token=...\n",
+        )
+            .into_response(),
+        None if !peer.ip().is_loopback() => (
+            StatusCode::FORBIDDEN,
+            "this inspector serves only loopback\n",
+        )
+            .into_response(),
         _ => next.run(request).await,
     }
 }
@@ -64,10 +101,17 @@ async fn guard(
 async fn graph_json(State(inspector): State<Inspector>) -> Response {
     match inspector.engine() {
         Some(engine) => {
-            let json = engine.library().graph.export(ExportFormat::Json, &Selection::default());
+            let json = engine
+                .library()
+                .graph
+                .export(ExportFormat::Json, &Selection::default());
             ([(header::CONTENT_TYPE, "application/json")], json).into_response()
         }
-        None => (StatusCode::SERVICE_UNAVAILABLE, "no skills are loaded yet\n").into_response(),
+        None => (
+            StatusCode::SERVICE_UNAVAILABLE,
+            "no skills are loaded yet\n",
+        )
+            .into_response(),
     }
 }
 
@@ -100,6 +144,23 @@ async fn viewer(socket: WebSocket, inspector: Inspector) {
         };
         if sink.send(Message::Text(outgoing)).await.is_err() {
             return;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn only_the_whole_token_passes() {
+        assert!(super::same_token(Some("s3cret-token"), "s3cret-token"));
+        for wrong in [
+            Some("s3cret-tokem"),
+            Some("s3cret"),
+            Some("s3cret-token!"),
+            Some(""),
+            None,
+        ] {
+            assert!(!super::same_token(wrong, "s3cret-token"), "{wrong:?}");
         }
     }
 }

@@ -6,11 +6,15 @@ use tokio_tungstenite::tungstenite::Message;
 
 use super::{InspectOptions, InspectedMode, Inspector, ViewerRequest};
 
-type Socket = tokio_tungstenite::WebSocketStream<tokio_tungstenite::MaybeTlsStream<tokio::net::TcpStream>>;
+type Socket =
+    tokio_tungstenite::WebSocketStream<tokio_tungstenite::MaybeTlsStream<tokio::net::TcpStream>>;
 
 async fn start(mode: InspectedMode, token: Option<&str>) -> Inspector {
-    let options = InspectOptions::new("127.0.0.1:0".parse().unwrap(), token.map(str::to_string)).unwrap();
-    Inspector::start(&options, mode, "bot", "127.0.0.1:25565").await.unwrap()
+    let options =
+        InspectOptions::new("127.0.0.1:0".parse().unwrap(), token.map(str::to_string)).unwrap();
+    Inspector::start(&options, mode, "bot", "127.0.0.1:25565")
+        .await
+        .unwrap()
 }
 
 async fn connect(inspector: &Inspector, query: &str) -> Socket {
@@ -20,7 +24,9 @@ async fn connect(inspector: &Inspector, query: &str) -> Socket {
 
 async fn next_json(socket: &mut Socket) -> Value {
     loop {
-        let message = tokio::time::timeout(std::time::Duration::from_secs(30), socket.next()).await.expect("a message in time");
+        let message = tokio::time::timeout(std::time::Duration::from_secs(30), socket.next())
+            .await
+            .expect("a message in time");
         if let Message::Text(text) = message.expect("the socket is open").unwrap() {
             return serde_json::from_str(&text).unwrap();
         }
@@ -50,8 +56,14 @@ async fn a_viewer_is_greeted_then_gets_numbered_events() {
     inspector.publish(&json!({"type": "chat", "message": "one"}));
     inspector.publish(&json!({"type": "chat", "message": "two"}));
     let (one, two) = (next_json(&mut viewer).await, next_json(&mut viewer).await);
-    assert_eq!((one["message"].as_str(), two["message"].as_str()), (Some("one"), Some("two")));
-    assert_eq!(two["seq"].as_u64().unwrap(), one["seq"].as_u64().unwrap() + 1);
+    assert_eq!(
+        (one["message"].as_str(), two["message"].as_str()),
+        (Some("one"), Some("two"))
+    );
+    assert_eq!(
+        two["seq"].as_u64().unwrap(),
+        one["seq"].as_u64().unwrap() + 1
+    );
     assert!(one["time"].as_u64().unwrap() > 1_700_000_000_000);
 }
 
@@ -67,7 +79,11 @@ async fn a_late_viewer_first_gets_the_latest_events_once_each() {
     inspector.publish(&json!({"type": "test", "n": total}));
     let first = total - super::REPLAYED as u64;
     for n in first..=total {
-        assert_eq!(next_json(&mut viewer).await["n"], n, "replayed in order, then live, none twice");
+        assert_eq!(
+            next_json(&mut viewer).await["n"],
+            n,
+            "replayed in order, then live, none twice"
+        );
     }
 }
 
@@ -109,8 +125,15 @@ async fn a_viewer_that_never_reads_misses_events_and_is_told_how_many_while_othe
         }
     }
     assert!(dropped > 0, "the stalled viewer was told it missed events");
-    assert_eq!(received + dropped, EVENTS, "every event was either delivered or counted as dropped");
-    assert!(received <= EVENTS - dropped && received < EVENTS / 2, "received {received}: most were dropped, not queued");
+    assert_eq!(
+        received + dropped,
+        EVENTS,
+        "every event was either delivered or counted as dropped"
+    );
+    assert!(
+        received <= EVENTS - dropped && received < EVENTS / 2,
+        "received {received}: most were dropped, not queued"
+    );
 }
 
 #[tokio::test]
@@ -119,16 +142,44 @@ async fn commands_are_answered_and_those_a_mode_does_not_take_are_refused_with_w
     let mut viewer = connect(&inspector, "").await;
     next_json(&mut viewer).await;
     let reply = ask(&mut viewer, r#"{"command": "stop", "id": 7}"#).await;
-    assert_eq!((reply["id"].as_i64(), reply["command"].as_str(), reply["ok"].as_bool()), (Some(7), Some("stop"), Some(false)));
-    assert!(reply["message"].as_str().unwrap().contains("not connected"), "{reply}");
+    assert_eq!(
+        (
+            reply["id"].as_i64(),
+            reply["command"].as_str(),
+            reply["ok"].as_bool()
+        ),
+        (Some(7), Some("stop"), Some(false))
+    );
+    assert!(
+        reply["message"].as_str().unwrap().contains("not connected"),
+        "{reply}"
+    );
     let reply = ask(&mut viewer, r#"{"command": "run", "skill": "mineBlock"}"#).await;
     assert_eq!(reply["ok"], false);
-    assert!(reply["message"].as_str().unwrap().contains("exec takes only stop"), "{reply}");
+    assert!(
+        reply["message"]
+            .as_str()
+            .unwrap()
+            .contains("exec takes only stop"),
+        "{reply}"
+    );
     let reply = ask(&mut viewer, "dig please").await;
     assert_eq!(reply["ok"], false);
-    assert!(reply["message"].as_str().unwrap().starts_with("not a command"), "{reply}");
+    assert!(
+        reply["message"]
+            .as_str()
+            .unwrap()
+            .starts_with("not a command"),
+        "{reply}"
+    );
     let reply = ask(&mut viewer, r#"{"command": "fly"}"#).await;
-    assert!(reply["message"].as_str().unwrap().contains("unknown variant `fly`"), "{reply}");
+    assert!(
+        reply["message"]
+            .as_str()
+            .unwrap()
+            .contains("unknown variant `fly`"),
+        "{reply}"
+    );
 }
 
 #[tokio::test]
@@ -137,11 +188,31 @@ async fn run_and_reload_go_to_the_mode_that_takes_them() {
     let (requests, mut asked) = tokio::sync::mpsc::unbounded_channel();
     inspector.take_requests(requests);
     let mut viewer = connect(&inspector, "").await;
-    assert_eq!(next_json(&mut viewer).await["commands"], json!(["run", "stop", "reload"]));
-    let reply = ask(&mut viewer, r#"{"command": "run", "skill": "craftPlanks", "args": [4], "id": "a"}"#).await;
-    assert_eq!((reply["ok"].as_bool(), reply["id"].as_str()), (Some(true), Some("a")), "{reply}");
-    assert_eq!(asked.recv().await, Some(ViewerRequest::Run { skill: "craftPlanks".into(), args: vec![json!(4)] }));
-    assert_eq!(ask(&mut viewer, r#"{"command": "reload"}"#).await["ok"], true);
+    assert_eq!(
+        next_json(&mut viewer).await["commands"],
+        json!(["run", "stop", "reload"])
+    );
+    let reply = ask(
+        &mut viewer,
+        r#"{"command": "run", "skill": "craftPlanks", "args": [4], "id": "a"}"#,
+    )
+    .await;
+    assert_eq!(
+        (reply["ok"].as_bool(), reply["id"].as_str()),
+        (Some(true), Some("a")),
+        "{reply}"
+    );
+    assert_eq!(
+        asked.recv().await,
+        Some(ViewerRequest::Run {
+            skill: "craftPlanks".into(),
+            args: vec![json!(4)]
+        })
+    );
+    assert_eq!(
+        ask(&mut viewer, r#"{"command": "reload"}"#).await["ok"],
+        true
+    );
     assert_eq!(asked.recv().await, Some(ViewerRequest::Reload));
 }
 
@@ -158,7 +229,10 @@ async fn beyond_loopback_a_token_is_needed_and_then_every_request_must_carry_it(
     assert_eq!(status(page("?token=wrong")).await, 401);
     assert_eq!(status(page("?token=s3cret")).await, 200);
     let url = format!("ws://{}/events", inspector.address());
-    assert!(tokio_tungstenite::connect_async(url).await.is_err(), "the socket wants the token too");
+    assert!(
+        tokio_tungstenite::connect_async(url).await.is_err(),
+        "the socket wants the token too"
+    );
     let mut viewer = connect(&inspector, "?token=s3cret").await;
     assert_eq!(next_json(&mut viewer).await["type"], "hello");
 }
