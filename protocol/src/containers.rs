@@ -9,6 +9,10 @@ use crate::{BlockPos, Bot, ItemSlot, ProtocolError};
 
 /// Player slots every container window ends with (main inventory and hotbar).
 const PLAYER_SLOTS: usize = 36;
+/// Tries to open a container (each waits up to azalea's 5 s for the window).
+const OPEN_ATTEMPTS: usize = 2;
+/// Ticks between them.
+const REOPEN_TICKS: u32 = 10;
 
 /// The last contents seen of each container the bot opened, and which one is open now.
 #[derive(Default)]
@@ -32,15 +36,24 @@ impl Bot {
     pub async fn open_container(&self, pos: BlockPos) -> Result<usize, ProtocolError> {
         self.ensure_connected()?;
         self.close_window();
-        let handle = self
-            .client
-            .open_container_at(to_azalea(pos))
-            .await
-            .ok_or_else(|| {
-                ProtocolError::Container(format!(
-                    "the container at {pos} did not open (is it within reach?)"
-                ))
-            })?;
+        // Asked once more before giving up: a window closed just before (the same chest,
+        // reopened) can have the server's close arrive after the new open, and a loaded
+        // server can let the first interaction pass.
+        let mut handle = None;
+        for attempt in 0..OPEN_ATTEMPTS {
+            if attempt > 0 {
+                self.wait_ticks(REOPEN_TICKS).await?;
+            }
+            handle = self.client.open_container_at(to_azalea(pos)).await;
+            if handle.is_some() {
+                break;
+            }
+        }
+        let handle = handle.ok_or_else(|| {
+            ProtocolError::Container(format!(
+                "the container at {pos} did not open (is it within reach?)"
+            ))
+        })?;
         let size = handle
             .slots()
             .map(|slots| slots.len().saturating_sub(PLAYER_SLOTS))

@@ -64,7 +64,9 @@ fn an_observation_shows_the_chest_the_bot_filled_and_the_cow_beside_it() {
     assert!(
         text.contains("cobblestone x8")
             && text.contains("cow (")
-            && text.contains("Inventory (1/36 slots used): cobblestone x12"),
+            // One slot or two: where the server puts the four taken back varies with timing.
+            && (text.contains("Inventory (1/36 slots used): cobblestone x12")
+                || text.contains("Inventory (2/36 slots used): cobblestone x12")),
         "{text}"
     );
     let json = serde_json::to_value(&observation).unwrap();
