@@ -63,10 +63,7 @@ impl BundledServer {
         if let Some(dir) = std::env::var_os("ODYSSEY_TEST_SERVER_DIR") {
             return PathBuf::from(dir);
         }
-        let exe_dir = std::env::current_exe()
-            .ok()
-            .and_then(|exe| exe.parent().map(Path::to_path_buf))
-            .unwrap_or_default();
+        let exe_dir = crate::exe_dir().unwrap_or_default();
         exe_dir
             .ancestors()
             .map(|dir| dir.join("tests/server"))

@@ -69,10 +69,7 @@ impl Embedder {
             .map(|data| data.join("odyssey/models").join(MODEL_NAME))
             .into_iter()
             .collect();
-        if let Some(exe_dir) = std::env::current_exe()
-            .ok()
-            .and_then(|exe| exe.parent().map(Path::to_path_buf))
-        {
+        if let Some(exe_dir) = crate::exe_dir() {
             dirs.extend(
                 exe_dir
                     .ancestors()
@@ -80,16 +77,6 @@ impl Embedder {
             );
         }
         dirs
-    }
-
-    /// `locate`'s answer, or the first place searched (for loading to report as missing).
-    pub fn default_dir() -> PathBuf {
-        Self::locate(None).unwrap_or_else(|_| {
-            Self::search_path()
-                .into_iter()
-                .next()
-                .unwrap_or_else(|| PathBuf::from(MODEL_NAME))
-        })
     }
 
     /// Loads `config.json`, `tokenizer.json` and `model.safetensors` from `dir`.
@@ -317,14 +304,14 @@ mod tests {
     fn bundled() -> EmbeddingIndex {
         let (library, _) = graph::Library::load(&[PathBuf::from(graph::builtin::DIR)]).unwrap();
         let embedder =
-            Embedder::load(&Embedder::default_dir()).unwrap_or_else(|err| panic!("{err}"));
+            Embedder::load(&Embedder::locate(None).unwrap()).unwrap_or_else(|err| panic!("{err}"));
         EmbeddingIndex::new(embedder, &graph::SkillGraph::build(library).0, None).unwrap()
     }
 
     #[test]
     fn vectors_have_unit_length_and_similar_texts_are_closer() {
         let embedder =
-            Embedder::load(&Embedder::default_dir()).unwrap_or_else(|err| panic!("{err}"));
+            Embedder::load(&Embedder::locate(None).unwrap()).unwrap_or_else(|err| panic!("{err}"));
         let texts = ["chop down a tree", "cut wood from a tree", "cook a steak"].map(String::from);
         let vectors = embedder.embed(&texts).unwrap();
         let dot = |a: &[f32], b: &[f32]| a.iter().zip(b).map(|(x, y)| x * y).sum::<f32>();
@@ -356,7 +343,7 @@ mod tests {
         let graph = graph::SkillGraph::build(library.clone()).0;
         let dir = tempfile::tempdir().unwrap();
         let cache = dir.path().join("vectors.json");
-        let load = || Embedder::load(&Embedder::default_dir()).unwrap();
+        let load = || Embedder::load(&Embedder::locate(None).unwrap()).unwrap();
         let fresh = EmbeddingIndex::new(load(), &graph, Some(&cache)).unwrap();
         let again = EmbeddingIndex::new(load(), &graph, Some(&cache)).unwrap();
         let close = |a: &[f32], b: &[f32]| a.iter().zip(b).all(|(x, y)| (x - y).abs() < 1e-5);

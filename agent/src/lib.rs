@@ -24,6 +24,16 @@ pub mod run;
 pub mod serve;
 pub mod trace;
 
+/// The folder of the running binary: where odyssey looks, at run time, for what a checkout
+/// holds beside it (the test server, the embedding model, git's commit), no path of the build
+/// machine being compiled in.
+pub fn exe_dir() -> Option<std::path::PathBuf> {
+    std::env::current_exe()
+        .ok()?
+        .parent()
+        .map(std::path::Path::to_path_buf)
+}
+
 /// Where Microsoft accounts' tokens are cached: the user's cache folder
 /// (`~/.cache/odyssey/microsoft-accounts.json` on Linux), private to its owner.
 pub fn accounts_cache() -> std::path::PathBuf {

@@ -235,10 +235,7 @@ pub fn footnote(provenance: &Provenance) -> String {
 /// The commit of the checkout the binary sits in (`target/debug/odyssey`), when git can tell;
 /// `unknown` for a binary copied out of one.
 fn commit() -> String {
-    let Some(exe_dir) = std::env::current_exe()
-        .ok()
-        .and_then(|exe| exe.parent().map(PathBuf::from))
-    else {
+    let Some(exe_dir) = crate::exe_dir() else {
         return "unknown".into();
     };
     std::process::Command::new("git")
