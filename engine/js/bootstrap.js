@@ -1,32 +1,19 @@
 // Sets up the scope skills run in (`bot`, `Vec3`, the pathfinder goals) and closes every
 // other door: after this, skill code reaches the host only through the bot's methods.
 import * as ops from "ext:core/ops";
-// Every module is imported here and only here: on the QuickJS backend, deno_core's module
-// map mishandles import edges between extension modules other than the entry point's.
+// The entry module begins with an import of every plugin and two objects of them,
+// `capabilities` and `builtOnThem`, made by the engine from its list of capabilities
+// (engine/src/ops/mod.rs); the other modules are imported here. Every module is imported by
+// the entry module and only there: on the QuickJS backend, deno_core's module map mishandles
+// import edges between extension modules other than the entry point's.
 import { Vec3 } from "ext:odyssey/vec3.js";
 import * as items from "ext:odyssey/items.js";
 import { createBot } from "ext:odyssey/bot.js";
-import * as entity from "ext:odyssey/plugins/entity.js";
-import * as inventory from "ext:odyssey/plugins/inventory.js";
-import * as world from "ext:odyssey/plugins/world.js";
-import * as chat from "ext:odyssey/plugins/chat.js";
-import * as pathfinder from "ext:odyssey/plugins/pathfinder.js";
-import * as registry from "ext:odyssey/plugins/registry.js";
-import * as equipment from "ext:odyssey/plugins/equipment.js";
-import * as entities from "ext:odyssey/plugins/entities.js";
-import * as events from "ext:odyssey/plugins/events.js";
-import * as using from "ext:odyssey/plugins/using.js";
-import * as craft from "ext:odyssey/plugins/craft.js";
-import * as containers from "ext:odyssey/plugins/containers.js";
-import * as tool from "ext:odyssey/plugins/tool.js";
-import * as collectBlock from "ext:odyssey/plugins/collectBlock.js";
-import * as pvp from "ext:odyssey/plugins/pvp.js";
-import * as hawkEye from "ext:odyssey/plugins/hawkEye.js";
 import * as voyager from "ext:odyssey/voyager.js";
 
+const { pathfinder, events } = capabilities;
 const { goals, Movements } = pathfinder;
-const plugins = [registry, events, entity, inventory, equipment, entities, world, chat, pathfinder,
-  using, craft, containers, tool, collectBlock, pvp, hawkEye, voyager];
+const plugins = [...Object.values(capabilities), ...Object.values(builtOnThem), voyager];
 const bot = createBot(ops, plugins, { Vec3, goals, items });
 const botForVoyager = voyager.voyagerBot(bot);
 

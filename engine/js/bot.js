@@ -1,8 +1,6 @@
 // Builds the `bot` object that skills receive, one plugin per capability, as Mineflayer does.
 export function createBot(ops, plugins, shared) {
-  const bot = {
-    waitForTicks: (ticks) => ops.op_odyssey_wait_ticks(ticks),
-  };
+  const bot = {};
   for (const plugin of plugins) plugin.inject(bot, ops, shared);
   return bot;
 }

@@ -8,21 +8,20 @@ compile_error!(
 #[cfg(not(any(feature = "quickjs", feature = "v8")))]
 compile_error!("a JavaScript backend is needed: the `quickjs` (default) or `v8` feature");
 
-mod backend;
 mod events;
 pub mod fake_backend;
 mod js_modules;
 mod limits;
-mod ops;
+pub mod ops;
 mod outcome;
 mod registry;
 mod resolve;
 mod runtime;
 mod skills;
 
-pub use backend::BotBackend;
 pub use events::EngineEvent;
 pub use limits::{DEFAULT_MEMORY_MIB, Limits};
+pub use ops::BotBackend;
 pub use outcome::{RunOutcome, SkillError, SkillErrorKind};
 pub use resolve::ResolvedRun;
 pub use runtime::{Engine, EngineError};

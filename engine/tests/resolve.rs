@@ -3,7 +3,8 @@
 use std::sync::Arc;
 
 use engine::fake_backend::FakeBot;
-use engine::{BotBackend, Engine, SkillErrorKind};
+use engine::ops::prelude::*;
+use engine::{Engine, SkillErrorKind};
 use protocol::BlockPos;
 use serde_json::json;
 

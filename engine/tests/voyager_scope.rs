@@ -320,7 +320,7 @@ async function startFight(bot) {
 
 #[test]
 fn collect_block_walks_onto_a_dropped_item_and_waits_for_the_pickup() {
-    use engine::BotBackend;
+    use engine::ops::prelude::*;
     let skill = r#"
 async function pickUp(bot) {
   const drop = bot.nearestEntity((e) => e.name === "item");

@@ -9,7 +9,7 @@ use serde::Serialize;
 use tokio::sync::Notify;
 
 use crate::inventory::bare_name;
-use crate::{Bot, ProtocolError, Vec3};
+use crate::{Bot, ProtocolError, Vec3, WorldTime};
 
 /// Events kept for a listener that has not read them yet; older ones are dropped first.
 const QUEUE_LIMIT: usize = 1024;
@@ -53,16 +53,6 @@ pub enum BotEvent {
     End {
         reason: String,
     },
-}
-
-/// The world's clock, from the server's time updates.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "camelCase")]
-pub struct WorldTime {
-    /// Ticks since the world was made.
-    pub age: u64,
-    /// Ticks into the current day, 0-23999 (0 is sunrise, 6000 noon).
-    pub time_of_day: u64,
 }
 
 pub(crate) struct EventHub {
@@ -245,10 +235,5 @@ impl Bot {
         self.events
             .deaths
             .load(std::sync::atomic::Ordering::Relaxed)
-    }
-
-    /// The world's time, once the server has sent it.
-    pub fn time(&self) -> Option<WorldTime> {
-        *self.events.time.lock().expect("time lock")
     }
 }

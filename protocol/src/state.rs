@@ -1,7 +1,7 @@
-//! The bot's own state: where it is and looks, how healthy and fed it is, its game mode.
+//! The bot's own state: where it stands and looks, how healthy and fed it is, its game mode.
 
 use azalea::entity::metadata::{AirSupply, Health};
-use azalea::entity::{LookDirection, Physics};
+use azalea::entity::{LookDirection, Physics, Position};
 use azalea::local_player::{Hunger, LocalGameMode};
 use serde::Serialize;
 
@@ -30,6 +30,21 @@ pub struct SelfState {
 }
 
 impl Bot {
+    /// The bot's feet position.
+    pub fn position(&self) -> Result<Vec3, ProtocolError> {
+        self.ensure_connected()?;
+        let position = self
+            .client
+            .get_component::<Position>()
+            .map(|position| **position)
+            .ok_or_else(|| self.lost("the bot has no position"))?;
+        Ok(Vec3 {
+            x: position.x,
+            y: position.y,
+            z: position.z,
+        })
+    }
+
     pub fn state(&self) -> Result<SelfState, ProtocolError> {
         let position = self.position()?;
         let missing = |what| self.lost(format!("the bot has no {what}"));

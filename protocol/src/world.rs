@@ -1,32 +1,16 @@
-//! What the bot knows of the world: its position and the blocks in loaded chunks.
+//! What the bot knows of the world: the blocks and biomes of loaded chunks.
 
 use azalea::block::{BlockState, BlockTrait};
 use azalea::core::position::ChunkPos;
-use azalea::entity::Position;
 use azalea::registry::Registry;
 use azalea::registry::builtin::BlockKind;
 use azalea::world::find_blocks::find_blocks_in_chunk;
 use azalea::world::palette::Palette;
 
 use crate::inventory::bare_name;
-use crate::{BlockInfo, BlockPos, Bot, ProtocolError, Vec3};
+use crate::{BlockInfo, BlockPos, Bot, ProtocolError};
 
 impl Bot {
-    /// The bot's feet position.
-    pub fn position(&self) -> Result<Vec3, ProtocolError> {
-        self.ensure_connected()?;
-        let position = self
-            .client
-            .get_component::<Position>()
-            .map(|position| **position)
-            .ok_or_else(|| self.lost("the bot has no position"))?;
-        Ok(Vec3 {
-            x: position.x,
-            y: position.y,
-            z: position.z,
-        })
-    }
-
     /// The distinct names of the loaded blocks other than air within `dx`, `dy` and `dz`
     /// blocks of the bot's feet along each axis (a box, read under one lock).
     pub fn block_names_around(

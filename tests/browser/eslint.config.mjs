@@ -27,6 +27,12 @@ export default [
     },
   },
   {
+    // The entry module's first lines, which the engine writes from its capability list
+    // (engine/src/ops/mod.rs), define these before bootstrap.js.
+    files: ["engine/js/bootstrap.js"],
+    languageOptions: { globals: { capabilities: "readonly", builtOnThem: "readonly" } },
+  },
+  {
     // The page's ES modules (app.js and agent/inspector/modules/), run by the browser as they are.
     files: ["agent/inspector/**/*.js"],
     languageOptions: { sourceType: "module", globals: { ...globals.browser } },

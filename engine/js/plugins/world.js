@@ -1,4 +1,4 @@
-// Block queries and digging.
+// What the bot knows of the world: `blockAt`, `findBlocks` / `findBlock`, `bot.world`.
 
 export function inject(bot, ops, { Vec3 }) {
   bot.blockAt = (point) => {
@@ -62,31 +62,6 @@ export function inject(bot, ops, { Vec3 }) {
     const [position] = bot.findBlocks({ ...options, count: 1 });
     return position === undefined ? null : bot.blockAt(position);
   };
-
-  /** Places the held block against `faceVector` of `referenceBlock`, e.g. new Vec3(0, 1, 0). */
-  bot.placeBlock = async (referenceBlock, faceVector) => {
-    if (!referenceBlock || !referenceBlock.position) {
-      throw new TypeError("bot.placeBlock expects a reference block, e.g. bot.blockAt(position)");
-    }
-    await ops.op_odyssey_place_block(new Vec3(referenceBlock.position).floored(), faceName(faceVector));
-  };
-
-  bot.dig = async (block) => {
-    if (!block || !block.position) {
-      throw new TypeError("bot.dig expects a block, e.g. bot.blockAt(position)");
-    }
-    await ops.op_odyssey_dig(new Vec3(block.position).floored());
-  };
-}
-
-const FACES = { "0,-1,0": "down", "0,1,0": "up", "0,0,-1": "north", "0,0,1": "south", "-1,0,0": "west", "1,0,0": "east" };
-
-function faceName(vector) {
-  const face = vector && FACES[`${vector.x},${vector.y},${vector.z}`];
-  if (!face) {
-    throw new TypeError("placeBlock: the face must be a unit vector such as new Vec3(0, 1, 0)");
-  }
-  return face;
 }
 
 /** Mineflayer's getProperties(): numbers and booleans as such, other values as strings. */

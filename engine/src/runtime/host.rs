@@ -13,7 +13,7 @@ use tokio_util::sync::CancellationToken;
 
 use super::watchdog::{Alarm, Watchdog};
 use super::{CurrentRun, EngineError};
-use crate::ops::{Backend, RunScope};
+use crate::ops::{OpBot, RunScope};
 use crate::{
     BotBackend, Limits, LoadError, RunOutcome, SkillError, SkillErrorKind, SkillLibrary, js_modules,
 };
@@ -55,7 +55,7 @@ impl SkillHost {
         extension.esm_entry_point = Some(js_modules::ENTRY_POINT);
         let op_backend = backend.clone();
         extension.op_state_fn = Some(Box::new(move |state| {
-            state.put(Backend(op_backend));
+            state.put(OpBot(op_backend));
             state.put(RunScope::default());
         }));
         let mut runtime = JsRuntime::try_new(RuntimeOptions {
