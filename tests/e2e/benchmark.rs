@@ -1,5 +1,7 @@
 //! `odyssey bench tasks|farming|combat|explore` as a user runs them: the agent's embedded planner on
-//! fresh generated worlds; each results file parses back and names what it ran on.
+//! fresh worlds (the default, vanilla-like, for the crafting table's runs; the generated world
+//! where a test pins what that world holds); each results file parses back and names what it
+//! ran on.
 
 use agent::benchmark::{Provenance, combat, exploration, farming, programmatic};
 
@@ -43,6 +45,11 @@ fn the_programmatic_benchmark_writes_results_that_parse_back() {
         "crafting-table",
     ]);
     assert_named(&results.provenance, &[3]);
+    assert!(
+        results.provenance.server.contains("vanilla worlds"),
+        "the default world: {}",
+        results.provenance.server
+    );
     assert_eq!(results.runs.len(), 1);
     assert!(results.runs[0].success, "{:?}", results.runs[0]);
     assert_eq!(results.runs[0].llm_calls, 0);
@@ -73,6 +80,8 @@ fn the_programmatic_benchmark_runs_through_an_odyssey_format_library() {
         "3",
         "--tasks",
         "wooden-tool",
+        "--world",
+        "generated",
         "--skills",
         &primitives,
         "--skills",
@@ -90,6 +99,8 @@ fn the_programmatic_benchmark_runs_through_an_odyssey_format_library() {
 fn the_farming_benchmark_runs_its_tasks_and_names_what_the_server_leaves_out() {
     let (results, table): (farming::Results, _) = bench(&[
         "farming",
+        "--world",
+        "generated",
         "--runs",
         "1",
         "--first-seed",
@@ -137,6 +148,8 @@ fn the_exploration_benchmark_draws_its_curves() {
     let svg = dir.path().join("curves.svg");
     let (results, table): (exploration::Results, _) = bench(&[
         "explore",
+        "--world",
+        "generated",
         "--runs",
         "1",
         "--first-seed",
@@ -184,6 +197,8 @@ fn the_exploration_benchmark_draws_its_curves() {
 fn the_combat_benchmark_prepares_builds_the_arena_and_fights() {
     let (results, table): (combat::Results, _) = bench(&[
         "combat",
+        "--world",
+        "generated",
         "--runs",
         "1",
         "--first-seed",

@@ -22,7 +22,11 @@ struct Viewer {
 
 impl Viewer {
     fn connect(page: &str) -> Viewer {
-        let url = format!("{}events", page.replacen("http://", "ws://", 1));
+        Viewer::at(&format!("{}events", page.replacen("http://", "ws://", 1)))
+    }
+
+    /// A viewer of the WebSocket at `url` (`ws://HOST:PORT/events?...`).
+    fn at(url: &str) -> Viewer {
         let (socket, _) = tungstenite::connect(url).expect("the inspector takes WebSocket viewers");
         if let tungstenite::stream::MaybeTlsStream::Plain(stream) = socket.get_ref() {
             stream
@@ -214,6 +218,68 @@ fn serve_streams_runs_plans_inventory_chat_and_reloads_and_obeys_run_stop_and_re
         0,
         "the reloaded code ran"
     );
+}
+
+/// `serve --bots 2 --inspect`: one port, a stream of its own for each bot (`?bot=NAME`), and a
+/// viewer's commands go to the bot it watches.
+#[test]
+fn serve_with_two_bots_gives_each_its_own_stream_and_commands_on_one_port() {
+    let server = BundledServer::start().unwrap();
+    let skills = tempfile::tempdir().unwrap();
+    write(
+        skills.path(),
+        "whoami",
+        "async function whoami(bot) {\n  await bot.waitForTicks(2);\n  return bot.username;\n}\n",
+    );
+    let mut serve = Serve::start(
+        &["serve"],
+        &server,
+        skills.path(),
+        &[
+            "--bots",
+            "2",
+            "--username",
+            "pick",
+            "--inspect",
+            "127.0.0.1:0",
+        ],
+    );
+    let first = serve.ready["inspector"].as_str().unwrap().to_string();
+    let second = serve.next_event("ready");
+    assert_eq!(second["bot"], "pick2", "{second}");
+    assert_eq!(
+        second["inspector"],
+        format!("{first}?bot=pick2"),
+        "{second}"
+    );
+
+    let socket = first.replacen("http://", "ws://", 1);
+    let mut watching_second = Viewer::at(&format!("{socket}events?bot=pick2"));
+    let hello = watching_second.until("hello", |_| true);
+    assert_eq!(hello["username"], "pick2", "{hello}");
+    assert_eq!(hello["bots"], json!(["pick1", "pick2"]), "{hello}");
+    let mut watching_first = Viewer::connect(&first);
+    assert_eq!(watching_first.until("hello", |_| true)["username"], "pick1");
+
+    // Each viewer's run is its bot's, and each stream shows only its bot's runs: the first
+    // finished run the first viewer sees is pick1's, though pick2's ran before it.
+    let reply = watching_second.command(json!({"command": "run", "skill": "whoami"}));
+    assert_eq!(reply["ok"], true, "{reply}");
+    let finished = watching_second.until("skill_finished", about_skill("whoami"));
+    assert_eq!(finished["result"], "pick2", "{finished}");
+    assert_eq!(serve.next_event("run")["bot"], "pick2");
+    watching_first.command(json!({"command": "run", "skill": "whoami"}));
+    let finished = watching_first.until("skill_finished", about_skill("whoami"));
+    assert_eq!(finished["result"], "pick1", "{finished}");
+
+    let (status, body) = runtime().block_on(async {
+        let response = reqwest::get(format!("{first}graph.json?bot=nobody"))
+            .await
+            .unwrap();
+        (response.status().as_u16(), response.text().await.unwrap())
+    });
+    assert_eq!(status, 404, "{body}");
+    assert!(body.contains("pick1, pick2"), "{body}");
 }
 
 #[test]

@@ -1,7 +1,7 @@
 // The WebSocket at /events: connecting, reconnecting with backoff while the header counts down,
 // and sending commands.
 
-import { TOKEN_QUERY } from './token.js';
+import { REQUEST_QUERY } from './token.js';
 import { state } from './state.js';
 import { $ } from './dom.js';
 import { short } from './format.js';
@@ -26,7 +26,7 @@ export function connect() {
   clearTimeout(reconnectTimer);
   clearInterval(countdownTimer);
   setConnection('connecting');
-  const url = new URL('events' + TOKEN_QUERY, location.href);
+  const url = new URL('events' + REQUEST_QUERY, location.href);
   url.protocol = location.protocol === 'https:' ? 'wss:' : 'ws:';
   let ws;
   try {

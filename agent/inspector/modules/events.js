@@ -9,6 +9,7 @@ import { eventTime, markStarted, markEnded } from './running.js';
 import { renderInventory } from './inventory.js';
 import { loadGraph, graphLoading } from './graph-loading.js';
 import { logEvent } from './log.js';
+import { showBots } from './controls.js';
 
 // The bot replays its latest events to each viewer that connects, so a page that reconnects
 // gets some it has seen: those (the same seq at the same time) are applied again, to rebuild
@@ -34,6 +35,7 @@ export function onEvent(event) {
       state.hello = event;
       $('mode').textContent = event.mode || '–';
       $('username').textContent = event.username || '–';
+      showBots(event.bots, event.username);
       $('server').textContent = event.server || '–';
       if (typeof event.skills === 'number' && !state.model) $('skill-count').textContent = String(event.skills);
       state.commands = Array.isArray(event.commands) ? event.commands : null;

@@ -1,7 +1,7 @@
 // Fetching graph.json, again until it comes: a bot may serve the page before its skills are
 // loaded.
 
-import { TOKEN_QUERY } from './token.js';
+import { REQUEST_QUERY } from './token.js';
 import { state } from './state.js';
 import { $, h } from './dom.js';
 import { setModel } from './graph.js';
@@ -18,7 +18,7 @@ export async function loadGraph() {
   clearTimeout(graphRetry);
   graphLoading = true;
   try {
-    const response = await fetch(new URL('graph.json' + TOKEN_QUERY, location.href), { cache: 'no-store' });
+    const response = await fetch(new URL('graph.json' + REQUEST_QUERY, location.href), { cache: 'no-store' });
     if (!response.ok) throw new Error('HTTP ' + response.status + ' ' + (await response.text()).trim());
     const json = await response.json();
     if (mine !== graphRequest) return;

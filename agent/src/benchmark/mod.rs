@@ -43,7 +43,7 @@ pub struct Provenance {
 pub struct Options<T> {
     pub tasks: Vec<T>,
     pub runs: usize,
-    /// Run `i` of every task plays on the generated world of seed `first_seed + i`.
+    /// Run `i` of every task plays on the world of seed `first_seed + i`.
     pub first_seed: i64,
     /// Game time one run may take; a run still going after it fails.
     pub limit: Duration,
@@ -64,9 +64,9 @@ pub fn seeds(runs: usize, first: i64) -> Vec<i64> {
 /// Where and with what the runs play.
 #[derive(Clone, Debug)]
 pub struct Setup {
-    /// `None`: each run gets a bundled test server on the generated world of its seed.
+    /// `None`: each run gets a bundled test server on the world of its seed.
     pub server: Option<String>,
-    /// The bundled server's world for each run (`generated` or `vanilla`), from its seed.
+    /// The bundled server's world for each run (`vanilla`, the default, or `generated`), from its seed.
     pub world: String,
     pub llm: Option<LlmClient>,
     pub skills_dirs: Vec<PathBuf>,

@@ -55,7 +55,7 @@ impl BenchCommand {
 #[derive(clap::Subcommand)]
 pub enum BenchSuite {
     /// The paper's five programmatic tasks (crafting table, wooden, stone and iron tool,
-    /// diamond), each from an empty inventory on fresh generated worlds, through the agent:
+    /// diamond), each from an empty inventory on fresh worlds, through the agent:
     /// time and success rate within 2, 5, 10 and 15 minutes, as Table 1 shows them.
     Tasks {
         /// Only these tasks (crafting-table, wooden-tool, stone-tool, iron-tool, diamond); all by default.
@@ -146,14 +146,15 @@ fn merge_files<R: crate::benchmark::merge::Mergeable>(
 /// What every benchmark suite takes.
 #[derive(clap::Args)]
 pub struct BenchArgs {
-    /// Runs per task; run i plays on the generated world of seed FIRST_SEED + i.
+    /// Runs per task; run i plays on the bundled server's world of seed FIRST_SEED + i.
     #[arg(long, default_value_t = 5)]
     pub runs: usize,
     #[arg(long, default_value_t = 1)]
     pub first_seed: i64,
-    /// The bundled server's world for each run, from the run's seed: generated (flat grass,
-    /// the ores squeezed into 32 blocks of rock) or vanilla (vanilla's terrain and ore heights).
-    #[arg(long, default_value = "generated", value_parser = ["generated", "vanilla"])]
+    /// The bundled server's world for each run, from the run's seed: vanilla (vanilla 26.1's
+    /// terrain, caves, lava and ore heights: finding the ores is part of the task, as in the
+    /// paper) or generated (flat grass, the ores squeezed into 32 blocks of rock).
+    #[arg(long, default_value = "vanilla", value_parser = ["vanilla", "generated"])]
     pub world: String,
     /// A 26.1 server where the bot is op, instead of a bundled test server per run (each run
     /// then starts with respawnAndClear).

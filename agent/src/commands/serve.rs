@@ -467,8 +467,8 @@ pub async fn serve(options: ServeOptions) -> Result<(), ExecError> {
             requests.queue_up(request, skill);
         }
     }
-    // The inspector follows the first bot.
-    let inspector = crate::commands::exec::inspect(
+    // One inspector address for the process; each bot has its own stream there (`?bot=NAME`).
+    let first = crate::commands::exec::inspect(
         options.inspect.as_ref(),
         InspectedMode::Serve,
         &names[0],
@@ -477,31 +477,50 @@ pub async fn serve(options: ServeOptions) -> Result<(), ExecError> {
         &sessions[0].bot,
     )
     .await?;
-    if let Some(inspector) = &inspector {
-        forward_viewers(inspector, router.bots[0].clone());
-    }
+    let inspectors: Vec<Option<Arc<Inspector>>> = sessions
+        .iter()
+        .zip(router.bots.iter())
+        .enumerate()
+        .map(|(index, (session, requests))| {
+            let inspector = first.as_ref().map(|first| {
+                if index == 0 {
+                    first.clone()
+                } else {
+                    let inspector = first.for_bot(&requests.bot);
+                    inspector.attach(session.engine.clone(), session.bot.clone());
+                    inspector
+                }
+            })?;
+            forward_viewers(&inspector, requests.clone());
+            Some(Arc::new(inspector))
+        })
+        .collect();
     forward_stdin(router.clone());
     forward_sighup(router.clone());
 
-    let inspector_url = inspector
-        .as_ref()
-        .map(|inspector| format!("http://{}/", inspector.address()));
-    let inspector = inspector.map(Arc::new);
+    let several = sessions.len() > 1;
+    let inspector_url = |index: usize, bot: &str| {
+        first.as_ref().map(|first| match several {
+            true if index > 0 => format!("http://{}/?bot={bot}", first.address()),
+            _ => format!("http://{}/", first.address()),
+        })
+    };
     let mut bots = tokio::task::JoinSet::new();
-    for (index, (session, requests)) in sessions.into_iter().zip(router.bots.iter()).enumerate() {
+    let served = sessions.into_iter().zip(router.bots.iter()).zip(inspectors);
+    for (index, ((session, requests), inspector)) in served.enumerate() {
         requests.print(Note::Ready {
             server: &place.address,
             username: &requests.bot,
             entity_id: session.entity_id(),
             skills,
             watching: options.watch,
-            inspector: inspector_url.clone().filter(|_| index == 0),
+            inspector: inspector_url(index, &requests.bot),
         });
         let served = Served {
             place: place.clone(),
             options: options.clone(),
             requests: requests.clone(),
-            inspector: inspector.clone().filter(|_| index == 0),
+            inspector,
         };
         bots.spawn(async move {
             let result = served.serve(session).await;

@@ -104,11 +104,15 @@ struct Hello {
     skills: usize,
 }
 
-/// The live inspector: the listening server, the event stream, and the engine it controls.
+/// The live inspector of one bot: the event stream, and the engine it controls. The bots of
+/// one process (`serve --bots N`) share the listening server; a viewer picks one with
+/// `?bot=NAME` (the first when it names none).
 #[derive(Clone)]
 pub struct Inspector {
     shared: Arc<Shared>,
     address: SocketAddr,
+    /// Every bot's inspector on this address, the first one first.
+    bots: Arc<parking_lot::RwLock<Vec<Inspector>>>,
 }
 
 struct Shared {
@@ -166,7 +170,13 @@ impl Inspector {
             engine: parking_lot::Mutex::new(std::sync::Weak::new()),
             requests: parking_lot::Mutex::new(None),
         });
-        let inspector = Inspector { shared, address };
+        let bots = Arc::new(parking_lot::RwLock::new(Vec::new()));
+        let inspector = Inspector {
+            shared,
+            address,
+            bots,
+        };
+        inspector.bots.write().push(inspector.clone());
         server::spawn(listener, inspector.clone());
         // Where to look, for a person and for scripts (the e2e tests read it); the token is
         // the viewer's to add, never written out.
@@ -177,6 +187,65 @@ impl Inspector {
         };
         eprintln!("inspector: http://{address}/{query}");
         Ok(inspector)
+    }
+
+    /// An inspector for another bot of this process, on the same address: viewers reach it
+    /// with `?bot=USERNAME`.
+    pub fn for_bot(&self, username: &str) -> Inspector {
+        let hello = self.shared.hello.lock().clone();
+        let (events, _) = broadcast::channel(VIEWER_BUFFER);
+        let inspector = Inspector {
+            shared: Arc::new(Shared {
+                events,
+                history: parking_lot::Mutex::new(std::collections::VecDeque::with_capacity(
+                    REPLAYED,
+                )),
+                seq: AtomicU64::new(0),
+                hello: parking_lot::Mutex::new(Hello {
+                    username: username.into(),
+                    skills: 0,
+                    ..hello
+                }),
+                token: self.shared.token.clone(),
+                origins: self.shared.origins.clone(),
+                engine: parking_lot::Mutex::new(std::sync::Weak::new()),
+                requests: parking_lot::Mutex::new(None),
+            }),
+            address: self.address,
+            bots: self.bots.clone(),
+        };
+        self.bots.write().push(inspector.clone());
+        inspector
+    }
+
+    /// The inspector of the bot named `username` (`None`: the first), or why there is none.
+    fn pick(&self, username: Option<&str>) -> Result<Inspector, String> {
+        let found = {
+            let bots = self.bots.read();
+            match username {
+                None => bots.first().cloned(),
+                Some(username) => bots
+                    .iter()
+                    .find(|bot| bot.shared.hello.lock().username == username)
+                    .cloned(),
+            }
+        };
+        found.ok_or_else(|| {
+            format!(
+                "no bot {:?} here: the bots are {}",
+                username.unwrap_or_default(),
+                self.usernames().join(", ")
+            )
+        })
+    }
+
+    /// The names of the bots this address serves, the first one first.
+    fn usernames(&self) -> Vec<String> {
+        self.bots
+            .read()
+            .iter()
+            .map(|bot| bot.shared.hello.lock().username.clone())
+            .collect()
     }
 
     /// The address it listens on (the port chosen when 0 was asked for).
@@ -243,7 +312,8 @@ impl Inspector {
         *self.shared.requests.lock() = Some(requests);
     }
 
-    /// A viewer's first message: the bot, and the commands this mode takes.
+    /// A viewer's first message: the bot, the commands this mode takes, and every bot the
+    /// address serves.
     fn hello(&self) -> Utf8Bytes {
         #[derive(Serialize)]
         #[serde(tag = "type", rename = "hello")]
@@ -251,16 +321,20 @@ impl Inspector {
             #[serde(flatten)]
             bot: &'a Hello,
             commands: &'a [&'a str],
+            bots: Vec<String>,
         }
         let commands: &[&str] = if self.shared.requests.lock().is_some() {
             &["run", "stop", "reload"]
         } else {
             &["stop"]
         };
+        // Before this bot's hello is locked: the names are read from every bot's, this one's too.
+        let bots = self.usernames();
         stamped(
             &Greeting {
                 bot: &self.shared.hello.lock(),
                 commands,
+                bots,
             },
             0,
         )

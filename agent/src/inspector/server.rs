@@ -213,7 +213,24 @@ async fn guard(
     }
 }
 
-async fn graph_json(State(inspector): State<Inspector>) -> Response {
+/// `?bot=NAME`: which bot of the process a request is about (the first when none is named).
+#[derive(serde::Deserialize)]
+struct BotQuery {
+    bot: Option<String>,
+}
+
+/// The inspector of the bot the request names, or the answer that there is no such bot.
+fn picked(inspector: &Inspector, query: &BotQuery) -> Result<Inspector, Response> {
+    inspector
+        .pick(query.bot.as_deref())
+        .map_err(|why| (StatusCode::NOT_FOUND, format!("{why}\n")).into_response())
+}
+
+async fn graph_json(State(inspector): State<Inspector>, Query(query): Query<BotQuery>) -> Response {
+    let inspector = match picked(&inspector, &query) {
+        Ok(inspector) => inspector,
+        Err(refused) => return refused,
+    };
     match inspector.engine() {
         Some(engine) => {
             let json = engine
@@ -230,8 +247,15 @@ async fn graph_json(State(inspector): State<Inspector>) -> Response {
     }
 }
 
-async fn events(State(inspector): State<Inspector>, upgrade: WebSocketUpgrade) -> Response {
-    upgrade.on_upgrade(move |socket| viewer(socket, inspector))
+async fn events(
+    State(inspector): State<Inspector>,
+    Query(query): Query<BotQuery>,
+    upgrade: WebSocketUpgrade,
+) -> Response {
+    match picked(&inspector, &query) {
+        Ok(inspector) => upgrade.on_upgrade(move |socket| viewer(socket, inspector)),
+        Err(refused) => refused,
+    }
 }
 
 /// One viewer: its own hello, the latest events, then every event, and its commands answered. A viewer that
