@@ -2,8 +2,8 @@ skill({
   category: "primitive",
   description: "Mines `count` blocks of any of `names`, exploring when none is within 32 " +
     "blocks: down (digging) while the bot is above y `below` and the way down goes on (bedrock " +
-    "or a shallower world stops it), otherwise sideways, up to a " +
-    "minute each time. Chats what it mined once at the end; returns how many it mined.",
+    "or a shallower world stops it; where the way down is shut, it steps aside and tries " +
+    "again), otherwise sideways, up to a minute each time. Chats what it mined once at the end; returns how many it mined.",
 });
 async function exploreAndMine(bot, names, count = 1, below = Infinity) {
   const ids = names.map((name) => {
@@ -14,15 +14,27 @@ async function exploreAndMine(bot, names, count = 1, below = Infinity) {
   const directions = [new Vec3(1, 0, 0), new Vec3(0, 0, 1), new Vec3(-1, 0, 0), new Vec3(0, 0, -1)];
   const minedNames = new Set();
   let mined = 0;
-  // Down to `below` first, unless the way down stops (bedrock, or the floor of a world
-  // shallower than vanilla's): then across, from wherever that is.
+  // Down to `below` first, unless the way down stops at the floor (bedrock, or the bottom of
+  // a world shallower than vanilla's): then across, from wherever that is. On real terrain
+  // the way down can be shut where the bot stands (lava or water below, a cave floor the
+  // pathfinder finds no way through): it steps aside and tries again, a few times.
   let floor = false;
+  let blocked = 0;
+  const find = () => bot.findBlock({ matching: ids, maxDistance: 32 });
   for (let attempt = 0; mined < count && attempt < count + 4; attempt++) {
     const startY = bot.entity.position.y;
     const down = startY > below && !floor;
     const direction = down ? new Vec3(0, -1, 0) : directions[attempt % directions.length];
-    const found = await exploreUntil(bot, direction, 60, () => bot.findBlock({ matching: ids, maxDistance: 32 }));
-    if (down && bot.entity.position.y > startY - 2) floor = true;
+    let found = await exploreUntil(bot, direction, 60, find);
+    if (!found && down && bot.entity.position.y > startY - 2) {
+      const under = bot.blockAt(bot.entity.position.offset(0, -1, 0));
+      if (under?.name === "bedrock" || startY <= bot.game.minY + 5 || ++blocked > 3) {
+        floor = true;
+      } else {
+        found = await exploreUntil(bot, directions[blocked % directions.length], 10, find);
+        attempt--; // stepping aside is not an attempt of its own
+      }
+    }
     // A minute of digging down is some 80 blocks: vanilla's deep ores are further below the
     // surface than that, so a miss on the way down is not the end.
     if (!found && !(down && !floor)) break;

@@ -2,14 +2,18 @@ skill({
   category: "primitive",
   description: "Walks in `direction` (a Vec3 of -1, 0 and 1; down digs) for up to `maxTime` " +
     "seconds, checking `callback` every second; stops as soon as it returns something truthy " +
-    "and returns that, or null when time runs out.",
+    "and returns that, or null when time runs out or the pathfinder finds no way on from where " +
+    "the bot stands.",
 });
 async function exploreUntil(bot, direction, maxTime = 60, callback = () => null) {
   const found = await callback();
   if (found) return found;
   const deadline = Date.now() + maxTime * 1000;
   const step = new Vec3(direction.x, direction.y, direction.z);
-  while (Date.now() < deadline) {
+  // A goal the pathfinder gives up on twice from the same spot is a way that is shut (lava,
+  // water, a wall of bedrock): the rest of the time would be spent standing there.
+  let stuck = 0;
+  while (Date.now() < deadline && stuck < 2) {
     const here = bot.entity.position.floored();
     const goal = step.x === 0 && step.z === 0
       // Never into the bedrock floor (vanilla's is uneven from minY up to minY + 4).
@@ -25,6 +29,7 @@ async function exploreUntil(bot, direction, maxTime = 60, callback = () => null)
       }
       if (!bot.pathfinder.isMoving()) break;
     }
+    stuck = bot.entity.position.floored().distanceTo(here) < 1 ? stuck + 1 : 0;
   }
   bot.pathfinder.stop();
   return null;

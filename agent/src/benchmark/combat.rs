@@ -200,15 +200,14 @@ async fn round(
     last: Option<&Round>,
 ) -> anyhow::Result<Round> {
     let goal = goal(&options.suite.setup, task, last);
-    let mut run_options =
+    let run_options =
         options
             .suite
             .setup
             .run_options(Some(&goal), Mode::LongTerm, seed, 12, options.suite.limit);
-    run_options.finale = finale(task);
-    let summary = crate::play::run(run_options).await?;
-    let kills: Vec<(String, bool)> = summary
-        .finale
+    let (summary, hooks) = options.suite.setup.play(run_options, finale(task)).await?;
+    let kills: Vec<(String, bool)> = hooks
+        .finale_runs
         .iter()
         .filter(|outcome| outcome.skill == "killMob")
         .zip(
@@ -228,8 +227,8 @@ async fn round(
     let won = kills.len() == expected as usize
         && kills.iter().all(|(_, killed)| *killed)
         && summary.deaths == 0;
-    let set_up_error = summary
-        .finale
+    let set_up_error = hooks
+        .finale_runs
         .iter()
         .find(|outcome| !outcome.success)
         .and_then(|outcome| outcome.error.as_ref());

@@ -11,8 +11,26 @@ use plotters::prelude::*;
 use serde::{Deserialize, Serialize};
 
 use super::{Provenance, Setup};
-use crate::play::Progress;
 use crate::play::prompts::Mode;
+
+/// Totals after one iteration, counted from the run's start.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Progress {
+    pub iteration: usize,
+    /// Distinct items the inventory has held.
+    pub distinct_items: usize,
+    /// Distinct items the skills crafted ("I crafted N X" in their chat).
+    pub crafted_items: usize,
+    /// Blocks travelled.
+    pub distance: f64,
+    /// Recipes in the player's recipe book, as the server reports them.
+    #[serde(default)]
+    pub recipes_unlocked: usize,
+    /// Advancements the player has made, as the server reports them.
+    #[serde(default)]
+    pub advancements: usize,
+    pub seconds: f64,
+}
 
 /// What exploration cannot show here.
 const NOT_EMULATED: [&str; 3] = [
@@ -106,10 +124,10 @@ async fn explore(options: &Options, seed: i64) -> anyhow::Result<Run> {
     );
     // The budget is the iterations; each task has its own time limit.
     run_options.max_ticks = None;
-    let summary = crate::play::run(run_options).await?;
+    let (summary, hooks) = options.setup.play(run_options, Vec::new()).await?;
     Ok(Run {
         seed,
-        progress: summary.progress,
+        progress: hooks.progress,
         completed: summary.completed,
         failed: summary.failed,
         ended: summary.ended,

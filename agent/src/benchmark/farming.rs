@@ -170,7 +170,7 @@ async fn run_once(task: Task, seed: i64, options: &Options) -> anyhow::Result<Ta
         options
             .setup
             .run_options(Some(task.goal), Mode::Dynamic, seed, 24, options.limit);
-    let summary = crate::play::run(run_options).await?;
+    let (summary, hooks) = options.setup.play(run_options, Vec::new()).await?;
     let proven = match task.proof {
         Proof::Holds(items) => items.iter().any(|item| {
             summary
@@ -178,7 +178,7 @@ async fn run_once(task: Task, seed: i64, options: &Options) -> anyhow::Result<Ta
                 .get(*item)
                 .is_some_and(|count| *count > 0)
         }),
-        Proof::Near(block) => summary.goal_met && summary.final_nearby_blocks.contains(block),
+        Proof::Near(block) => summary.goal_met && hooks.final_nearby_blocks.contains(block),
     };
     let seconds = summary.play_seconds();
     Ok(TaskRun {

@@ -6,6 +6,7 @@
 pub mod combat;
 pub mod exploration;
 pub mod farming;
+pub mod hooks;
 pub mod many_bots;
 pub mod merge;
 pub mod numbers;
@@ -111,6 +112,18 @@ impl Setup {
         }
     }
 
+    /// Plays `options` with the hooks the suites read (a reset first on a shared server;
+    /// `finale` after the loop, each skill within the run's task limit).
+    pub async fn play(
+        &self,
+        options: RunOptions,
+        finale: hooks::Finale,
+    ) -> Result<(crate::play::Summary, hooks::RunHooks), crate::commands::exec::ExecError> {
+        let mut hooks = hooks::RunHooks::new(self.server.is_some(), finale, options.task_limit);
+        let summary = crate::play::run_with(options, &mut hooks).await?;
+        Ok((summary, hooks))
+    }
+
     /// One agent run toward `goal` (exploring when `None`) on the world of `seed`, within
     /// `limit` of game time (20 ticks a second).
     pub fn run_options(
@@ -133,9 +146,6 @@ impl Setup {
             overwrite_trace: false,
             reconnect_tries: 3,
             reconnect_backoff: Duration::from_secs(1),
-            // A shared server keeps the last run's inventory and surroundings.
-            reset_first: self.server.is_some(),
-            finale: Vec::new(),
             inspect: None,
             server: self.server.clone(),
             world: World::named(&self.world, seed).unwrap_or(World::Generated { seed }),

@@ -145,7 +145,7 @@ async fn run_once(task: Task, seed: i64, options: &Options) -> anyhow::Result<Ta
         options
             .setup
             .run_options(Some(task.goal), Mode::LongTerm, seed, 12, options.limit);
-    let summary = crate::play::run(run_options).await?;
+    let (summary, _) = options.setup.play(run_options, Vec::new()).await?;
     let made = summary
         .final_inventory
         .get(task.item)

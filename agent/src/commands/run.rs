@@ -95,8 +95,6 @@ impl RunArgs {
             username: self.connection.username,
             skills_dirs: self.skills.dirs,
             embedding_model: self.embedding_model,
-            reset_first: false,
-            finale: Vec::new(),
             inspect,
         };
         match runtime.block_on(crate::play::run(options)) {

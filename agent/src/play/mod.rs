@@ -59,12 +59,6 @@ pub struct RunOptions {
     pub auth: protocol::Auth,
     pub skills_dirs: Vec<PathBuf>,
     pub embedding_model: Option<PathBuf>,
-    /// Run `respawnAndClear` before the first iteration: a clean start on a shared server.
-    pub reset_first: bool,
-    /// Skills run in order once the loop has ended, whatever its outcome (a benchmark's
-    /// test of what the run prepared: an arena, monsters, the fight); the first failure
-    /// ends it.
-    pub finale: Vec<(String, Vec<serde_json::Value>)>,
     pub inspect: Option<InspectOptions>,
 }
 
@@ -90,15 +84,9 @@ pub struct Summary {
     pub startup_seconds: f64,
     pub ticks: u64,
     pub final_inventory: std::collections::BTreeMap<String, u32>,
-    /// The blocks around the bot at the end.
-    pub final_nearby_blocks: std::collections::BTreeSet<String>,
     pub final_health: f32,
     /// Times the bot died (and respawned) during the run.
     pub deaths: u32,
-    /// The finale's runs, in order.
-    pub finale: Vec<engine::RunOutcome>,
-    /// What the bot had gathered after each iteration, for exploration curves.
-    pub progress: Vec<Progress>,
 }
 
 impl Summary {
@@ -108,22 +96,42 @@ impl Summary {
     }
 }
 
-/// Totals after one iteration, counted from the run's start.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, serde::Deserialize)]
-pub struct Progress {
-    pub iteration: usize,
-    /// Distinct items the inventory has held.
-    pub distinct_items: usize,
-    /// Distinct items the skills crafted ("I crafted N X" in their chat).
-    pub crafted_items: usize,
-    /// Blocks travelled.
-    pub distance: f64,
-    /// Recipes in the player's recipe book, as the server reports them.
-    #[serde(default)]
-    pub recipes_unlocked: usize,
-    /// Advancements the player has made, as the server reports them.
-    #[serde(default)]
-    pub advancements: usize,
+/// What a caller that needs more than the summary (the benchmarks) does at the loop's edges
+/// and sees of each iteration; every step has a default that does nothing (`odyssey run`'s).
+pub(crate) trait Hooks {
+    /// Once the engine is up, before the first iteration (a reset of a shared server).
+    async fn before_first(&mut self, _engine: &Engine) -> Result<(), ExecError> {
+        Ok(())
+    }
+
+    /// After each iteration whose skill ran.
+    fn after_iteration(&mut self, _iteration: &Iteration<'_>) {}
+
+    /// Once the loop has ended, whatever its outcome, the bot still in the world (a test of
+    /// what the run prepared: an arena, monsters, the fight).
+    async fn after_last(&mut self, _engine: &Engine) -> Result<(), ExecError> {
+        Ok(())
+    }
+
+    /// The bot as it was last observed, before it disconnects (`None` when it could not be).
+    fn ended(&mut self, _last: Option<&Observation>) {}
+}
+
+/// No hooks: the loop as `odyssey run` plays it.
+pub(crate) struct NoHooks;
+
+impl Hooks for NoHooks {}
+
+/// One iteration whose skill ran, as hooks see it.
+pub(crate) struct Iteration<'a> {
+    pub number: usize,
+    /// The bot after the skill.
+    pub after: &'a Observation,
+    pub outcome: &'a engine::RunOutcome,
+    pub bot: &'a Bot,
+    /// Blocks travelled since the run started.
+    pub travelled: f64,
+    /// Seconds since the run started.
     pub seconds: f64,
 }
 
@@ -263,10 +271,18 @@ impl Session {
 /// ends with an `end` line whatever ends the run: the summary, the error that ended it, or
 /// Ctrl-C (which then ends the run with [`ExecError::Interrupted`]).
 pub async fn run(options: RunOptions) -> Result<Summary, ExecError> {
+    run_with(options, &mut NoHooks).await
+}
+
+/// [`run`], with `hooks` called at the loop's edges and after each iteration.
+pub(crate) async fn run_with(
+    options: RunOptions,
+    hooks: &mut impl Hooks,
+) -> Result<Summary, ExecError> {
     let mut trace =
         Trace::open(options.trace.as_deref(), options.overwrite_trace).map_err(ExecError::Trace)?;
     let played = tokio::select! {
-        played = play(options, &mut trace) => played,
+        played = play(options, &mut trace, hooks) => played,
         _ = tokio::signal::ctrl_c() => Err(ExecError::Interrupted),
     };
     match &played {
@@ -278,7 +294,11 @@ pub async fn run(options: RunOptions) -> Result<Summary, ExecError> {
     played
 }
 
-async fn play(options: RunOptions, trace: &mut Trace) -> Result<Summary, ExecError> {
+async fn play(
+    options: RunOptions,
+    trace: &mut Trace,
+    hooks: &mut impl Hooks,
+) -> Result<Summary, ExecError> {
     let started = Instant::now();
     let library = crate::session::library::load(&options.skills_dirs)?;
     let graph = library.graph.clone();
@@ -324,15 +344,7 @@ async fn play(options: RunOptions, trace: &mut Trace) -> Result<Summary, ExecErr
         server: &address,
     });
 
-    if options.reset_first {
-        let reset = session
-            .engine
-            .run("respawnAndClear", Vec::new(), Duration::from_secs(60))
-            .await?;
-        if let Some(error) = reset.error {
-            tracing::warn!("respawnAndClear before the run: {}", error.message);
-        }
-    }
+    hooks.before_first(&session.engine).await?;
     let startup_seconds = started.elapsed().as_secs_f64();
     let mut planner = Planner::new(options.mode, options.goal.clone());
     let actor = crate::play::actor::Actor {
@@ -347,11 +359,6 @@ async fn play(options: RunOptions, trace: &mut Trace) -> Result<Summary, ExecErr
         (0u64, 0u32, 0usize, false, 0usize);
     // Deaths on connections since lost; the live one counts its own.
     let mut earlier_deaths = 0u32;
-    let (mut held_ever, mut crafted) = (
-        std::collections::BTreeSet::<String>::new(),
-        std::collections::BTreeSet::<String>::new(),
-    );
-    let mut progress = Vec::new();
     let mut iteration = 0;
     let bar = crate::cli::progress::Progress::new(options.max_iterations, "iterations");
     let ended = loop {
@@ -547,7 +554,11 @@ async fn play(options: RunOptions, trace: &mut Trace) -> Result<Summary, ExecErr
             success: verdict.success,
             critique: &verdict.critique,
         });
-        let done = if verdict.success { "done" } else { "failed" };
+        // A failure says why on its line: the critique, cut to a line's length.
+        let done = match verdict.success {
+            true => "done".to_string(),
+            false => format!("failed: {}", first_chars(&verdict.critique, 160)),
+        };
         bar.finished(&format!(
             "iteration {iteration}: {} -> {} {done} ({:.1} s) {}",
             task.text,
@@ -561,21 +572,12 @@ async fn play(options: RunOptions, trace: &mut Trace) -> Result<Summary, ExecErr
             tasks.failed(&task, verdict.critique.clone(), &mut planner);
         }
         last_skill = Some(choice.skill.clone());
-        held_ever.extend(after.inventory.keys().cloned());
-        crafted.extend(
-            outcome
-                .outcome
-                .chat
-                .iter()
-                .filter_map(|line| crafted_item(line)),
-        );
-        progress.push(Progress {
-            iteration,
-            distinct_items: held_ever.len(),
-            crafted_items: crafted.len(),
-            distance: observer.travelled(),
-            recipes_unlocked: session.bot.recipes_unlocked(),
-            advancements: session.bot.advancements_made().len(),
+        hooks.after_iteration(&Iteration {
+            number: iteration,
+            after: &after,
+            outcome: &outcome.outcome,
+            bot: &session.bot,
+            travelled: observer.travelled(),
             seconds: started.elapsed().as_secs_f64(),
         });
         let done = if verdict.success {
@@ -593,22 +595,12 @@ async fn play(options: RunOptions, trace: &mut Trace) -> Result<Summary, ExecErr
             break reason;
         }
     };
-    let mut finale = Vec::new();
-    for (skill, args) in &options.finale {
-        let outcome = session
-            .engine
-            .run(skill, args.clone(), options.task_limit)
-            .await?;
-        let failed = !outcome.success;
-        finale.push(outcome);
-        if failed {
-            break;
-        }
-    }
-    let (final_inventory, final_nearby_blocks, final_health) = match observer.observe(&session.bot)
-    {
-        Ok(last) => (last.inventory, last.voxels, last.status.health),
-        Err(_) => Default::default(),
+    hooks.after_last(&session.engine).await?;
+    let last = observer.observe(&session.bot).ok();
+    hooks.ended(last.as_ref());
+    let (final_inventory, final_health) = match last {
+        Some(last) => (last.inventory, last.status.health),
+        None => Default::default(),
     };
     let goal_met = goal_met
         || planner.target().is_some_and(|target| {
@@ -634,11 +626,8 @@ async fn play(options: RunOptions, trace: &mut Trace) -> Result<Summary, ExecErr
         startup_seconds,
         ticks,
         final_inventory,
-        final_nearby_blocks,
         final_health,
         deaths: earlier_deaths + session.bot.deaths(),
-        finale,
-        progress,
     };
     watchers.publish(&AgentEvent::RunEnded {
         goal_met: summary.goal_met,
@@ -658,14 +647,6 @@ fn emit(trace: &mut Trace, llm_calls: &mut usize, record: IterationRecord) {
         .map(|exchange| exchange.answers.len().max(1))
         .sum::<usize>();
     trace.write(&Line::Iteration(Box::new(record)));
-}
-
-/// The item of a skill's "I crafted 3 stick" line.
-fn crafted_item(line: &str) -> Option<String> {
-    let rest = line.strip_prefix("I crafted ")?;
-    let (count, item) = rest.split_once(' ')?;
-    count.parse::<u32>().ok()?;
-    Some(item.trim().to_string())
 }
 
 /// What a lost connection updates: the trace, the reconnection count and the deaths tally.
@@ -738,4 +719,12 @@ async fn observe_or_reconnect(
         "the server at {address} went away and {} reconnection tries failed; the last: {last_error}",
         options.reconnect_tries
     ))
+}
+
+/// `text` cut to its first `limit` characters, with an ellipsis when cut.
+fn first_chars(text: &str, limit: usize) -> String {
+    match text.char_indices().nth(limit) {
+        Some((at, _)) => format!("{}...", &text[..at]),
+        None => text.to_string(),
+    }
 }
