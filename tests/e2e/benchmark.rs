@@ -95,6 +95,35 @@ fn the_programmatic_benchmark_runs_through_an_odyssey_format_library() {
     );
 }
 
+/// `--server` with `--parallel 2`: two runs at once on one server, each a bot of its own reset
+/// far from the other's (the same name twice would kick the first bot off).
+#[test]
+fn parallel_runs_on_one_server_play_as_bots_of_their_own() {
+    let server = agent::session::bundled_server::BundledServer::start_generated(4).unwrap();
+    let (results, _): (programmatic::Results, _) = bench(&[
+        "tasks",
+        "--runs",
+        "2",
+        "--tasks",
+        "crafting-table",
+        "--server",
+        &server.address(),
+        "--parallel",
+        "2",
+    ]);
+    assert!(
+        results.provenance.server.starts_with(&server.address()),
+        "{}",
+        results.provenance.server
+    );
+    let outcomes: Vec<(i64, bool)> = results
+        .runs
+        .iter()
+        .map(|run| (run.seed, run.success))
+        .collect();
+    assert_eq!(outcomes, [(1, true), (2, true)], "{:#?}", results.runs);
+}
+
 #[test]
 fn the_farming_benchmark_runs_its_tasks_and_names_what_the_server_leaves_out() {
     let (results, table): (farming::Results, _) = bench(&[

@@ -434,6 +434,7 @@ mod tests {
             llm: None,
             skills_dirs: vec![],
             embedding_model: None,
+            lanes: crate::benchmark::Lanes::new(1),
         };
         let lost = Round {
             round: 1,

@@ -18,8 +18,9 @@ pub type Finale = Vec<(String, Vec<serde_json::Value>)>;
 
 #[derive(Default)]
 pub struct RunHooks {
-    /// Run `respawnAndClear` first: a shared server keeps the last run's inventory.
-    reset: bool,
+    /// Run `respawnAndClear` with these arguments first: a shared server keeps the last
+    /// run's inventory.
+    reset: Option<Vec<serde_json::Value>>,
     finale: Finale,
     /// How long each of the finale's skills may take.
     finale_limit: Duration,
@@ -34,7 +35,11 @@ pub struct RunHooks {
 }
 
 impl RunHooks {
-    pub fn new(reset: bool, finale: Finale, finale_limit: Duration) -> RunHooks {
+    pub fn new(
+        reset: Option<Vec<serde_json::Value>>,
+        finale: Finale,
+        finale_limit: Duration,
+    ) -> RunHooks {
         RunHooks {
             reset,
             finale,
@@ -46,9 +51,9 @@ impl RunHooks {
 
 impl Hooks for RunHooks {
     async fn before_first(&mut self, engine: &Engine) -> Result<(), ExecError> {
-        if self.reset {
+        if let Some(args) = &self.reset {
             let reset = engine
-                .run("respawnAndClear", Vec::new(), Duration::from_secs(60))
+                .run("respawnAndClear", args.clone(), Duration::from_secs(60))
                 .await?;
             if let Some(error) = reset.error {
                 tracing::warn!("respawnAndClear before the run: {}", error.message);

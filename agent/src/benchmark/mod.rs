@@ -72,6 +72,55 @@ pub struct Setup {
     pub llm: Option<LlmClient>,
     pub skills_dirs: Vec<PathBuf>,
     pub embedding_model: Option<PathBuf>,
+    /// The bots that play at once on one `server`, each under a name of its own.
+    pub lanes: Lanes,
+}
+
+/// Runs played at once on one server (`--server` with `--parallel N`): each takes a lane for
+/// as long as it plays, a bot name of its own (`benchmark`, `benchmark2`, ...) and a reset
+/// that sends it far from the others' (lane k moves 10 000 blocks more along x at each reset).
+#[derive(Clone, Debug)]
+pub struct Lanes(std::sync::Arc<std::sync::Mutex<Vec<usize>>>);
+
+/// Blocks between two lanes' resets along x; further than any run walks.
+const LANE_SPACING: i64 = 10_000;
+
+impl Lanes {
+    pub fn new(count: usize) -> Lanes {
+        Lanes(std::sync::Arc::new(std::sync::Mutex::new(
+            (0..count.max(1)).rev().collect(),
+        )))
+    }
+
+    /// A free lane, given back when the guard drops; lane 0 when every lane is taken (a
+    /// suite plays no more runs at once than it has lanes).
+    fn take(&self) -> Lane {
+        let lane = self.0.lock().expect("lanes lock").pop().unwrap_or(0);
+        Lane {
+            lanes: self.clone(),
+            lane,
+        }
+    }
+}
+
+struct Lane {
+    lanes: Lanes,
+    lane: usize,
+}
+
+impl Lane {
+    fn username(&self) -> String {
+        match self.lane {
+            0 => "benchmark".into(),
+            lane => format!("benchmark{}", lane + 1),
+        }
+    }
+}
+
+impl Drop for Lane {
+    fn drop(&mut self) {
+        self.lanes.0.lock().expect("lanes lock").push(self.lane);
+    }
 }
 
 impl Setup {
@@ -116,10 +165,20 @@ impl Setup {
     /// `finale` after the loop, each skill within the run's task limit).
     pub async fn play(
         &self,
-        options: RunOptions,
+        mut options: RunOptions,
         finale: hooks::Finale,
     ) -> Result<(crate::play::Summary, hooks::RunHooks), crate::commands::exec::ExecError> {
-        let mut hooks = hooks::RunHooks::new(self.server.is_some(), finale, options.task_limit);
+        let lane = self.lanes.take();
+        options.username = lane.username();
+        // A shared server keeps the last run's inventory and surroundings: a reset first,
+        // away from where the other lanes play.
+        let reset = self.server.as_ref().map(|_| {
+            vec![
+                serde_json::json!(100 + LANE_SPACING * lane.lane as i64),
+                serde_json::json!(100),
+            ]
+        });
+        let mut hooks = hooks::RunHooks::new(reset, finale, options.task_limit);
         let summary = crate::play::run_with(options, &mut hooks).await?;
         Ok((summary, hooks))
     }

@@ -168,9 +168,9 @@ pub struct BenchArgs {
     /// again (same tasks and seeds are recognised by name and seed).
     #[arg(long, requires = "json")]
     pub resume: bool,
-    /// Runs played at once, each on a bundled server of its own (not with --server, whose
-    /// one world the runs would share).
-    #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u16).range(1..=64), conflicts_with = "server")]
+    /// Runs played at once: each on a bundled server of its own, or with --server each as a
+    /// bot of its own (benchmark, benchmark2, ...) reset far from the others.
+    #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u16).range(1..=64))]
     pub parallel: u16,
     /// Play only the I-th of K shares of the runs (every K-th run from the I-th, 1 <= I <= K),
     /// for spreading a suite over K machines; `odyssey bench merge` joins their --json files.
@@ -212,6 +212,7 @@ impl BenchArgs {
             llm: self.llm.client()?,
             skills_dirs: self.skills.dirs.clone(),
             embedding_model: self.embedding_model.clone(),
+            lanes: crate::benchmark::Lanes::new(self.parallel as usize),
         })
     }
 }

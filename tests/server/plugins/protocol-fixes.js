@@ -94,6 +94,28 @@ module.exports.player = function (player, serv) {
   // spawns: send the position again at once. ('asap': after flying-squid's own player
   // plugins, which load after this one and define waitPlayerLogin.)
   player.once('asap', () => { player.waitPlayerLogin = () => Promise.resolve() })
+  // A 26.1 client keeps only the chunks around the centre the server last named
+  // (set_chunk_cache_center, `update_view_position` here). flying-squid names one when a
+  // walking player crosses into another chunk, but not at login nor on a teleport: a player
+  // that logs in or is teleported far from the world's spawn dropped every chunk it was sent
+  // (azalea: "not in the render distance"). Name it with every position the server sends.
+  let centre = null
+  const sendCentre = () => {
+    const chunkX = Math.floor(player.position.x / 16)
+    const chunkZ = Math.floor(player.position.z / 16)
+    if (centre && centre.chunkX === chunkX && centre.chunkZ === chunkZ) return
+    centre = { chunkX, chunkZ }
+    player._client.write('update_view_position', centre)
+  }
+  player.once('asap', () => {
+    const sendSelfPosition = player.sendSelfPosition
+    player.sendSelfPosition = (...args) => {
+      if (args[0]) player.position = args[0]
+      sendCentre()
+      return sendSelfPosition.apply(player, args)
+    }
+  })
+  player.on('move', sendCentre)
   // 26.1's client_command names its action ('perform_respawn') where flying-squid compares it
   // with 0, and its respawn packet carries the world as one `worldState` (flying-squid writes
   // the old flat fields, which fail to serialise): a dead player never came back. Respawn as
