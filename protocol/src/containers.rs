@@ -31,6 +31,17 @@ pub enum Transfer {
     Deposit,
 }
 
+/// A `withdraw` or `deposit` of the open container: `count` of item `id` (all of it when
+/// `None`), through container slot `slot` when given (a furnace's input or fuel), any slot
+/// otherwise.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
+pub struct ItemTransfer {
+    pub direction: Transfer,
+    pub id: u32,
+    pub count: Option<u32>,
+    pub slot: Option<usize>,
+}
+
 impl Bot {
     /// Opens the container at `pos` (walk within reach first) and returns how many slots it has.
     pub async fn open_container(&self, pos: BlockPos) -> Result<usize, ProtocolError> {
@@ -100,16 +111,14 @@ impl Bot {
             .clone()
     }
 
-    /// Moves `count` of item `id` (all of it when `None`) between the open container and the
-    /// inventory, through one container slot when `slot` is given (a furnace's input or fuel);
-    /// returns how many moved.
-    pub async fn transfer(
-        &self,
-        direction: Transfer,
-        id: u32,
-        count: Option<u32>,
-        slot: Option<usize>,
-    ) -> Result<u32, ProtocolError> {
+    /// Moves items between the open container and the inventory; returns how many moved.
+    pub async fn transfer(&self, transfer: ItemTransfer) -> Result<u32, ProtocolError> {
+        let ItemTransfer {
+            direction,
+            id,
+            count,
+            slot,
+        } = transfer;
         let slots = self.open_window_slots()?;
         let size = slots.len() - PLAYER_SLOTS;
         let container = match slot {

@@ -28,7 +28,7 @@ mod world;
 
 pub use account::Auth;
 pub use connection::{Bot, ConnectOptions};
-pub use containers::Transfer;
+pub use containers::{ItemTransfer, Transfer};
 pub use crafting::{CraftRecipe, CraftResult};
 pub use entities::EntityInfo;
 pub use equipment::Destination;

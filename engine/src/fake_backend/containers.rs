@@ -3,7 +3,7 @@
 use std::collections::HashMap;
 
 use async_trait::async_trait;
-use protocol::{BlockPos, ItemSlot, ProtocolError, Transfer};
+use protocol::{BlockPos, ItemSlot, ItemTransfer, ProtocolError, Transfer};
 
 use super::{FakeBot, free_slot};
 use crate::ops::containers::Backend;
@@ -26,13 +26,13 @@ impl Backend for FakeBot {
     }
 
     /// Moves whole items between two lists, as many as asked.
-    async fn transfer(
-        &self,
-        direction: Transfer,
-        id: u32,
-        count: Option<u32>,
-        slot: Option<usize>,
-    ) -> Result<u32, ProtocolError> {
+    async fn transfer(&self, transfer: ItemTransfer) -> Result<u32, ProtocolError> {
+        let ItemTransfer {
+            direction,
+            id,
+            count,
+            slot,
+        } = transfer;
         let mut guard = self.world.lock().unwrap();
         let world = &mut *guard;
         let open = world

@@ -6,7 +6,7 @@ use std::rc::Rc;
 use async_trait::async_trait;
 use deno_core::{OpState, op2};
 use deno_error::JsErrorBox;
-use protocol::{BlockPos, Bot, ItemSlot, ProtocolError, Transfer};
+use protocol::{BlockPos, Bot, ItemSlot, ProtocolError, ItemTransfer};
 
 use super::{backend, cancellable, js_error};
 
@@ -17,15 +17,8 @@ pub trait Backend: Send + Sync {
     async fn open_container(&self, pos: BlockPos) -> Result<usize, ProtocolError>;
     /// What the open container holds.
     fn container_items(&self) -> Result<Vec<ItemSlot>, ProtocolError>;
-    /// Moves `count` of item `id` (all when `None`) into or out of the open container, through
-    /// container slot `slot` when given.
-    async fn transfer(
-        &self,
-        direction: Transfer,
-        id: u32,
-        count: Option<u32>,
-        slot: Option<usize>,
-    ) -> Result<u32, ProtocolError>;
+    /// Moves items into or out of the open container; returns how many moved.
+    async fn transfer(&self, transfer: ItemTransfer) -> Result<u32, ProtocolError>;
     /// The open window's data properties by id (a furnace's fuel and progress).
     fn window_data(&self) -> std::collections::HashMap<u16, u16>;
     fn close_window(&self);
@@ -39,14 +32,8 @@ impl Backend for Bot {
     fn container_items(&self) -> Result<Vec<ItemSlot>, ProtocolError> {
         Bot::container_items(self)
     }
-    async fn transfer(
-        &self,
-        direction: Transfer,
-        id: u32,
-        count: Option<u32>,
-        slot: Option<usize>,
-    ) -> Result<u32, ProtocolError> {
-        Bot::transfer(self, direction, id, count, slot).await
+    async fn transfer(&self, transfer: ItemTransfer) -> Result<u32, ProtocolError> {
+        Bot::transfer(self, transfer).await
     }
     fn window_data(&self) -> std::collections::HashMap<u16, u16> {
         Bot::window_data(self)
@@ -54,16 +41,6 @@ impl Backend for Bot {
     fn close_window(&self) {
         Bot::close_window(self)
     }
-}
-
-/// A `withdraw` or `deposit` of a container window; no `count` means all of the item, no
-/// `slot` any slot of the container.
-#[derive(serde::Deserialize)]
-struct TransferRequest {
-    direction: Transfer,
-    id: u32,
-    count: Option<u32>,
-    slot: Option<usize>,
 }
 
 #[op2]
@@ -86,12 +63,12 @@ pub(crate) fn op_odyssey_container_items(state: &mut OpState) -> Result<Vec<Item
 #[op2]
 pub(crate) async fn op_odyssey_container_transfer(
     state: Rc<RefCell<OpState>>,
-    #[serde] request: TransferRequest,
+    #[serde] request: ItemTransfer,
 ) -> Result<u32, JsErrorBox> {
     let bot = backend(&state.borrow());
     cancellable(
         &state,
-        bot.transfer(request.direction, request.id, request.count, request.slot),
+        bot.transfer(request),
     )
     .await
 }
