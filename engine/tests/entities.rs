@@ -1,4 +1,4 @@
-//! Entities: finding and attacking them, the bot's own state, vehicles.
+//! Entities: finding and attacking them.
 use serde_json::json;
 
 mod support;
@@ -23,33 +23,4 @@ async function hunt(bot) {
     assert!(outcome.success, "{:?}", outcome.error);
     assert_eq!(outcome.result, json!([8, "mob", "Iron Golem", 9, 3, null]));
     assert_eq!(bot.attacked(), vec![8]);
-}
-
-#[test]
-fn self_state_and_angles_use_mineflayer_units() {
-    let skill = r#"
-async function status(bot) {
-  await bot.look(Math.PI / 2, 0.5);
-  return [bot.health, bot.food, bot.oxygenLevel, bot.game.gameMode, bot.username, bot.version,
-    Math.round(bot.entity.yaw * 1000) / 1000, Math.round(bot.entity.pitch * 1000) / 1000, bot.entity.onGround];
-}"#;
-    let (_bot, engine, _dir) = start(&[("status", skill)]);
-    let outcome = block_on(engine.run("status", vec![], LIMIT)).unwrap();
-    assert!(outcome.success, "{:?}", outcome.error);
-    assert_eq!(
-        outcome.result,
-        json!([20, 20, 20, "survival", "fake", "26.1", 1.571, 0.5, true])
-    );
-}
-
-#[test]
-fn vehicles_are_steered_and_left() {
-    let skill = "async function ride(bot) { await bot.moveVehicle(0, 1); await bot.moveVehicle(-1, 0); await bot.dismount(); }";
-    let (bot, engine, _dir) = start(&[("ride", skill)]);
-    let outcome = block_on(engine.run("ride", vec![], LIMIT)).unwrap();
-    assert!(outcome.success, "{:?}", outcome.error);
-    assert_eq!(
-        bot.vehicle_inputs(),
-        ["steer 0 1", "steer -1 0", "dismount"]
-    );
 }

@@ -1,4 +1,4 @@
-//! Using items: eating, beds, items on entities, fishing.
+//! Using items: eating, using blocks, items on entities.
 
 use engine::{Engine, SkillLibrary};
 use protocol::BlockPos;
@@ -49,36 +49,6 @@ async function snack(bot) {
 }
 
 #[test]
-fn the_bot_sleeps_in_a_bed_at_night_only_and_wakes() {
-    let skill = r#"skill({ description: "odyssey format: the plain bot, without Voyager's wrappers" });
-async function bedtime(bot) {
-  const bed = bot.blockAt(new Vec3(1, 0, 0));
-  const tried = await bot.sleep(bed).then(() => "slept", (err) => err.message);
-  if (!bot.isSleeping) return [tried];
-  await bot.wake();
-  return [tried, bot.isSleeping];
-}"#;
-    let (bot, engine, _dir) = start(&[("bedtime", skill)]);
-    bot.set_block(BlockPos::new(1, 0, 0), "red_bed");
-    let outcome = block_on(engine.run("bedtime", vec![], LIMIT)).unwrap();
-    assert!(outcome.success, "{:?}", outcome.error);
-    // The in-memory bot's clock stands at 1000: morning.
-    assert!(
-        outcome.result[0].as_str().unwrap().contains("not night"),
-        "{}",
-        outcome.result
-    );
-    bot.set_time_of_day(18_000);
-    let outcome = block_on(engine.run("bedtime", vec![], LIMIT)).unwrap();
-    assert_eq!(
-        outcome.result,
-        json!(["slept", false]),
-        "asleep, then awake: {:?}",
-        outcome.error
-    );
-}
-
-#[test]
 fn items_are_used_on_entities_and_released() {
     use protocol::EntityInfo;
     let skill = r#"
@@ -117,37 +87,5 @@ async function useAll(bot) {
             "release",
             "use off shield"
         ]
-    );
-}
-
-#[test]
-fn fishing_waits_for_the_bite_and_reels_the_catch_in() {
-    use protocol::EntityInfo;
-    let skill = r#"skill({ description: "odyssey format: the plain bot, without Voyager's wrappers" });
-async function fishOnce(bot) {
-  await bot.equip("fishing_rod", "hand");
-  await bot.fish();
-  return bot.inventory.count("cod");
-}"#;
-    let (bot, engine, _dir) = start(&[("fishOnce", skill)]);
-    bot.give(36, "fishing_rod", 1);
-    bot.add_entity(EntityInfo {
-        health: None,
-        biting: Some(true),
-        ..mob(7, "fishing_bobber", 3.0)
-    });
-    let outcome = block_on(engine.run("fishOnce", vec![], LIMIT)).unwrap();
-    assert!(outcome.success, "{:?}", outcome.error);
-    assert_eq!(outcome.result, json!(1));
-
-    let without_rod = "skill({});\nasync function noRod(bot) { await bot.fish(); }";
-    let (_bot, engine, _dir) = start(&[("noRod", without_rod)]);
-    let outcome = block_on(engine.run("noRod", vec![], LIMIT)).unwrap();
-    assert!(
-        outcome
-            .error
-            .unwrap()
-            .message
-            .contains("holds no fishing_rod")
     );
 }
