@@ -485,12 +485,7 @@ async fn play(
             chosen_by: choice.chosen_by,
             candidates: &choice.candidates,
         });
-        let limit = match options.max_ticks {
-            Some(limit) => options
-                .task_limit
-                .min(Duration::from_millis(limit.saturating_sub(ticks) * 50)),
-            None => options.task_limit,
-        };
+        let limit = task_limit(&options, ticks);
         let clock = Instant::now();
         let outcome = session
             .engine
@@ -516,37 +511,16 @@ async fn play(
         };
         ticks += record.ticks;
         let diff = InventoryDiff::between(&before.inventory, &after.inventory);
-        let report = match &outcome.outcome.error {
-            Some(error) => format!("failed: {}", error.message),
-            None => format!(
-                "returned {}; said: {}",
-                outcome.outcome.result,
-                outcome.outcome.chat.join(" | ")
-            ),
-        };
-        let input = CriticInput {
-            task: &task.text,
+        let clock = Instant::now();
+        let ran = Ran {
+            task: &task,
             skill: &choice.skill,
-            report: &report,
+            outcome: &outcome.outcome,
             before: &before,
             after: &after,
             diff: &diff,
         };
-        let clock = Instant::now();
-        let error = outcome
-            .outcome
-            .error
-            .as_ref()
-            .map(|error| error.message.clone());
-        let verdict = crate::play::critic::judge(
-            llm.as_ref(),
-            &graph,
-            &input,
-            outcome.outcome.success,
-            error.as_deref(),
-            &mut record.exchanges,
-        )
-        .await;
+        let verdict = critique(llm.as_ref(), &graph, &ran, &mut record.exchanges).await;
         record.timings.critique = clock.elapsed().as_secs_f64();
         watchers.publish(&AgentEvent::Verdict {
             iteration,
@@ -637,6 +611,58 @@ async fn play(
         failed: &summary.failed,
     });
     Ok(summary)
+}
+
+/// How long the next task may run: its own limit, or what is left of the run's budget of
+/// ticks when that is less.
+fn task_limit(options: &RunOptions, ticks: u64) -> Duration {
+    match options.max_ticks {
+        Some(limit) => options
+            .task_limit
+            .min(Duration::from_millis(limit.saturating_sub(ticks) * 50)),
+        None => options.task_limit,
+    }
+}
+
+/// A task's skill as it ran, and the bot before and after it: what the critic judges.
+struct Ran<'a> {
+    task: &'a Task,
+    skill: &'a str,
+    outcome: &'a engine::RunOutcome,
+    before: &'a Observation,
+    after: &'a Observation,
+    diff: &'a InventoryDiff,
+}
+
+/// The critic's verdict on what ran: the model's, or the embedded critic's without one.
+async fn critique(
+    llm: Option<&LlmClient>,
+    graph: &graph::SkillGraph,
+    ran: &Ran<'_>,
+    exchanges: &mut Vec<Exchange>,
+) -> crate::play::critic::Verdict {
+    let report = match &ran.outcome.error {
+        Some(error) => format!("failed: {}", error.message),
+        None => format!(
+            "returned {}; said: {}",
+            ran.outcome.result,
+            ran.outcome.chat.join(" | ")
+        ),
+    };
+    let input = CriticInput {
+        task: &ran.task.text,
+        skill: ran.skill,
+        report: &report,
+        before: ran.before,
+        after: ran.after,
+        diff: ran.diff,
+    };
+    let error = ran
+        .outcome
+        .error
+        .as_ref()
+        .map(|error| error.message.as_str());
+    crate::play::critic::judge(llm, graph, &input, ran.outcome.success, error, exchanges).await
 }
 
 /// Writes an iteration to the trace, counting the questions it asked the model.
