@@ -57,6 +57,13 @@ impl<T> Options<T> {
     }
 }
 
+/// What the bundled test server leaves out of every world, whatever the suite
+/// (`tests/server/README.md`): the runs are easier than vanilla's by these.
+const WORLD_NOT_EMULATED: [&str; 2] = [
+    "blocks and fluids stand still: sand and gravel dug from under do not fall, water and lava do not flow",
+    "no fire, lava or fire damage, drowning or fall damage, and no mobs spawn (only the herds placed at the start and what /summon makes)",
+];
+
 /// `runs` seeds from `first`.
 pub fn seeds(runs: usize, first: i64) -> Vec<i64> {
     (0..runs.max(1) as i64).map(|i| first + i).collect()
@@ -154,7 +161,11 @@ impl Setup {
                 .collect(),
             // A real server emulates everything.
             not_emulated: if self.server.is_none() {
-                not_emulated.iter().map(|gap| gap.to_string()).collect()
+                not_emulated
+                    .iter()
+                    .chain(&WORLD_NOT_EMULATED)
+                    .map(|gap| gap.to_string())
+                    .collect()
             } else {
                 Vec::new()
             },
@@ -570,4 +581,43 @@ fn commit() -> String {
         .filter(|output| output.status.success())
         .map(|output| String::from_utf8_lossy(&output.stdout).trim().to_string())
         .unwrap_or_else(|| "unknown".into())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn setup(server: Option<&str>) -> Setup {
+        Setup {
+            server: server.map(str::to_string),
+            world: "vanilla".into(),
+            llm: None,
+            skills_dirs: vec![],
+            embedding_model: None,
+            lanes: Lanes::new(1),
+        }
+    }
+
+    #[test]
+    fn results_on_the_test_server_name_what_its_worlds_leave_out_and_a_real_server_nothing() {
+        let bundled = setup(None).provenance("b", vec![1], &["a gap of the suite's"]);
+        assert_eq!(bundled.not_emulated[0], "a gap of the suite's");
+        assert!(bundled.not_emulated[1].contains("sand and gravel"));
+        assert!(bundled.not_emulated[2].contains("fall damage"));
+        assert!(bundled.server.contains("vanilla worlds of seeds [1]"));
+        let real = setup(Some("mc.example.org:25565")).provenance("b", vec![1], &["a gap"]);
+        assert!(real.not_emulated.is_empty());
+    }
+
+    #[test]
+    fn lanes_give_each_run_at_once_a_name_of_its_own_and_take_them_back() {
+        let lanes = Lanes::new(2);
+        let (first, second) = (lanes.take(), lanes.take());
+        assert_eq!(
+            (first.username(), second.username()),
+            ("benchmark".into(), "benchmark2".into())
+        );
+        drop(first);
+        assert_eq!(lanes.take().username(), "benchmark");
+    }
 }
