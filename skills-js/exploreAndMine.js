@@ -20,7 +20,15 @@ async function exploreAndMine(bot, names, count = 1, below = Infinity) {
   // pathfinder finds no way through): it steps aside and tries again, a few times.
   let floor = false;
   let blocked = 0;
-  const find = () => bot.findBlock({ matching: ids, maxDistance: 32 });
+  let misses = 0;
+  // Blocks that collecting left where they were (a log up a slope or behind leaves that the
+  // pathfinder found no way to): looked past from then on, so the bot goes on to others or
+  // explores, instead of trying the same ones again.
+  const unreachable = new Set();
+  const key = (position) => `${position.x},${position.y},${position.z}`;
+  const reachable = (wanted) => bot.findBlocks({ matching: ids, maxDistance: 32, count: wanted + unreachable.size })
+    .filter((position) => !unreachable.has(key(position))).slice(0, wanted);
+  const find = () => reachable(1)[0] ?? null;
   for (let attempt = 0; mined < count && attempt < count + 4; attempt++) {
     const startY = bot.entity.position.y;
     const down = startY > below && !floor;
@@ -36,12 +44,20 @@ async function exploreAndMine(bot, names, count = 1, below = Infinity) {
       }
     }
     // A minute of digging down is some 80 blocks: vanilla's deep ores are further below the
-    // surface than that, so a miss on the way down is not the end.
-    if (!found && !(down && !floor)) break;
-    if (!found) continue;
-    const targets = bot.findBlocks({ matching: ids, maxDistance: 32, count: count - mined }).map((p) => bot.blockAt(p));
+    // surface than that, so a miss on the way down is not the end. Across, a miss turns to the
+    // next direction, until all four have come up empty in a row (water or a cliff can shut
+    // one way and not the others).
+    if (!found) {
+      if (!down && ++misses >= directions.length) break;
+      continue;
+    }
+    misses = 0;
+    const targets = reachable(count - mined).map((p) => bot.blockAt(p));
     targets.forEach((block) => minedNames.add(block.name));
     mined += await bot.collectBlock.collect(targets, { ignoreNoPath: true });
+    for (const block of targets) {
+      if (bot.blockAt(block.position)?.name === block.name) unreachable.add(key(block.position));
+    }
   }
   const label = minedNames.size > 0 ? [...minedNames].join(" and ") : names.slice(0, 3).join(" or ");
   if (mined === 0) {
