@@ -498,11 +498,11 @@ pub async fn serve(options: ServeOptions) -> Result<(), ExecError> {
     forward_stdin(router.clone());
     forward_sighup(router.clone());
 
-    let several = sessions.len() > 1;
+    // The first bot's page is the inspector's own; the others name their bot.
     let inspector_url = |index: usize, bot: &str| {
-        first.as_ref().map(|first| match several {
-            true if index > 0 => format!("http://{}/?bot={bot}", first.address()),
-            _ => format!("http://{}/", first.address()),
+        first.as_ref().map(|first| match index {
+            0 => format!("http://{}/", first.address()),
+            _ => format!("http://{}/?bot={bot}", first.address()),
         })
     };
     let mut bots = tokio::task::JoinSet::new();

@@ -129,6 +129,23 @@ struct Shared {
     requests: parking_lot::Mutex<Option<mpsc::Sender<ViewerRequest>>>,
 }
 
+impl Shared {
+    /// A bot's stream, with no events yet and no engine followed.
+    fn new(hello: Hello, token: Option<String>, origins: Vec<String>) -> Arc<Shared> {
+        let (events, _) = broadcast::channel(VIEWER_BUFFER);
+        Arc::new(Shared {
+            events,
+            history: parking_lot::Mutex::new(std::collections::VecDeque::with_capacity(REPLAYED)),
+            seq: AtomicU64::new(0),
+            hello: parking_lot::Mutex::new(hello),
+            token,
+            origins,
+            engine: parking_lot::Mutex::new(std::sync::Weak::new()),
+            requests: parking_lot::Mutex::new(None),
+        })
+    }
+}
+
 #[derive(Debug, thiserror::Error)]
 #[error("cannot listen for viewers on {address}: {source}")]
 pub struct InspectError {
@@ -154,22 +171,16 @@ impl Inspector {
             address: options.address,
             source,
         })?;
-        let (events, _) = broadcast::channel(VIEWER_BUFFER);
-        let shared = Arc::new(Shared {
-            events,
-            history: parking_lot::Mutex::new(std::collections::VecDeque::with_capacity(REPLAYED)),
-            seq: AtomicU64::new(0),
-            hello: parking_lot::Mutex::new(Hello {
+        let shared = Shared::new(
+            Hello {
                 mode,
                 username: username.into(),
                 server: server.into(),
                 skills: 0,
-            }),
-            token: options.token.clone(),
-            origins: options.origins.clone(),
-            engine: parking_lot::Mutex::new(std::sync::Weak::new()),
-            requests: parking_lot::Mutex::new(None),
-        });
+            },
+            options.token.clone(),
+            options.origins.clone(),
+        );
         let bots = Arc::new(parking_lot::RwLock::new(Vec::new()));
         let inspector = Inspector {
             shared,
@@ -193,24 +204,16 @@ impl Inspector {
     /// with `?bot=USERNAME`.
     pub fn for_bot(&self, username: &str) -> Inspector {
         let hello = self.shared.hello.lock().clone();
-        let (events, _) = broadcast::channel(VIEWER_BUFFER);
         let inspector = Inspector {
-            shared: Arc::new(Shared {
-                events,
-                history: parking_lot::Mutex::new(std::collections::VecDeque::with_capacity(
-                    REPLAYED,
-                )),
-                seq: AtomicU64::new(0),
-                hello: parking_lot::Mutex::new(Hello {
+            shared: Shared::new(
+                Hello {
                     username: username.into(),
                     skills: 0,
                     ..hello
-                }),
-                token: self.shared.token.clone(),
-                origins: self.shared.origins.clone(),
-                engine: parking_lot::Mutex::new(std::sync::Weak::new()),
-                requests: parking_lot::Mutex::new(None),
-            }),
+                },
+                self.shared.token.clone(),
+                self.shared.origins.clone(),
+            ),
             address: self.address,
             bots: self.bots.clone(),
         };
