@@ -159,19 +159,4 @@ impl BotBackend for FakeBot {
     }
 }
 
-mod chat;
-mod containers;
-mod crafting;
-mod digging;
-mod entities;
-mod equipment;
-mod events;
-mod inventory;
-mod pathfinder;
-mod placing;
-mod sleeping;
-mod state;
-mod time;
-mod using;
-mod vehicles;
-mod world;
+crate::ops::fake_backend_modules!();

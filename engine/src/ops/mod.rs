@@ -91,16 +91,25 @@ async fn op_odyssey_sleep(
     .await
 }
 
-/// Makes, from the list of capabilities (each with its ops) and the list of plugins written
+/// Makes, from the lists of capabilities (each with its ops) and the list of plugins written
 /// on top of them (Mineflayer's plugins of those names, no ops of their own):
-/// the capability modules, [`BotBackend`], the `odyssey` extension with every op, the
-/// plugins' JS sources and the entry module, which imports them all.
+/// the capability modules, the fake bot's, [`BotBackend`], the `odyssey` extension with every
+/// op, the plugins' JS sources and the entry module, which imports them all.
 macro_rules! capabilities {
     (
-        capabilities { $( $name:ident: [ $( $op:ident ),* $(,)? ], )* }
+        of_the_host { $( $host:ident: [ $( $host_op:ident ),* $(,)? ], )* }
+        of_the_bot { $( $name:ident: [ $( $op:ident ),* $(,)? ], )* }
         built_on_them { $( $plugin:ident ),* $(,)? }
     ) => {
+        $( pub mod $host; )*
         $( pub mod $name; )*
+
+        /// The fake bot's file of each capability of the bot (`fake_backend/NAME.rs`), declared
+        /// in `fake_backend/mod.rs` from this list.
+        macro_rules! fake_backend_modules {
+            () => { $( mod $name; )* };
+        }
+        pub(crate) use fake_backend_modules;
 
         /// Every capability's `Backend` trait, unnamed: `use engine::ops::prelude::*` lets code
         /// call the bot's methods through a `dyn BotBackend`.
@@ -109,7 +118,7 @@ macro_rules! capabilities {
         }
 
         /// The capabilities' names, in injection order.
-        pub const CAPABILITIES: &[&str] = &[ $( stringify!($name), )* ];
+        pub const CAPABILITIES: &[&str] = &[ $( stringify!($host), )* $( stringify!($name), )* ];
         /// The plugins written on them.
         pub const BUILT_ON_THEM: &[&str] = &[ $( stringify!($plugin), )* ];
 
@@ -122,12 +131,18 @@ macro_rules! capabilities {
 
         deno_core::extension!(
             odyssey,
-            ops = [ $( $( $name::$op, )* )* op_odyssey_log, op_odyssey_sleep ],
+            ops = [
+                $( $( $host::$host_op, )* )*
+                $( $( $name::$op, )* )*
+                op_odyssey_log,
+                op_odyssey_sleep,
+            ],
         );
 
         /// `engine/js/plugins/NAME.js` of every capability and plugin, in injection order.
         pub(crate) fn plugin_sources() -> Vec<deno_core::ExtensionFileSource> {
             vec![
+                $( crate::js_modules::js_module!(concat!("plugins/", stringify!($host), ".js")), )*
                 $( crate::js_modules::js_module!(concat!("plugins/", stringify!($name), ".js")), )*
                 $( crate::js_modules::js_module!(concat!("plugins/", stringify!($plugin), ".js")), )*
             ]
@@ -141,9 +156,10 @@ macro_rules! capabilities {
             deno_core::ExtensionFileSource::new(
                 crate::js_modules::ENTRY_POINT,
                 deno_core::ascii_str!(concat!(
+                    $( "import * as ", stringify!($host), " from \"ext:odyssey/plugins/", stringify!($host), ".js\";\n", )*
                     $( "import * as ", stringify!($name), " from \"ext:odyssey/plugins/", stringify!($name), ".js\";\n", )*
                     $( "import * as ", stringify!($plugin), " from \"ext:odyssey/plugins/", stringify!($plugin), ".js\";\n", )*
-                    "const capabilities = { ", $( stringify!($name), ", ", )* "};\n",
+                    "const capabilities = { ", $( stringify!($host), ", ", )* $( stringify!($name), ", ", )* "};\n",
                     "const builtOnThem = { ", $( stringify!($plugin), ", ", )* "};\n",
                     include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/js/bootstrap.js")),
                 )),
@@ -152,11 +168,14 @@ macro_rules! capabilities {
     };
 }
 
-// The bot's capabilities, in the order their plugins are injected (later plugins read what
-// earlier ones define), and the plugins built on them.
+// The capabilities, in the order their plugins are injected (later plugins read what earlier
+// ones define): those the host serves alone (no bot, no `Backend`, no fake bot's file), those
+// of the bot; and the plugins built on them.
 capabilities! {
-    capabilities {
+    of_the_host {
         registry: [op_odyssey_registry_find, op_odyssey_registry_entry, op_odyssey_registry_len, op_odyssey_registry_keys, op_odyssey_registry_part, op_odyssey_item_id, op_odyssey_block_id],
+    }
+    of_the_bot {
         events: [op_odyssey_next_events],
         time: [op_odyssey_time, op_odyssey_wait_ticks],
         state: [op_odyssey_position, op_odyssey_state, op_odyssey_look_at, op_odyssey_look],
@@ -188,20 +207,14 @@ impl BotBackend for protocol::Bot {
 mod tests {
     use std::path::Path;
 
-    /// The compiler holds the engine's side to the list (each module and plugin must exist);
-    /// this holds the protocol's and the fake bot's.
+    /// The compiler holds the engine's side to the list (each module, fake bot's file and
+    /// plugin must exist); this holds the protocol's.
     #[test]
     fn every_capability_has_its_file_in_every_layer() {
         let root = Path::new(env!("CARGO_MANIFEST_DIR"));
         for name in super::CAPABILITIES {
             let protocol = root.join(format!("../protocol/src/{name}.rs"));
             assert!(protocol.is_file(), "{name}: no {}", protocol.display());
-            let fake = root.join(format!("src/fake_backend/{name}.rs"));
-            assert!(
-                fake.is_file() || *name == "registry",
-                "{name}: no {}",
-                fake.display()
-            );
         }
         let plugins = std::fs::read_dir(root.join("js/plugins")).unwrap().count();
         assert_eq!(

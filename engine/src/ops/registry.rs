@@ -3,11 +3,6 @@
 use deno_core::op2;
 use deno_error::JsErrorBox;
 
-/// The registry needs nothing of the bot: every bot has what it asks for.
-pub trait Backend {}
-
-impl<T: ?Sized> Backend for T {}
-
 /// `bot.registry`'s tables an entry at a time (`crate::registry`): the position of the entry
 /// named or numbered `key` in `table`, or -1.
 #[op2(fast)]
