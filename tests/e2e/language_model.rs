@@ -112,10 +112,24 @@ fn gemma_through_llama_cpp_plans_for_the_agent_and_the_run_ends_with_its_reason(
 
     // Every answer in the trace is the model's, as llama.cpp gave it.
     let traced = lines(&trace);
-    let answers: Vec<String> = traced
+    let exchanges: Vec<Value> = traced
         .iter()
         .filter(|line| line["event"] == "iteration")
         .flat_map(|line| line["exchanges"].as_array().cloned().unwrap_or_default())
+        .collect();
+    // Every question got the model's words (an answer that is not JSON still counts): an
+    // exchange without them is the server failing, as a sequence it had not taken back did.
+    for exchange in &exchanges {
+        assert!(
+            exchange["answers"]
+                .as_array()
+                .is_some_and(|answers| !answers.is_empty()),
+            "unanswered: {}",
+            exchange["error"]
+        );
+    }
+    let answers: Vec<String> = exchanges
+        .iter()
         .flat_map(|exchange| exchange["answers"].as_array().cloned().unwrap_or_default())
         .filter_map(|answer| answer.as_str().map(str::to_string))
         .collect();

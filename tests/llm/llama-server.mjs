@@ -66,7 +66,9 @@ async function complete(body) {
       seconds: (performance.now() - started) / 1000,
     };
   } finally {
-    sequence.dispose();
+    // Awaited: the context takes the sequence back asynchronously, and the next request,
+    // let in as soon as this one returns, would otherwise find none left ("No sequences left").
+    await sequence.dispose();
   }
 }
 
