@@ -10,6 +10,85 @@ use serde::Serialize;
 use serde::de::DeserializeOwned;
 
 use crate::llm::{LlmClient, LlmError, Message};
+use crate::play::Summary;
+use crate::play::actor::Choice;
+use crate::play::critic::Verdict;
+use crate::play::observation::{InventoryDiff, Observation};
+use crate::play::planner::Task;
+use crate::play::prompts::Mode;
+
+/// The trace's lines, by their `event`.
+#[derive(Serialize)]
+#[serde(tag = "event", rename_all = "snake_case")]
+pub(super) enum Line<'a> {
+    Start {
+        goal: Option<&'a str>,
+        mode: Mode,
+        model: &'a str,
+        retriever: &'a str,
+        retriever_note: Option<&'a str>,
+        server: &'a str,
+    },
+    Iteration(Box<IterationRecord>),
+    Disconnected {
+        iteration: usize,
+        reason: String,
+    },
+    Reconnected {
+        iteration: usize,
+        tries: u32,
+        seconds: f64,
+    },
+    End(&'a Summary),
+    /// The end of a run that ended without a summary.
+    #[serde(rename = "end")]
+    Aborted {
+        ended: String,
+    },
+}
+
+#[derive(Serialize)]
+pub(super) struct IterationRecord {
+    pub iteration: usize,
+    pub observation: Observation,
+    pub exchanges: Vec<Exchange>,
+    pub task: Option<Task>,
+    /// Why nothing ran, when nothing did.
+    pub skipped: Option<String>,
+    pub choice: Option<Choice>,
+    pub run: Option<engine::ResolvedRun>,
+    pub inventory_diff: Option<InventoryDiff>,
+    pub verdict: Option<Verdict>,
+    pub timings: Timings,
+    pub ticks: u64,
+}
+
+impl IterationRecord {
+    /// The line of iteration `iteration`, begun from `observation`; its steps fill it in.
+    pub fn new(iteration: usize, observation: Observation) -> IterationRecord {
+        IterationRecord {
+            iteration,
+            observation,
+            exchanges: Vec::new(),
+            task: None,
+            skipped: None,
+            choice: None,
+            run: None,
+            inventory_diff: None,
+            verdict: None,
+            timings: Timings::default(),
+            ticks: 0,
+        }
+    }
+}
+
+#[derive(Default, Serialize)]
+pub(super) struct Timings {
+    pub plan: f64,
+    pub act: f64,
+    pub run: f64,
+    pub critique: f64,
+}
 
 /// One question to the language model and what came of it.
 #[derive(Clone, Debug, Serialize)]
