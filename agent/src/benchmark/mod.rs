@@ -11,6 +11,7 @@ pub mod many_bots;
 pub mod merge;
 pub mod numbers;
 pub mod programmatic;
+pub mod timed;
 
 use std::path::PathBuf;
 use std::time::Duration;

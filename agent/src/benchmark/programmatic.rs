@@ -8,7 +8,6 @@ use std::future::Future;
 
 use serde::{Deserialize, Serialize};
 
-use super::Provenance;
 use crate::play::prompts::Mode;
 
 /// One task: the goal the agent is given and the item that proves it done.
@@ -79,14 +78,7 @@ pub struct TaskSummary {
 }
 
 /// What a benchmark run produced, with what it ran on.
-#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
-pub struct Results {
-    #[serde(flatten)]
-    pub provenance: Provenance,
-    pub limit_minutes: f64,
-    pub runs: Vec<TaskRun>,
-    pub summary: Vec<TaskSummary>,
-}
+pub type Results = super::timed::Results<TaskRun, TaskSummary>;
 
 pub fn task_named(name: &str) -> Option<Task> {
     TASKS
@@ -107,34 +99,19 @@ impl super::SuiteRun for TaskRun {
     }
 }
 
-impl super::Suite for Options {
-    type Task = Task;
+impl super::timed::TimedTask for Task {
     type Run = TaskRun;
-    type Results = Results;
-    fn tasks(&self) -> Vec<Task> {
-        self.tasks.clone()
+    type Summary = TaskSummary;
+    const BENCHMARK: &'static str = BENCHMARK;
+    const NOT_EMULATED: &'static [&'static str] = &[];
+    fn name(self) -> &'static str {
+        self.name
     }
-    fn seeds(&self) -> Vec<i64> {
-        super::Options::seeds(self)
+    fn play(self, seed: i64, options: &Options) -> impl Future<Output = anyhow::Result<TaskRun>> {
+        run_once(self, seed, options)
     }
-    fn task_name(task: Task) -> &'static str {
-        task.name
-    }
-    fn play(&self, task: Task, seed: i64) -> impl Future<Output = anyhow::Result<TaskRun>> {
-        run_once(task, seed, self)
-    }
-    fn results(&self, runs: Vec<TaskRun>) -> Results {
-        let summary = self
-            .tasks
-            .iter()
-            .map(|task| summarize(task.name, &runs))
-            .collect();
-        Results {
-            provenance: self.setup.provenance(BENCHMARK, self.seeds(), &[]),
-            limit_minutes: self.limit.as_secs_f64() / 60.0,
-            runs,
-            summary,
-        }
+    fn summarize(task: &str, runs: &[TaskRun]) -> TaskSummary {
+        summarize(task, runs)
     }
 }
 
