@@ -114,6 +114,23 @@ fn craft_wooden_pickaxe_from_empty() {
     from_empty("craftWoodenPickaxe", "wooden_pickaxe", 1);
 }
 
+/// Called from a skill (not through the resolver), the pickaxe gathers its own requirements:
+/// three logs make the twelve planks it needs in all (three for it, two for its sticks, four
+/// for its table), though its sticks and table use up planks gathered for the pickaxe.
+#[test]
+fn a_wooden_pickaxe_called_from_a_skill_makes_do_with_three_logs() {
+    let report = wrapped(
+        "pickaxeFromThreeLogs",
+        &given(&[("oak_log", 3)], "craftWoodenPickaxe"),
+    );
+    assert_eq!(
+        count_of(&report["inventory_after"], "wooden_pickaxe"),
+        1,
+        "{report:#}"
+    );
+    assert_eq!(report["result"], true, "{report:#}");
+}
+
 #[test]
 fn mine_cobblestone_from_empty() {
     from_empty("mineCobblestone", "cobblestone", 1);
