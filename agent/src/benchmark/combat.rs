@@ -250,8 +250,23 @@ async fn round(
             } else {
                 ""
             };
+            // What the first kill that failed said or threw: why a monster is left.
+            let why = hooks
+                .finale_runs
+                .iter()
+                .filter(|outcome| outcome.skill == "killMob")
+                .find(|outcome| !(outcome.success && outcome.result == json!(true)))
+                .and_then(|outcome| {
+                    outcome
+                        .error
+                        .as_ref()
+                        .map(|error| error.message.clone())
+                        .or_else(|| outcome.chat.last().cloned())
+                })
+                .map(|said| format!(" (killMob: {said})"))
+                .unwrap_or_default();
             format!(
-                "{died}health {:.0}/20 at the end; still alive: {alive}",
+                "{died}health {:.0}/20 at the end; still alive: {alive}{why}",
                 summary.final_health
             )
         }
@@ -435,6 +450,7 @@ mod tests {
             skills_dirs: vec![],
             embedding_model: None,
             lanes: crate::benchmark::Lanes::new(1),
+            commit: "abc1234".into(),
         };
         let lost = Round {
             round: 1,

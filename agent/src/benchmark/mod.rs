@@ -82,6 +82,8 @@ pub struct Setup {
     pub embedding_model: Option<PathBuf>,
     /// The bots that play at once on one `server`, each under a name of its own.
     pub lanes: Lanes,
+    /// The commit the runs play on ([`commit_of_runs`]).
+    pub commit: String,
 }
 
 /// Runs played at once on one server (`--server` with `--parallel N`): each takes a lane for
@@ -147,7 +149,7 @@ impl Setup {
         };
         Provenance {
             benchmark: benchmark.into(),
-            commit: commit(),
+            commit: self.commit.clone(),
             server,
             model: self
                 .llm
@@ -567,6 +569,33 @@ pub fn footnote(provenance: &Provenance) -> String {
     out
 }
 
+/// The commit the runs of a results file played on: this checkout's, after the one `recorded`
+/// (the results file `--resume` goes on with) names when its runs were played on another
+/// (`a500869+5d0c00e`, as `bench merge` joins its shards' commits).
+pub fn commit_of_runs(recorded: Option<&std::path::Path>) -> String {
+    #[derive(Deserialize)]
+    struct Recorded {
+        commit: String,
+    }
+    let current = commit();
+    let earlier = recorded
+        .and_then(|path| std::fs::read_to_string(path).ok())
+        .and_then(|text| serde_json::from_str::<Recorded>(&text).ok())
+        .map(|recorded| recorded.commit);
+    joined_commits(earlier.as_deref(), &current)
+}
+
+/// `current` after `earlier`, unless `earlier` already ends with it.
+fn joined_commits(earlier: Option<&str>, current: &str) -> String {
+    match earlier {
+        Some(earlier) if !earlier.is_empty() && earlier.rsplit('+').next() != Some(current) => {
+            format!("{earlier}+{current}")
+        }
+        Some(earlier) if !earlier.is_empty() => earlier.to_string(),
+        _ => current.to_string(),
+    }
+}
+
 /// The commit of the checkout the binary sits in (`target/debug/odyssey`), when git can tell;
 /// `unknown` for a binary copied out of one.
 fn commit() -> String {
@@ -596,7 +625,17 @@ mod tests {
             skills_dirs: vec![],
             embedding_model: None,
             lanes: Lanes::new(1),
+            commit: "abc1234".into(),
         }
+    }
+
+    #[test]
+    fn a_resumed_file_names_the_commits_its_runs_played_on() {
+        assert_eq!(joined_commits(None, "b"), "b");
+        assert_eq!(joined_commits(Some("a"), "b"), "a+b");
+        assert_eq!(joined_commits(Some("a+b"), "b"), "a+b");
+        assert_eq!(joined_commits(Some("b"), "b"), "b");
+        assert_eq!(joined_commits(Some(""), "b"), "b");
     }
 
     #[test]

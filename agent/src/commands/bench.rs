@@ -213,6 +213,7 @@ impl BenchArgs {
             skills_dirs: self.skills.dirs.clone(),
             embedding_model: self.embedding_model.clone(),
             lanes: crate::benchmark::Lanes::new(self.parallel as usize),
+            commit: crate::benchmark::commit_of_runs(self.json.as_deref().filter(|_| self.resume)),
         })
     }
 }
