@@ -62,7 +62,7 @@ impl<T> Options<T> {
 /// (`tests/server/README.md`): the runs are easier than vanilla's by these.
 const WORLD_NOT_EMULATED: [&str; 2] = [
     "blocks and fluids stand still: sand and gravel dug from under do not fall, water and lava do not flow",
-    "no fire, lava or fire damage, drowning or fall damage, and no mobs spawn (only the herds placed at the start and what /summon makes)",
+    "no fire, lava or fire damage, drowning or fall damage, and no mobs spawn (only the herds placed with the world and what /summon makes)",
 ];
 
 /// `runs` seeds from `first`.

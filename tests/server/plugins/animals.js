@@ -37,10 +37,9 @@ const IN_LOVE_EVENT = 18
 // Herds on the generated world: [type, herds, animals per herd].
 const HERDS = [['cow', 2, 3], ['sheep', 2, 3], ['pig', 2, 3], ['chicken', 2, 3]]
 const HERD_RING = [10, 40]
-// Herds on the vanilla world, each at most this big (vanilla's herds of 4 to 6 cost the
-// server's entity tick more than tests need).
+// Herds in the ring around the vanilla world's spawn; beyond it, lib/vanilla/herds.js says
+// which chunks have one.
 const VANILLA_HERDS = 8
-const VANILLA_HERD_SIZE = 4
 
 module.exports.server = function (serv, settings) {
   const { registry } = serv
@@ -126,33 +125,48 @@ module.exports.server = function (serv, settings) {
   // spawns, standing on the ground the server's own chunks have there (no water, no tree).
   async function placeVanillaHerds (seed) {
     const vanilla = require('../lib/vanilla-generator').worldFor(registry, seed)
-    const { BIOMES } = require('../lib/vanilla/biomes')
-    const { stream, weighted, between } = require('../lib/vanilla/random')
+    const { stream } = require('../lib/vanilla/random')
+    const { herdAt, chunkHerd } = require('../lib/vanilla/herds')
     const spawn = vanilla.findSpawn()
     const rand = stream(seed, 'herds')
     const world = serv.overworld
     const p = new Vec3(0, 0, 0)
-    const groundAt = async (x, z) => {
-      const column = await world.getColumn(Math.floor(x / 16), Math.floor(z / 16))
-      return vanilla.groundAt((lx, y, lz) => column.getBlockStateId(p.set(lx, y, lz)), x & 15, z & 15)
-    }
+    const groundIn = (column, x, z) =>
+      vanilla.groundAt((lx, y, lz) => column.getBlockStateId(p.set(lx, y, lz)), x & 15, z & 15)
+    const groundAt = async (x, z) => groundIn(await world.getColumn(Math.floor(x / 16), Math.floor(z / 16)), x, z)
     for (let h = 0; h < VANILLA_HERDS; h++) {
       const angle = rand() * 2 * Math.PI
       const distance = HERD_RING[0] + rand() * (HERD_RING[1] - HERD_RING[0])
       const cx = Math.floor(spawn.x + Math.cos(angle) * distance)
       const cz = Math.floor(spawn.z + Math.sin(angle) * distance)
-      const mobs = BIOMES[vanilla.biomeAt(cx, cz)].mobs
-      if (mobs.length === 0) continue
-      const [name, , smallest, largest] = weighted(rand, mobs.map((mob) => [mob, mob[1]]))
-      const size = Math.min(VANILLA_HERD_SIZE, between(rand, smallest, largest))
-      for (let a = 0, tries = 0; a < size && tries < 20; tries++) {
-        const x = cx + Math.floor(rand() * 5) - 2
-        const z = cz + Math.floor(rand() * 5) - 2
-        const ground = await groundAt(x, z)
-        if (!ground) continue
-        serv.spawnLiving(registry.entitiesByName[name], world, new Vec3(x + 0.5, ground.y + 1, z + 0.5))
-        a++
-      }
+      const herd = herdAt(vanilla, rand, cx, cz)
+      if (herd) await placeHerd(herd, rand, cx, cz, groundAt)
+    }
+    // Beyond the ring, a chunk gets its herd the first time it is sent to a player (the
+    // player part below), so a bot that explores finds animals as it would in vanilla.
+    const populated = new Set()
+    const ringChunks = Math.ceil((HERD_RING[1] + 2) / 16)
+    const spawnChunk = { x: Math.floor(spawn.x / 16), z: Math.floor(spawn.z / 16) }
+    serv.populateChunkHerd = async (chunkX, chunkZ, column) => {
+      const key = `${chunkX},${chunkZ}`
+      if (populated.has(key)) return
+      populated.add(key)
+      if (Math.max(Math.abs(chunkX - spawnChunk.x), Math.abs(chunkZ - spawnChunk.z)) <= ringChunks) return
+      const herd = chunkHerd(vanilla, seed, chunkX, chunkZ)
+      if (herd) await placeHerd(herd, herd.rand, herd.x, herd.z, async (x, z) => groundIn(column, x, z))
+    }
+  }
+
+  // `herd.size` animals of `herd.name` within two blocks of (cx, cz), each on the ground
+  // `groundAt` finds.
+  async function placeHerd (herd, rand, cx, cz, groundAt) {
+    for (let a = 0, tries = 0; a < herd.size && tries < 20; tries++) {
+      const x = cx + Math.floor(rand() * 5) - 2
+      const z = cz + Math.floor(rand() * 5) - 2
+      const ground = await groundAt(x, z)
+      if (!ground) continue
+      serv.spawnLiving(registry.entitiesByName[herd.name], serv.overworld, new Vec3(x + 0.5, ground.y + 1, z + 0.5))
+      a++
     }
   }
 }
@@ -162,6 +176,9 @@ module.exports.server = function (serv, settings) {
 const DOUBLE_CLICK_MS = 50
 
 module.exports.player = function (player, serv) {
+  player.on('sendChunk_done', ({ x, z, chunk }) => {
+    serv.populateChunkHerd?.(x, z, chunk).catch((err) => serv.log?.(`[animals] chunk ${x},${z}: ${err.message}`))
+  })
   let last = { target: null, at: 0 }
   player._client.on('use_entity', ({ target, hand }) => {
     const at = Date.now()
