@@ -3,8 +3,6 @@
 //! each from an empty inventory on fresh worlds through the agent, the planner choosing the
 //! next task from the state each time: success, time and language-model calls per task.
 
-use std::future::Future;
-
 use serde::{Deserialize, Serialize};
 
 use crate::play::prompts::Mode;
@@ -129,60 +127,52 @@ impl super::timed::TimedTask for Task {
     type Summary = TaskSummary;
     const BENCHMARK: &'static str = BENCHMARK;
     const NOT_EMULATED: &'static [&'static str] = &NOT_EMULATED;
+    async fn play(self, seed: i64, options: &Options) -> anyhow::Result<TaskRun> {
+        let run_options =
+            options
+                .setup
+                .run_options(Some(self.goal), Mode::Dynamic, seed, 24, options.limit);
+        let (summary, hooks) = options.setup.play(run_options, Vec::new()).await?;
+        let proven = match self.proof {
+            Proof::Holds(items) => items.iter().any(|item| {
+                summary
+                    .final_inventory
+                    .get(*item)
+                    .is_some_and(|count| *count > 0)
+            }),
+            Proof::Near(block) => summary.goal_met && hooks.final_nearby_blocks.contains(block),
+        };
+        let seconds = summary.play_seconds();
+        Ok(TaskRun {
+            task: self.name.into(),
+            seed,
+            success: proven && seconds <= options.limit.as_secs_f64(),
+            seconds,
+            iterations: summary.iterations,
+            llm_calls: summary.llm_calls,
+            ended: summary.ended,
+        })
+    }
     fn name(self) -> &'static str {
         self.name
     }
-    fn play(self, seed: i64, options: &Options) -> impl Future<Output = anyhow::Result<TaskRun>> {
-        run_once(self, seed, options)
-    }
     fn summarize(task: &str, runs: &[TaskRun]) -> TaskSummary {
-        summarize(task, runs)
-    }
-}
-
-async fn run_once(task: Task, seed: i64, options: &Options) -> anyhow::Result<TaskRun> {
-    let run_options =
-        options
-            .setup
-            .run_options(Some(task.goal), Mode::Dynamic, seed, 24, options.limit);
-    let (summary, hooks) = options.setup.play(run_options, Vec::new()).await?;
-    let proven = match task.proof {
-        Proof::Holds(items) => items.iter().any(|item| {
-            summary
-                .final_inventory
-                .get(*item)
-                .is_some_and(|count| *count > 0)
-        }),
-        Proof::Near(block) => summary.goal_met && hooks.final_nearby_blocks.contains(block),
-    };
-    let seconds = summary.play_seconds();
-    Ok(TaskRun {
-        task: task.name.into(),
-        seed,
-        success: proven && seconds <= options.limit.as_secs_f64(),
-        seconds,
-        iterations: summary.iterations,
-        llm_calls: summary.llm_calls,
-        ended: summary.ended,
-    })
-}
-
-pub fn summarize(task: &str, runs: &[TaskRun]) -> TaskSummary {
-    let mine: Vec<&TaskRun> = runs.iter().filter(|run| run.task == task).collect();
-    let minutes: Vec<f64> = mine
-        .iter()
-        .filter(|run| run.success)
-        .map(|run| run.seconds / 60.0)
-        .collect();
-    let (mean_minutes, std_minutes) = super::mean_std(&minutes);
-    let calls: Vec<f64> = mine.iter().map(|run| run.llm_calls as f64).collect();
-    TaskSummary {
-        task: task.into(),
-        runs: mine.len(),
-        successes: minutes.len(),
-        mean_minutes,
-        std_minutes,
-        mean_llm_calls: super::mean(&calls).unwrap_or(0.0),
+        let mine: Vec<&TaskRun> = runs.iter().filter(|run| run.task == task).collect();
+        let minutes: Vec<f64> = mine
+            .iter()
+            .filter(|run| run.success)
+            .map(|run| run.seconds / 60.0)
+            .collect();
+        let (mean_minutes, std_minutes) = super::mean_std(&minutes);
+        let calls: Vec<f64> = mine.iter().map(|run| run.llm_calls as f64).collect();
+        TaskSummary {
+            task: task.into(),
+            runs: mine.len(),
+            successes: minutes.len(),
+            mean_minutes,
+            std_minutes,
+            mean_llm_calls: super::mean(&calls).unwrap_or(0.0),
+        }
     }
 }
 

@@ -7,6 +7,7 @@ use std::path::{Path, PathBuf};
 use serde::Serialize;
 use serde::de::DeserializeOwned;
 
+use super::timed::TimedTask;
 use super::{Provenance, SuiteRun};
 
 /// A suite's results file, as far as merging needs it.
@@ -20,10 +21,9 @@ pub trait Mergeable: Serialize + DeserializeOwned + Clone {
     fn summarize(&mut self);
 }
 
-/// The suites whose results hold their runs and a summary per task that their module's
-/// `summarize` makes.
+/// The suites whose results hold their runs and a summary per task that `$summarize` makes.
 macro_rules! summarized_suite {
-    ($suite:ident) => {
+    ($suite:ident, $summarize:path) => {
         impl Mergeable for super::$suite::Results {
             type Run = super::$suite::TaskRun;
             fn provenance(&mut self) -> &mut Provenance {
@@ -37,16 +37,21 @@ macro_rules! summarized_suite {
             }
             fn summarize(&mut self) {
                 for task in &mut self.summary {
-                    *task = super::$suite::summarize(&task.task, &self.runs);
+                    *task = $summarize(&task.task, &self.runs);
                 }
             }
         }
     };
 }
 
-summarized_suite!(programmatic);
-summarized_suite!(farming);
-summarized_suite!(combat);
+summarized_suite!(programmatic, timed_summary::<super::programmatic::Task>);
+summarized_suite!(farming, timed_summary::<super::farming::Task>);
+summarized_suite!(combat, super::combat::summarize);
+
+/// A timed suite's summary of one task's runs.
+fn timed_summary<T: TimedTask>(task: &str, runs: &[T::Run]) -> T::Summary {
+    T::summarize(task, runs)
+}
 
 impl Mergeable for super::exploration::Results {
     type Run = super::exploration::Run;
@@ -155,7 +160,8 @@ pub fn merge<R: Mergeable>(parts: Vec<(PathBuf, R)>) -> anyhow::Result<R> {
 #[cfg(test)]
 mod tests {
     use super::super::Spread;
-    use super::super::programmatic::{Results, TaskRun, summarize};
+    use super::super::programmatic::{Results, Task, TaskRun};
+    use super::super::timed::TimedTask;
     use super::*;
 
     fn run(task: &str, seed: i64, success: bool) -> TaskRun {
@@ -184,7 +190,10 @@ mod tests {
                 not_emulated: Vec::new(),
             },
             limit_minutes: 15.0,
-            summary: tasks.iter().map(|task| summarize(task, &runs)).collect(),
+            summary: tasks
+                .iter()
+                .map(|task| Task::summarize(task, &runs))
+                .collect(),
             runs,
         }
     }

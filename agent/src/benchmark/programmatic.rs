@@ -4,7 +4,6 @@
 //! printed in the paper's layout and written as JSON.
 
 use std::collections::BTreeMap;
-use std::future::Future;
 
 use serde::{Deserialize, Serialize};
 
@@ -104,72 +103,64 @@ impl super::timed::TimedTask for Task {
     type Summary = TaskSummary;
     const BENCHMARK: &'static str = BENCHMARK;
     const NOT_EMULATED: &'static [&'static str] = &[];
+    async fn play(self, seed: i64, options: &Options) -> anyhow::Result<TaskRun> {
+        // Enough iterations for a plan to be made again after a failure or two; the time limit
+        // is what ends a run that does not get there.
+        let run_options =
+            options
+                .setup
+                .run_options(Some(self.goal), Mode::LongTerm, seed, 12, options.limit);
+        let (summary, _) = options.setup.play(run_options, Vec::new()).await?;
+        let made = summary
+            .final_inventory
+            .get(self.item)
+            .is_some_and(|count| *count > 0);
+        let error = (!made).then(|| format!("ended without a {}: {}", self.item, summary.ended));
+        Ok(TaskRun {
+            task: self.name.into(),
+            goal: self.goal.into(),
+            seed,
+            success: made && summary.play_seconds() <= options.limit.as_secs_f64(),
+            seconds: summary.play_seconds(),
+            iterations: summary.iterations,
+            llm_calls: summary.llm_calls,
+            error,
+        })
+    }
     fn name(self) -> &'static str {
         self.name
     }
-    fn play(self, seed: i64, options: &Options) -> impl Future<Output = anyhow::Result<TaskRun>> {
-        run_once(self, seed, options)
-    }
+    /// Mean and sample standard deviation of the successful runs' minutes, and the success rates.
     fn summarize(task: &str, runs: &[TaskRun]) -> TaskSummary {
-        summarize(task, runs)
-    }
-}
-
-async fn run_once(task: Task, seed: i64, options: &Options) -> anyhow::Result<TaskRun> {
-    // Enough iterations for a plan to be made again after a failure or two; the time limit
-    // is what ends a run that does not get there.
-    let run_options =
-        options
-            .setup
-            .run_options(Some(task.goal), Mode::LongTerm, seed, 12, options.limit);
-    let (summary, _) = options.setup.play(run_options, Vec::new()).await?;
-    let made = summary
-        .final_inventory
-        .get(task.item)
-        .is_some_and(|count| *count > 0);
-    let error = (!made).then(|| format!("ended without a {}: {}", task.item, summary.ended));
-    Ok(TaskRun {
-        task: task.name.into(),
-        goal: task.goal.into(),
-        seed,
-        success: made && summary.play_seconds() <= options.limit.as_secs_f64(),
-        seconds: summary.play_seconds(),
-        iterations: summary.iterations,
-        llm_calls: summary.llm_calls,
-        error,
-    })
-}
-
-/// Mean and sample standard deviation of the successful runs' minutes, and the success rates.
-pub fn summarize(task: &str, runs: &[TaskRun]) -> TaskSummary {
-    let mine: Vec<&TaskRun> = runs.iter().filter(|run| run.task == task).collect();
-    let minutes: Vec<f64> = mine
-        .iter()
-        .filter(|run| run.success)
-        .map(|run| run.seconds / 60.0)
-        .collect();
-    let (mean, std) = super::mean_std(&minutes);
-    let success_within = CHECKPOINTS
-        .iter()
-        .map(|&limit| {
-            let done = minutes.iter().filter(|&&m| m <= limit as f64).count();
-            (
-                limit,
-                if mine.is_empty() {
-                    0.0
-                } else {
-                    done as f64 / mine.len() as f64
-                },
-            )
-        })
-        .collect();
-    TaskSummary {
-        task: task.into(),
-        runs: mine.len(),
-        successes: minutes.len(),
-        mean_minutes: mean,
-        std_minutes: std,
-        success_within,
+        let mine: Vec<&TaskRun> = runs.iter().filter(|run| run.task == task).collect();
+        let minutes: Vec<f64> = mine
+            .iter()
+            .filter(|run| run.success)
+            .map(|run| run.seconds / 60.0)
+            .collect();
+        let (mean, std) = super::mean_std(&minutes);
+        let success_within = CHECKPOINTS
+            .iter()
+            .map(|&limit| {
+                let done = minutes.iter().filter(|&&m| m <= limit as f64).count();
+                (
+                    limit,
+                    if mine.is_empty() {
+                        0.0
+                    } else {
+                        done as f64 / mine.len() as f64
+                    },
+                )
+            })
+            .collect();
+        TaskSummary {
+            task: task.into(),
+            runs: mine.len(),
+            successes: minutes.len(),
+            mean_minutes: mean,
+            std_minutes: std,
+            success_within,
+        }
     }
 }
 
@@ -200,6 +191,7 @@ pub fn markdown(results: &Results) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::benchmark::timed::TimedTask;
 
     fn run(task: &str, success: bool, minutes: f64) -> TaskRun {
         TaskRun {
@@ -222,12 +214,12 @@ mod tests {
             run("diamond", false, 15.0),
             run("iron tool", true, 1.0),
         ];
-        let summary = summarize("diamond", &runs);
+        let summary = Task::summarize("diamond", &runs);
         assert_eq!((summary.runs, summary.successes), (3, 2));
         assert_eq!(summary.mean_minutes, Some(6.0));
         assert!((summary.std_minutes.unwrap() - 8f64.sqrt()).abs() < 1e-9);
         let rates: Vec<f64> = summary.success_within.values().copied().collect();
         assert_eq!(rates, [0.0, 1.0 / 3.0, 2.0 / 3.0, 2.0 / 3.0]);
-        assert_eq!(summarize("stone tool", &runs).mean_minutes, None);
+        assert_eq!(Task::summarize("stone tool", &runs).mean_minutes, None);
     }
 }
