@@ -206,6 +206,7 @@ async fn round(
             .setup
             .run_options(Some(&goal), Mode::LongTerm, seed, 12, options.suite.limit);
     let (summary, hooks) = options.suite.setup.play(run_options, finale(task)).await?;
+    let killed = |outcome: &engine::RunOutcome| outcome.success && outcome.result == json!(true);
     let kills: Vec<(String, bool)> = hooks
         .finale_runs
         .iter()
@@ -215,12 +216,7 @@ async fn round(
                 .iter()
                 .flat_map(|(monster, count)| std::iter::repeat_n(*monster, *count as usize)),
         )
-        .map(|(outcome, monster)| {
-            (
-                monster.to_string(),
-                outcome.success && outcome.result == json!(true),
-            )
-        })
+        .map(|(outcome, monster)| (monster.to_string(), killed(outcome)))
         .collect();
     let expected: u32 = task.monsters.iter().map(|(_, count)| count).sum();
     // A bot that died respawns with full health: its deaths, not its health, say it lost.
@@ -255,7 +251,7 @@ async fn round(
                 .finale_runs
                 .iter()
                 .filter(|outcome| outcome.skill == "killMob")
-                .find(|outcome| !(outcome.success && outcome.result == json!(true)))
+                .find(|outcome| !killed(outcome))
                 .and_then(|outcome| {
                     outcome
                         .error

@@ -23,7 +23,7 @@ pub trait Mergeable: Serialize + DeserializeOwned + Clone {
 
 /// The suites whose results hold their runs and a summary per task that `$summarize` makes.
 macro_rules! summarized_suite {
-    ($suite:ident, $summarize:path) => {
+    ($suite:ident, $summarize:expr) => {
         impl Mergeable for super::$suite::Results {
             type Run = super::$suite::TaskRun;
             fn provenance(&mut self) -> &mut Provenance {
@@ -37,21 +37,19 @@ macro_rules! summarized_suite {
             }
             fn summarize(&mut self) {
                 for task in &mut self.summary {
-                    *task = $summarize(&task.task, &self.runs);
+                    *task = ($summarize)(&task.task, &self.runs);
                 }
             }
         }
     };
 }
 
-summarized_suite!(programmatic, timed_summary::<super::programmatic::Task>);
-summarized_suite!(farming, timed_summary::<super::farming::Task>);
+summarized_suite!(
+    programmatic,
+    <super::programmatic::Task as TimedTask>::summarize
+);
+summarized_suite!(farming, <super::farming::Task as TimedTask>::summarize);
 summarized_suite!(combat, super::combat::summarize);
-
-/// A timed suite's summary of one task's runs.
-fn timed_summary<T: TimedTask>(task: &str, runs: &[T::Run]) -> T::Summary {
-    T::summarize(task, runs)
-}
 
 impl Mergeable for super::exploration::Results {
     type Run = super::exploration::Run;
