@@ -415,17 +415,15 @@ impl<'a, H: Hooks> Game<'a, H> {
         };
         let error = outcome.error.as_ref().map(|error| error.message.as_str());
         let clock = Instant::now();
-        let mut exchanges = Vec::new();
         let verdict = crate::play::critic::judge(
             self.options.llm.as_ref(),
             &self.graph,
             &input,
             outcome.success,
             error,
-            &mut exchanges,
+            &mut record.exchanges,
         )
         .await;
-        record.exchanges.append(&mut exchanges);
         record.timings.critique = clock.elapsed().as_secs_f64();
         self.watchers.publish(&AgentEvent::Verdict {
             iteration: self.number,
