@@ -21,10 +21,38 @@ fn the_server_listens_once_ready_and_stops_when_dropped() {
         "{}",
         server.log()
     );
+    let world = server
+        .world_folder()
+        .expect("the ready line names the world folder");
+    assert!(world.is_dir(), "{}", world.display());
     drop(server);
     wait_until("the port is closed", Duration::from_secs(5), || {
         !accepts_connections(port)
     });
+    assert!(!world.exists(), "{} is left behind", world.display());
+}
+
+#[test]
+fn a_server_that_ignores_its_stdin_closing_is_killed_and_its_world_folder_removed() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::create_dir(dir.path().join("node_modules")).unwrap();
+    let world = dir.path().join("world");
+    std::fs::create_dir(&world).unwrap();
+    std::fs::write(world.join("level.dat"), "").unwrap();
+    std::fs::write(
+        dir.path().join("start.js"),
+        format!(
+            "console.log('odyssey-test-server ready port=1 version=26.1 world={}');\n\
+             process.stdin.on('end', () => {{}}); process.stdin.resume(); setInterval(() => {{}}, 1000)",
+            world.display()
+        ),
+    )
+    .unwrap();
+    let server =
+        BundledServer::start_in(dir.path(), agent::session::bundled_server::World::Flat).unwrap();
+    assert_eq!(server.world_folder().as_deref(), Some(world.as_path()));
+    drop(server);
+    assert!(!world.exists(), "{} is left behind", world.display());
 }
 
 #[test]

@@ -5,8 +5,9 @@
 // trees, ponds, stone and ores at depth, the same world for the same seed; `vanilla` is
 // lib/vanilla-generator.js: vanilla's terrain from y -64 to 319 (oceans, rivers, hills,
 // mountains, biomes, caves, ores at vanilla's heights), the same world for the same seed.
-// Prints exactly one line starting with READY_LINE once clients can connect; exits when
-// its standard input closes, so a test that dies never leaves a server behind.
+// Prints exactly one line starting with READY_LINE once clients can connect (it names the port
+// and the world's temporary folder); exits when its standard input closes, so a test that dies
+// never leaves a server behind, and removes that folder as it goes.
 'use strict'
 
 const fs = require('fs')
@@ -106,7 +107,7 @@ function main () {
   server.on('listening', (port) => {
     // Plugins may have more to do before players come (the generated and vanilla worlds' herds).
     server.waitForReady(10000).then(() => Promise.all(server.readyTasks ?? [])).then(() => {
-      console.log(`${READY_LINE} port=${port} version=${args.version}`)
+      console.log(`${READY_LINE} port=${port} version=${args.version} world=${worldFolder}`)
     }, (err) => { console.error('server never became ready:', err); stop(1) })
   })
   process.stdin.on('end', () => stop(0))

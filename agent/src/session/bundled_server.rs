@@ -80,14 +80,24 @@ impl World {
     }
 }
 
+/// How long a server whose stdin closed may take to remove its world and exit before it is
+/// killed.
+const STOP_GRACE: Duration = Duration::from_secs(5);
+
 /// A running test server; dropping it stops the server process.
 pub struct BundledServer {
     child: Child,
-    /// Held open: the server exits when its stdin closes, so even a killed parent leaves no orphan.
-    _stdin: ChildStdin,
+    /// Held open: the server exits when its stdin closes, so even a killed parent leaves no
+    /// orphan. Closing it is how the server is asked to stop.
+    stdin: Option<ChildStdin>,
     port: u16,
     log: Arc<Mutex<String>>,
+    /// The world's temporary folder, as the ready line names it.
+    world_folder: WorldFolder,
 }
+
+/// The world folder the ready line names, filled in by the thread that reads stdout.
+type WorldFolder = Arc<Mutex<Option<PathBuf>>>;
 
 impl BundledServer {
     /// The server folder: `ODYSSEY_TEST_SERVER_DIR`, else `tests/server` of the checkout the
@@ -149,17 +159,19 @@ impl BundledServer {
             })?;
         let stdin = child.stdin.take().expect("stdin is piped");
         let log = Arc::new(Mutex::new(String::new()));
+        let world_folder = Arc::new(Mutex::new(None));
         let (ready_tx, ready_rx) = mpsc::channel();
         let stdout = child.stdout.take().expect("stdout is piped");
         let stderr = child.stderr.take().expect("stderr is piped");
-        collect_lines(stdout, log.clone(), Some(ready_tx));
+        collect_lines(stdout, log.clone(), Some((ready_tx, world_folder.clone())));
         collect_lines(stderr, log.clone(), None);
 
         let mut server = BundledServer {
             child,
-            _stdin: stdin,
+            stdin: Some(stdin),
             port,
             log,
+            world_folder,
         };
         match ready_rx.recv_timeout(READY_TIMEOUT) {
             Ok(()) => Ok(server),
@@ -193,9 +205,27 @@ impl BundledServer {
         self.log.lock().expect("log lock").clone()
     }
 
+    /// The folder the server keeps its world in while it runs (it is removed when it stops).
+    pub fn world_folder(&self) -> Option<PathBuf> {
+        self.world_folder.lock().expect("world lock").clone()
+    }
+
+    /// Asks the server to stop by closing its stdin, so that it removes its world folder, and
+    /// kills it only if it has not exited within [`STOP_GRACE`]. A kill leaves the folder behind
+    /// (one per run in the system's temporary folder), so it is removed here then.
     fn stop(&mut self) {
-        let _ = self.child.kill();
+        drop(self.stdin.take());
+        let deadline = std::time::Instant::now() + STOP_GRACE;
+        while matches!(self.child.try_wait(), Ok(None)) && std::time::Instant::now() < deadline {
+            std::thread::sleep(Duration::from_millis(20));
+        }
+        if matches!(self.child.try_wait(), Ok(None)) {
+            let _ = self.child.kill();
+        }
         let _ = self.child.wait();
+        if let Some(folder) = self.world_folder() {
+            let _ = std::fs::remove_dir_all(folder);
+        }
     }
 }
 
@@ -253,11 +283,11 @@ fn free_port() -> std::io::Result<u16> {
 }
 
 /// Copies a pipe into the shared log on a thread (so the pipe never fills), signalling
-/// `ready` at the ready line.
+/// `ready` at the ready line and keeping the world folder it names.
 fn collect_lines(
     pipe: impl std::io::Read + Send + 'static,
     log: Arc<Mutex<String>>,
-    ready: Option<mpsc::Sender<()>>,
+    ready: Option<(mpsc::Sender<()>, WorldFolder)>,
 ) {
     std::thread::spawn(move || {
         for line in BufReader::new(pipe).lines().map_while(Result::ok) {
@@ -266,9 +296,12 @@ fn collect_lines(
                 log.push_str(&line);
                 log.push('\n');
             }
-            if let Some(ready) = &ready
+            if let Some((ready, world_folder)) = &ready
                 && line.starts_with(READY_LINE)
             {
+                *world_folder.lock().expect("world lock") = line
+                    .split_once(" world=")
+                    .map(|(_, folder)| PathBuf::from(folder));
                 let _ = ready.send(());
             }
         }
