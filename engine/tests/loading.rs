@@ -152,3 +152,57 @@ fn a_swap_whose_code_throws_at_load_keeps_the_old_library() {
         json!(3)
     );
 }
+
+#[test]
+fn a_file_that_only_declares_functions_is_evaluated_at_its_first_use() {
+    let probe = "async function probe(bot) {
+        const before = Object.getOwnPropertyDescriptor(globalThis, 'other');
+        const result = await other(bot);
+        const after = Object.getOwnPropertyDescriptor(globalThis, 'other');
+        return [typeof before.get, result, typeof after.value, other.meta.description];
+    }";
+    let other = "skill({ description: \"the other one\" });\nasync function other(bot) { return 'other ran'; }";
+    let (_bot, engine, _dir) = start(&[("probe", probe), ("other", other)]);
+    let outcome = block_on(engine.run("probe", vec![], LIMIT)).unwrap();
+    assert_eq!(
+        outcome.result,
+        json!(["function", "other ran", "function", "the other one"]),
+        "before its first use the name is a getter; after, the function: {:?}",
+        outcome.error
+    );
+}
+
+#[test]
+fn a_file_with_code_at_load_is_evaluated_when_the_library_loads() {
+    let counter = "globalThis.loadedAt = 'load';\nasync function counter(bot) { return 1; }";
+    let probe = "async function probe(bot) { return [globalThis.loadedAt, typeof Object.getOwnPropertyDescriptor(globalThis, 'counter').value]; }";
+    let (_bot, engine, _dir) = start(&[("counter", counter), ("probe", probe)]);
+    let outcome = block_on(engine.run("probe", vec![], LIMIT)).unwrap();
+    assert_eq!(
+        outcome.result,
+        json!(["load", "function"]),
+        "{:?}",
+        outcome.error
+    );
+}
+
+#[test]
+fn a_swap_of_a_file_never_used_runs_its_new_version() {
+    let dir = tempfile::tempdir().unwrap();
+    write_skills(dir.path(), &[("say", SAY)]);
+    let engine = Engine::start(
+        Arc::new(FakeBot::new()),
+        SkillLibrary::load_dir(dir.path()).unwrap(),
+    )
+    .unwrap();
+    write_skills(
+        dir.path(),
+        &[(
+            "say",
+            "async function say(bot, text) { return `v2 ${text}`; }",
+        )],
+    );
+    block_on(engine.swap(SkillLibrary::load_dir(dir.path()).unwrap())).unwrap();
+    let outcome = block_on(engine.run("say", vec![json!("hey")], LIMIT)).unwrap();
+    assert_eq!(outcome.result, json!("v2 hey"), "{:?}", outcome.error);
+}

@@ -154,12 +154,27 @@ fn a_promise_nothing_can_settle_is_reported_at_once() {
 fn skills_reach_no_file_system_network_or_process() {
     let probe = r#"
 async function probe(bot) {
-  return ["Deno", "require", "process", "fetch", "XMLHttpRequest", "WebSocket", "__odysseyInvoke"]
+  return ["Deno", "require", "process", "fetch", "XMLHttpRequest", "WebSocket", "__odysseyInvoke", "__odysseyDefer", "__odysseyIsDeferred"]
     .filter((name) => typeof globalThis[name] !== "undefined");
 }"#;
     let (_bot, engine, _dir) = start(&[("probe", probe)]);
     let outcome = block_on(engine.run("probe", vec![], LIMIT)).unwrap();
     assert_eq!(outcome.result, json!([]), "globals a skill must not see");
+}
+
+#[test]
+fn the_global_scope_has_no_temporal_as_on_node() {
+    // The patched v8x leaves its Temporal polyfill out (third_party/v8x/PATCHED.md): Node.js,
+    // which Mineflayer's and Voyager's skills are written for, has none either.
+    let probe = "async function probe(bot) { return [typeof Temporal, typeof Date.prototype.toTemporalInstant, typeof Intl]; }";
+    let (_bot, engine, _dir) = start(&[("probe", probe)]);
+    let outcome = block_on(engine.run("probe", vec![], LIMIT)).unwrap();
+    assert_eq!(
+        outcome.result,
+        json!(["undefined", "undefined", "object"]),
+        "{:?}",
+        outcome.error
+    );
 }
 
 #[test]

@@ -11,6 +11,7 @@ use deno_core::error::{CoreErrorKind, JsError};
 use deno_core::{JsRuntime, PollEventLoopOptions, RuntimeOptions, serde_v8, v8};
 use tokio_util::sync::CancellationToken;
 
+use super::deferred::{self, LoadedLibrary};
 use super::watchdog::{Alarm, Watchdog};
 use super::{CurrentRun, EngineError};
 use crate::ops::{OpBot, RunScope};
@@ -23,6 +24,9 @@ pub(super) struct SkillHost {
     runtime: JsRuntime,
     backend: Arc<dyn BotBackend>,
     invoke: v8::Global<v8::Function>,
+    /// The bootstrap's `__odysseyDefer` and `__odysseyIsDeferred` (see `deferred.rs`).
+    defer: v8::Global<v8::Function>,
+    is_deferred: v8::Global<v8::Function>,
     /// The library evaluated: its files and sources (a swap evaluates only what changed), the
     /// file each skill comes from, and the problems that say why a skill asked for is missing.
     library: SkillLibrary,
@@ -57,6 +61,7 @@ impl SkillHost {
         extension.op_state_fn = Some(Box::new(move |state| {
             state.put(OpBot(op_backend));
             state.put(RunScope::default());
+            state.put(LoadedLibrary(SkillLibrary::empty().graph));
         }));
         let mut runtime = JsRuntime::try_new(RuntimeOptions {
             extensions: vec![extension],
@@ -64,12 +69,16 @@ impl SkillHost {
             ..Default::default()
         })
         .map_err(|err| EngineError::Start(err.to_string()))?;
-        let invoke = take_invoke_function(&mut runtime)?;
+        let invoke = take_function(&mut runtime, "__odysseyInvoke")?;
+        let defer = take_function(&mut runtime, "__odysseyDefer")?;
+        let is_deferred = take_function(&mut runtime, "__odysseyIsDeferred")?;
         let bot_api = take_bot_api(&mut runtime)?;
         let mut host = SkillHost {
             runtime,
             backend,
             invoke,
+            defer,
+            is_deferred,
             library: SkillLibrary::empty(),
             current,
             limits,
@@ -116,7 +125,9 @@ impl SkillHost {
                 .map(|(name, _)| name.to_string()),
         );
         // Every file defining a changed name is evaluated again, in load order, so the
-        // winner's definition is the one left in the global scope.
+        // winner's definition is the one left in the global scope; or, where it only declares
+        // its own functions, deferred to its first use.
+        let declared_by = deferred::declared_by(files);
         let changed: Vec<&graph::SourceFile> = files
             .iter()
             .filter(|file| {
@@ -125,17 +136,29 @@ impl SkillHost {
                     .any(|name| changed_skills.contains(name))
             })
             .collect();
+        let (to_defer, to_evaluate): (Vec<&graph::SourceFile>, Vec<&graph::SourceFile>) = changed
+            .into_iter()
+            .partition(|file| deferred::deferrable(file, &declared_by));
         // Declarations are hoisted, so a file that throws half-way has already replaced its
-        // functions: keep the old ones to put back.
-        let replaced: Vec<(String, Option<v8::Global<v8::Value>>)> = changed
+        // functions: keep the old ones to put back. (Reading a deferred one evaluates the old
+        // version of its file: the library in the op state is still the old one here.)
+        let replaced: Vec<(String, Option<v8::Global<v8::Value>>)> = to_evaluate
             .iter()
             .flat_map(|file| file.functions.iter())
             .map(|name| (name.clone(), self.global(name)))
             .collect();
-        if let Err(err) = self.evaluate(&changed) {
+        self.set_loaded(library.graph.clone());
+        let mut evaluated = to_evaluate;
+        for file in to_defer {
+            if !self.defer(file) {
+                evaluated.push(file);
+            }
+        }
+        if let Err(err) = self.evaluate(&evaluated) {
             for (name, old) in replaced {
                 self.set_global(&name, old);
             }
+            self.set_loaded(self.library.graph.clone());
             return Err(err);
         }
         let gone: Vec<String> = active
@@ -148,11 +171,52 @@ impl SkillHost {
             self.set_global(name, None);
         }
         changed_skills.extend(gone);
+        // A deferred file attaches its skills' metadata when it is evaluated.
         for skill in library.graph.library.skills.values() {
-            self.attach_meta(&skill.name, &skill.meta);
+            if !self.deferred(&skill.name) {
+                self.attach_meta(&skill.name, &skill.meta);
+            }
         }
         self.library = library.clone();
         Ok(changed_skills.into_iter().collect())
+    }
+
+    /// Which library a deferred file's first use evaluates from.
+    fn set_loaded(&mut self, graph: Arc<graph::SkillGraph>) {
+        self.runtime
+            .op_state()
+            .borrow_mut()
+            .put(LoadedLibrary(graph));
+    }
+
+    /// Puts getters on `file`'s functions that evaluate it on first use; false when one of
+    /// its names is already a function an evaluated script declared (which stays put).
+    fn defer(&mut self, file: &graph::SourceFile) -> bool {
+        deno_core::scope!(scope, &mut self.runtime);
+        let defer = v8::Local::new(scope, &self.defer);
+        let (Ok(path), Ok(names)) = (
+            serde_v8::to_v8(scope, deferred::script_name(&file.path)),
+            serde_v8::to_v8(scope, &file.functions),
+        ) else {
+            return false;
+        };
+        let undefined = v8::undefined(scope).into();
+        defer
+            .call(scope, undefined, &[path, names])
+            .is_some_and(|done| done.is_true())
+    }
+
+    /// Whether `name` is a deferred file's function not yet evaluated.
+    fn deferred(&mut self, name: &str) -> bool {
+        deno_core::scope!(scope, &mut self.runtime);
+        let is_deferred = v8::Local::new(scope, &self.is_deferred);
+        let Ok(name) = serde_v8::to_v8(scope, name) else {
+            return false;
+        };
+        let undefined = v8::undefined(scope).into();
+        is_deferred
+            .call(scope, undefined, &[name])
+            .is_some_and(|deferred| deferred.is_true())
     }
 
     /// Runs each file's top-level code, under the watchdog: a file that spins there would
@@ -166,7 +230,7 @@ impl SkillHost {
             );
             let evaluated = self
                 .runtime
-                .execute_script(file.path.display().to_string(), file.source.clone());
+                .execute_script(deferred::script_name(&file.path), file.source.clone());
             let out_of_memory = self.runtime.v8_isolate().is_execution_terminating();
             let fired = watchdog.disarm();
             self.runtime.v8_isolate().cancel_terminate_execution();
@@ -508,13 +572,16 @@ fn take_global(runtime: &mut JsRuntime, name: &str) -> Result<v8::Global<v8::Val
         .map_err(|err| EngineError::Start(err.to_string()))
 }
 
-/// The bootstrap's invoke function.
-fn take_invoke_function(runtime: &mut JsRuntime) -> Result<v8::Global<v8::Function>, EngineError> {
-    let invoke = take_global(runtime, "__odysseyInvoke")?;
+/// One of the bootstrap's functions for the engine.
+fn take_function(
+    runtime: &mut JsRuntime,
+    name: &str,
+) -> Result<v8::Global<v8::Function>, EngineError> {
+    let value = take_global(runtime, name)?;
     deno_core::scope!(scope, runtime);
-    let local = v8::Local::new(scope, invoke);
+    let local = v8::Local::new(scope, value);
     let function = v8::Local::<v8::Function>::try_from(local)
-        .map_err(|_| EngineError::Start("the bootstrap defined no invoke function".into()))?;
+        .map_err(|_| EngineError::Start(format!("the bootstrap defined no {name} function")))?;
     Ok(v8::Global::new(scope, function))
 }
 

@@ -1,8 +1,10 @@
 //! The engine: a deno_core runtime on a thread of its own, fed skill runs over a channel.
 //! This file is the handle callers hold ([`Engine`]); `host.rs` is what lives on the engine
 //! thread (the JavaScript runtime, the library it evaluated, one run at a time);
+//! `deferred.rs` evaluates the skill files that can wait on their first use;
 //! `watchdog.rs` stops what the event loop cannot (a skill spinning in synchronous code).
 
+pub(crate) mod deferred;
 mod host;
 mod watchdog;
 
