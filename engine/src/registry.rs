@@ -6,7 +6,9 @@
 use std::collections::HashMap;
 use std::sync::LazyLock;
 
-use serde_json::Value;
+use indexmap::IndexMap;
+use serde::Deserialize;
+use serde_json::value::RawValue;
 
 /// The tables that are lists of entries with an `id` and a `name`.
 const LISTS: [&str; 4] = ["items", "blocks", "foods", "entities"];
@@ -36,48 +38,49 @@ struct Tables {
     fields: HashMap<String, Box<str>>,
 }
 
+/// What the tables read of a list's entry to index it; the rest stays text.
+#[derive(Deserialize)]
+struct Named {
+    id: Option<i64>,
+    #[serde(default)]
+    name: String,
+}
+
+/// The registry's parts are read as slices of its text (`RawValue`), never as a tree of
+/// `serde_json::Value`s: that tree was about 14 MiB for the moment of parsing, which the
+/// process kept as resident memory after the first skill read `bot.registry`.
 static TABLES: LazyLock<Tables> = LazyLock::new(|| {
-    let Value::Object(mut whole) = serde_json::from_str(protocol::registry::REGISTRY_JSON)
-        .expect("the bundled registry is valid JSON")
-    else {
-        panic!("the bundled registry is a JSON object");
-    };
+    let whole: IndexMap<String, &'static RawValue> =
+        serde_json::from_str(protocol::registry::REGISTRY_JSON)
+            .expect("the bundled registry is a JSON object");
     let aliases: Vec<(String, String)> = whole
         .get("aliases")
-        .and_then(Value::as_object)
-        .map(|aliases| {
-            aliases
-                .iter()
-                .filter_map(|(old, new)| Some((old.clone(), new.as_str()?.to_string())))
-                .collect()
-        })
+        .and_then(|aliases| serde_json::from_str::<IndexMap<String, String>>(aliases.get()).ok())
+        .map(|aliases| aliases.into_iter().collect())
         .unwrap_or_default();
-    let lists = LISTS
-        .into_iter()
-        .map(|table| {
-            let entries = match whole.remove(table) {
-                Some(Value::Array(entries)) => entries,
-                _ => Vec::new(),
-            };
-            (table, list(entries, &aliases))
-        })
-        .collect();
+    let mut lists = HashMap::new();
     let mut objects = HashMap::new();
     let mut fields = HashMap::new();
     for (key, value) in whole {
-        match value {
-            Value::Object(object) => {
-                let keys = object.keys().cloned().collect();
-                let entries = object
-                    .into_iter()
-                    .map(|(key, entry)| (key, entry.to_string().into_boxed_str()))
-                    .collect();
-                objects.insert(key, Object { entries, keys });
-            }
-            other => {
-                fields.insert(key, other.to_string().into_boxed_str());
-            }
+        if let Some(table) = LISTS.into_iter().find(|table| *table == key) {
+            let entries: Vec<&RawValue> = serde_json::from_str(value.get()).unwrap_or_default();
+            lists.insert(table, list(entries, &aliases));
+        } else if let Ok(object) = serde_json::from_str::<IndexMap<String, &RawValue>>(value.get())
+        {
+            let keys = object.keys().cloned().collect();
+            let entries = object
+                .into_iter()
+                .map(|(key, entry)| (key, entry.get().into()))
+                .collect();
+            objects.insert(key, Object { entries, keys });
+        } else {
+            fields.insert(key, value.get().into());
         }
+    }
+    for table in LISTS {
+        lists
+            .entry(table)
+            .or_insert_with(|| list(Vec::new(), &aliases));
     }
     Tables {
         lists,
@@ -86,11 +89,17 @@ static TABLES: LazyLock<Tables> = LazyLock::new(|| {
     }
 });
 
-fn list(entries: Vec<Value>, aliases: &[(String, String)]) -> List {
-    let names: Vec<String> = entries
+fn list(entries: Vec<&RawValue>, aliases: &[(String, String)]) -> List {
+    let named: Vec<Named> = entries
         .iter()
-        .map(|entry| entry["name"].as_str().unwrap_or_default().to_string())
+        .map(|entry| {
+            serde_json::from_str(entry.get()).unwrap_or(Named {
+                id: None,
+                name: String::new(),
+            })
+        })
         .collect();
+    let names: Vec<String> = named.iter().map(|entry| entry.name.clone()).collect();
     let mut by_name: HashMap<String, usize> = names
         .iter()
         .enumerate()
@@ -101,7 +110,7 @@ fn list(entries: Vec<Value>, aliases: &[(String, String)]) -> List {
             by_name.entry(old.clone()).or_insert(position);
         }
     }
-    let ids: Vec<Option<i64>> = entries.iter().map(|entry| entry["id"].as_i64()).collect();
+    let ids: Vec<Option<i64>> = named.iter().map(|entry| entry.id).collect();
     let by_id = ids
         .iter()
         .enumerate()
@@ -110,7 +119,7 @@ fn list(entries: Vec<Value>, aliases: &[(String, String)]) -> List {
     List {
         entries: entries
             .into_iter()
-            .map(|entry| entry.to_string().into_boxed_str())
+            .map(|entry| entry.get().into())
             .collect(),
         ids,
         by_id,
