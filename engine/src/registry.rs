@@ -47,8 +47,9 @@ struct Named {
 }
 
 /// The registry's parts are read as slices of its text (`RawValue`), never as a tree of
-/// `serde_json::Value`s: that tree was about 14 MiB for the moment of parsing, which the
-/// process kept as resident memory after the first skill read `bot.registry`.
+/// `serde_json::Value`s: that tree lived only while the tables were built, but the process
+/// kept the memory it took (one bot in `bench bots`, debug build: 56.7 MiB idle and 70.6
+/// acting with it, 57.5 and 60.2 without).
 static TABLES: LazyLock<Tables> = LazyLock::new(|| {
     let whole: IndexMap<String, &'static RawValue> =
         serde_json::from_str(protocol::registry::REGISTRY_JSON)

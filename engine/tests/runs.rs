@@ -178,6 +178,21 @@ fn the_global_scope_has_no_temporal_as_on_node() {
 }
 
 #[test]
+fn a_skill_function_gives_its_source() {
+    // The patched QuickJS keeps no source text for the engine's own `ext:` modules (the `bot`
+    // API's functions print as built-ins), but a skill's functions, nested or not, keep theirs.
+    let probe = "async function probe(bot) {\n  const twice = (n) => n * 2;\n  return [String(twice), String(probe).split('\\n')[0], String(bot.chat).includes('[native code]')];\n}";
+    let (_bot, engine, _dir) = start(&[("probe", probe)]);
+    let outcome = block_on(engine.run("probe", vec![], LIMIT)).unwrap();
+    assert_eq!(
+        outcome.result,
+        json!(["(n) => n * 2", "async function probe(bot) {", true]),
+        "{:?}",
+        outcome.error
+    );
+}
+
+#[test]
 fn the_engine_describes_the_bot_it_gives_skills() {
     let api = Engine::describe_bot().unwrap();
     for member in [

@@ -39,6 +39,9 @@ pub const PACE: &str = "async function pace(bot, rounds) {
 #[derive(Clone, Copy, Debug)]
 struct Footprint {
     resident_kib: u64,
+    /// Of `resident_kib`, what is not pages of files (the binary's own code and data, shared
+    /// with the page cache and with other processes running the same binary).
+    anonymous_kib: u64,
     /// Percent of one core.
     cpu_percent: f64,
 }
@@ -47,8 +50,9 @@ impl std::fmt::Display for Footprint {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         write!(
             f,
-            "{:.1} MiB, {:.1}% CPU",
+            "{:.1} MiB ({:.1} anonymous), {:.1}% CPU",
             self.resident_kib as f64 / 1024.0,
+            self.anonymous_kib as f64 / 1024.0,
             self.cpu_percent
         )
     }
@@ -205,13 +209,19 @@ async fn footprint(pids: &[u32]) -> anyhow::Result<Footprint> {
     let before = cpu_ticks(pids)?;
     tokio::time::sleep(WINDOW).await;
     let after = cpu_ticks(pids)?;
-    let mut resident_kib = 0;
+    let (mut resident_kib, mut anonymous_kib) = (0, 0);
     for pid in pids {
-        resident_kib += super::numbers::resident_kib_of(&format!("/proc/{pid}/status"))
-            .ok_or_else(|| anyhow::anyhow!("process {pid} has no VmRSS: it exited"))?;
+        let status = format!("/proc/{pid}/status");
+        let field = |name: &str| {
+            super::numbers::status_kib_of(&status, name)
+                .ok_or_else(|| anyhow::anyhow!("process {pid} has no {name}: it exited"))
+        };
+        resident_kib += field("VmRSS")?;
+        anonymous_kib += field("RssAnon")?;
     }
     Ok(Footprint {
         resident_kib,
+        anonymous_kib,
         cpu_percent: (after - before) as f64 / TICKS_PER_SECOND / WINDOW.as_secs_f64() * 100.0,
     })
 }

@@ -527,8 +527,16 @@ fn resident_kib() -> Option<u64> {
 }
 
 pub(super) fn resident_kib_of(status: &str) -> Option<u64> {
+    status_kib_of(status, "VmRSS")
+}
+
+/// A `kB` field of a `/proc/PID/status` file (`VmRSS`, `RssAnon`, ...).
+pub(super) fn status_kib_of(status: &str, field: &str) -> Option<u64> {
     let status = std::fs::read_to_string(status).ok()?;
-    let line = status.lines().find(|line| line.starts_with("VmRSS:"))?;
+    let line = status.lines().find(|line| {
+        line.strip_prefix(field)
+            .is_some_and(|rest| rest.starts_with(':'))
+    })?;
     line.split_whitespace().nth(1)?.parse().ok()
 }
 
