@@ -8,7 +8,7 @@ use serde_json::json;
 
 mod support;
 
-use support::{LIMIT, SAY, block_on, start, write_skills};
+use support::{LIMIT, SAY, block_on, result_of, start, start_in, write_skills};
 
 #[test]
 fn a_syntax_error_names_the_file_and_line_and_the_rest_of_the_library_runs() {
@@ -85,11 +85,7 @@ fn a_swap_changes_the_next_run_and_keeps_global_state() {
             ("old", SAY),
         ],
     );
-    let engine = Engine::start(
-        Arc::new(FakeBot::new()),
-        SkillLibrary::load_dir(dir.path()).unwrap(),
-    )
-    .unwrap();
+    let engine = start_in(dir.path());
     assert_eq!(
         block_on(engine.run("count", vec![], LIMIT)).unwrap().result,
         json!(["v1", 1])
@@ -119,21 +115,8 @@ fn a_swap_changes_the_next_run_and_keeps_global_state() {
 
 #[test]
 fn a_swap_whose_code_throws_at_load_keeps_the_old_library() {
-    let dir = tempfile::tempdir().unwrap();
-    write_skills(dir.path(), &[("say", SAY)]);
-    let engine = Engine::start(
-        Arc::new(FakeBot::new()),
-        SkillLibrary::load_dir(dir.path()).unwrap(),
-    )
-    .unwrap();
-    write_skills(
-        dir.path(),
-        &[(
-            "say",
-            "throw new Error('boom');\nasync function say(bot) {}",
-        )],
-    );
-    let err = block_on(engine.swap(SkillLibrary::load_dir(dir.path()).unwrap())).unwrap_err();
+    let (engine, swapped) = swap_say("throw new Error('boom');\nasync function say(bot) {}");
+    let err = swapped.unwrap_err();
     assert!(err.to_string().contains("boom"), "{err}");
     assert_eq!(
         engine
@@ -163,12 +146,10 @@ fn a_file_that_only_declares_functions_is_evaluated_at_its_first_use() {
     }";
     let other = "skill({ description: \"the other one\" });\nasync function other(bot) { return 'other ran'; }";
     let (_bot, engine, _dir) = start(&[("probe", probe), ("other", other)]);
-    let outcome = block_on(engine.run("probe", vec![], LIMIT)).unwrap();
     assert_eq!(
-        outcome.result,
+        result_of(&engine, "probe"),
         json!(["function", "other ran", "function", "the other one"]),
-        "before its first use the name is a getter; after, the function: {:?}",
-        outcome.error
+        "before its first use the name is a getter; after, the function"
     );
 }
 
@@ -177,32 +158,23 @@ fn a_file_with_code_at_load_is_evaluated_when_the_library_loads() {
     let counter = "globalThis.loadedAt = 'load';\nasync function counter(bot) { return 1; }";
     let probe = "async function probe(bot) { return [globalThis.loadedAt, typeof Object.getOwnPropertyDescriptor(globalThis, 'counter').value]; }";
     let (_bot, engine, _dir) = start(&[("counter", counter), ("probe", probe)]);
-    let outcome = block_on(engine.run("probe", vec![], LIMIT)).unwrap();
-    assert_eq!(
-        outcome.result,
-        json!(["load", "function"]),
-        "{:?}",
-        outcome.error
-    );
+    assert_eq!(result_of(&engine, "probe"), json!(["load", "function"]));
 }
 
 #[test]
 fn a_swap_of_a_file_never_used_runs_its_new_version() {
-    let dir = tempfile::tempdir().unwrap();
-    write_skills(dir.path(), &[("say", SAY)]);
-    let engine = Engine::start(
-        Arc::new(FakeBot::new()),
-        SkillLibrary::load_dir(dir.path()).unwrap(),
-    )
-    .unwrap();
-    write_skills(
-        dir.path(),
-        &[(
-            "say",
-            "async function say(bot, text) { return `v2 ${text}`; }",
-        )],
-    );
-    block_on(engine.swap(SkillLibrary::load_dir(dir.path()).unwrap())).unwrap();
+    let (engine, swapped) = swap_say("async function say(bot, text) { return `v2 ${text}`; }");
+    swapped.unwrap();
     let outcome = block_on(engine.run("say", vec![json!("hey")], LIMIT)).unwrap();
     assert_eq!(outcome.result, json!("v2 hey"), "{:?}", outcome.error);
+}
+
+/// An engine over `say` (`SAY`), and what swapping in a library whose `say.js` is `source` gave.
+fn swap_say(source: &str) -> (Engine, Result<Vec<String>, engine::EngineError>) {
+    let dir = tempfile::tempdir().unwrap();
+    write_skills(dir.path(), &[("say", SAY)]);
+    let engine = start_in(dir.path());
+    write_skills(dir.path(), &[("say", source)]);
+    let swapped = block_on(engine.swap(SkillLibrary::load_dir(dir.path()).unwrap()));
+    (engine, swapped)
 }

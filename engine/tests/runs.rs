@@ -6,7 +6,7 @@ use serde_json::json;
 
 mod support;
 
-use support::{LIMIT, SAY, block_on, record_events, start};
+use support::{LIMIT, SAY, block_on, record_events, result_of, start};
 
 #[test]
 fn runs_a_skill_and_returns_its_result_and_chat() {
@@ -168,12 +168,9 @@ fn the_global_scope_has_no_temporal_as_on_node() {
     // which Mineflayer's and Voyager's skills are written for, has none either.
     let probe = "async function probe(bot) { return [typeof Temporal, typeof Date.prototype.toTemporalInstant, typeof Intl]; }";
     let (_bot, engine, _dir) = start(&[("probe", probe)]);
-    let outcome = block_on(engine.run("probe", vec![], LIMIT)).unwrap();
     assert_eq!(
-        outcome.result,
-        json!(["undefined", "undefined", "object"]),
-        "{:?}",
-        outcome.error
+        result_of(&engine, "probe"),
+        json!(["undefined", "undefined", "object"])
     );
 }
 
@@ -183,12 +180,9 @@ fn a_skill_function_gives_its_source() {
     // API's functions print as built-ins), but a skill's functions, nested or not, keep theirs.
     let probe = "async function probe(bot) {\n  const twice = (n) => n * 2;\n  return [String(twice), String(probe).split('\\n')[0], String(bot.chat).includes('[native code]')];\n}";
     let (_bot, engine, _dir) = start(&[("probe", probe)]);
-    let outcome = block_on(engine.run("probe", vec![], LIMIT)).unwrap();
     assert_eq!(
-        outcome.result,
-        json!(["(n) => n * 2", "async function probe(bot) {", true]),
-        "{:?}",
-        outcome.error
+        result_of(&engine, "probe"),
+        json!(["(n) => n * 2", "async function probe(bot) {", true])
     );
 }
 

@@ -28,6 +28,22 @@ pub fn start(skills: &[(&str, &str)]) -> (Arc<FakeBot>, Engine, tempfile::TempDi
     (bot, engine, dir)
 }
 
+/// An engine on a new fake bot over the skill files of `dir`.
+pub fn start_in(dir: &Path) -> Engine {
+    Engine::start(
+        Arc::new(FakeBot::new()),
+        SkillLibrary::load_dir(dir).unwrap(),
+    )
+    .unwrap()
+}
+
+/// What `skill` returns when run without arguments; the test fails with its error if it has one.
+pub fn result_of(engine: &Engine, skill: &str) -> serde_json::Value {
+    let outcome = block_on(engine.run(skill, vec![], LIMIT)).unwrap();
+    assert!(outcome.error.is_none(), "{skill}: {:?}", outcome.error);
+    outcome.result
+}
+
 pub fn block_on<T>(future: impl std::future::Future<Output = T>) -> T {
     tokio::runtime::Builder::new_current_thread()
         .enable_all()
