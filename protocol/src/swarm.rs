@@ -4,16 +4,10 @@
 
 use std::sync::Arc;
 
-use std::time::Duration;
-
-use azalea::app::{App, AppExit, PluginsState};
+use azalea::app::{App, AppExit};
 use azalea::auto_reconnect::AutoReconnectDelay;
-use azalea::core::tick::GameTick;
-use azalea::ecs::message::{MessageCursor, Messages};
-use azalea::ecs::schedule::InternedScheduleLabel;
 use azalea::ecs::world::World;
 use parking_lot::RwLock;
-use tokio::time::MissedTickBehavior;
 
 use crate::ProtocolError;
 
@@ -73,12 +67,6 @@ impl Drop for Swarm {
 
 type Started = Result<(Arc<RwLock<World>>, tokio::runtime::Handle), String>;
 
-/// How often the ECS runs: the game's tick. azalea's own runner handles packets 60 times a
-/// second (a client's frame rate) and ticks the game 20 times; a bot draws no frames, and the
-/// world it plays in moves 20 times a second, so here the packets are handled once a tick,
-/// just before it. An idle swarm does a third of the work for it.
-const TICK: Duration = Duration::from_millis(50);
-
 /// The ECS thread: azalea's plugins (those `Client::join` installs) on a LocalSet, until the
 /// swarm is dropped.
 fn run_ecs(started: std::sync::mpsc::SyncSender<Started>) {
@@ -100,46 +88,12 @@ fn run_ecs(started: std::sync::mpsc::SyncSender<Started>) {
             azalea::bot::DefaultBotPlugins,
             azalea::swarm::DefaultSwarmPlugins,
         ));
-        while app.plugins_state() == PluginsState::Adding {
-            tokio::task::yield_now().await;
-        }
-        app.finish();
-        app.cleanup();
-        let main = app.main_mut();
-        let Some(frame) = main.update_schedule else {
-            let _ = started.send(Err("azalea's app has no main schedule".to_string()));
-            return;
-        };
-        let ecs = Arc::new(RwLock::new(std::mem::take(main.world_mut())));
+        // The runner spawns the schedule loop on this LocalSet.
+        let (ecs, start_running, exited) = azalea::start_ecs_runner(app.main_mut());
         // A bot framework reports a lost connection; reconnecting is the caller's decision.
         ecs.write().remove_resource::<AutoReconnectDelay>();
-        let _ = started.send(Ok((ecs.clone(), tokio::runtime::Handle::current())));
-        // The bots' own tasks run on this LocalSet while the loop waits for the next tick.
-        run_schedules(&ecs, frame).await;
+        start_running();
+        let _ = started.send(Ok((ecs, tokio::runtime::Handle::current())));
+        let _ = exited.await;
     });
-}
-
-/// Runs the main schedule (packets in and out, events) and then `GameTick` (physics, the
-/// pathfinder, mining) once a tick, until the swarm is dropped. Ticks missed while the thread
-/// was held up are caught up, but never more than ten at once (the server would have moved on).
-async fn run_schedules(ecs: &RwLock<World>, frame: InternedScheduleLabel) -> AppExit {
-    let mut ticks = tokio::time::interval(TICK);
-    ticks.set_missed_tick_behavior(MissedTickBehavior::Burst);
-    loop {
-        if ticks.tick().await.elapsed() > TICK * 10 {
-            ticks.reset();
-        }
-        let mut ecs = ecs.write();
-        ecs.run_schedule(frame);
-        ecs.run_schedule(GameTick);
-        ecs.clear_trackers();
-        let exit = ecs
-            .get_resource::<Messages<AppExit>>()
-            .and_then(|messages| MessageCursor::default().read(messages).next().cloned());
-        if let Some(exit) = exit {
-            // Disconnects the bots that are left, and lets go of what they held.
-            ecs.clear_all();
-            return exit;
-        }
-    }
 }
