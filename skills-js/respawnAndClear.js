@@ -14,9 +14,11 @@ async function respawnAndClear(bot, dx = 100, dz = 100) {
   if (!moved()) throw new Error("respawnAndClear: the server did not teleport the bot");
   for (let tick = 0; tick < 600 && !bot.entity.onGround; tick++) await bot.waitForTicks(1);
   bot.chat(`/clear ${bot.username}`);
-  for (let tick = 0; tick < 60 && bot.inventory.items().length > 0; tick++) await bot.waitForTicks(1);
+  // Up to 10 s for each reply: a loaded server (benchmark lanes, tests side by side) can take
+  // seconds; the waits end as soon as the change arrives.
+  for (let tick = 0; tick < 200 && bot.inventory.items().length > 0; tick++) await bot.waitForTicks(1);
   bot.chat("/gamemode survival");
   bot.chat("/difficulty peaceful");
-  for (let tick = 0; tick < 60 && bot.game.gameMode !== "survival"; tick++) await bot.waitForTicks(1);
+  for (let tick = 0; tick < 200 && bot.game.gameMode !== "survival"; tick++) await bot.waitForTicks(1);
   return bot.inventory.items().length === 0 && bot.entity.onGround && bot.game.gameMode === "survival";
 }
