@@ -39,7 +39,7 @@ struct Tables {
 }
 
 /// What the tables read of a list's entry to index it; the rest stays text.
-#[derive(Deserialize)]
+#[derive(Default, Deserialize)]
 struct Named {
     id: Option<i64>,
     #[serde(default)]
@@ -59,15 +59,23 @@ static TABLES: LazyLock<Tables> = LazyLock::new(|| {
         .and_then(|aliases| serde_json::from_str::<IndexMap<String, String>>(aliases.get()).ok())
         .map(|aliases| aliases.into_iter().collect())
         .unwrap_or_default();
-    let mut lists = HashMap::new();
+    let lists = LISTS
+        .into_iter()
+        .map(|table| {
+            let entries: Vec<&RawValue> = whole
+                .get(table)
+                .and_then(|entries| serde_json::from_str(entries.get()).ok())
+                .unwrap_or_default();
+            (table, list(entries, &aliases))
+        })
+        .collect();
     let mut objects = HashMap::new();
     let mut fields = HashMap::new();
     for (key, value) in whole {
-        if let Some(table) = LISTS.into_iter().find(|table| *table == key) {
-            let entries: Vec<&RawValue> = serde_json::from_str(value.get()).unwrap_or_default();
-            lists.insert(table, list(entries, &aliases));
-        } else if let Ok(object) = serde_json::from_str::<IndexMap<String, &RawValue>>(value.get())
-        {
+        if LISTS.contains(&key.as_str()) {
+            continue;
+        }
+        if let Ok(object) = serde_json::from_str::<IndexMap<String, &RawValue>>(value.get()) {
             let keys = object.keys().cloned().collect();
             let entries = object
                 .into_iter()
@@ -77,11 +85,6 @@ static TABLES: LazyLock<Tables> = LazyLock::new(|| {
         } else {
             fields.insert(key, value.get().into());
         }
-    }
-    for table in LISTS {
-        lists
-            .entry(table)
-            .or_insert_with(|| list(Vec::new(), &aliases));
     }
     Tables {
         lists,
@@ -93,12 +96,7 @@ static TABLES: LazyLock<Tables> = LazyLock::new(|| {
 fn list(entries: Vec<&RawValue>, aliases: &[(String, String)]) -> List {
     let named: Vec<Named> = entries
         .iter()
-        .map(|entry| {
-            serde_json::from_str(entry.get()).unwrap_or(Named {
-                id: None,
-                name: String::new(),
-            })
-        })
+        .map(|entry| serde_json::from_str(entry.get()).unwrap_or_default())
         .collect();
     let names: Vec<String> = named.iter().map(|entry| entry.name.clone()).collect();
     let mut by_name: HashMap<String, usize> = names

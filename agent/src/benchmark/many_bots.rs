@@ -211,10 +211,12 @@ async fn footprint(pids: &[u32]) -> anyhow::Result<Footprint> {
     let after = cpu_ticks(pids)?;
     let (mut resident_kib, mut anonymous_kib) = (0, 0);
     for pid in pids {
-        let status = format!("/proc/{pid}/status");
+        // Read once, so that both figures are of the same moment.
+        let status = std::fs::read_to_string(format!("/proc/{pid}/status"))
+            .map_err(|err| anyhow::anyhow!("process {pid} has no status ({err}): it exited"))?;
         let field = |name: &str| {
-            super::numbers::status_kib_of(&status, name)
-                .ok_or_else(|| anyhow::anyhow!("process {pid} has no {name}: it exited"))
+            super::numbers::status_kib(&status, name)
+                .ok_or_else(|| anyhow::anyhow!("process {pid}'s status has no {name}"))
         };
         resident_kib += field("VmRSS")?;
         anonymous_kib += field("RssAnon")?;

@@ -527,12 +527,11 @@ fn resident_kib() -> Option<u64> {
 }
 
 pub(super) fn resident_kib_of(status: &str) -> Option<u64> {
-    status_kib_of(status, "VmRSS")
+    status_kib(&std::fs::read_to_string(status).ok()?, "VmRSS")
 }
 
-/// A `kB` field of a `/proc/PID/status` file (`VmRSS`, `RssAnon`, ...).
-pub(super) fn status_kib_of(status: &str, field: &str) -> Option<u64> {
-    let status = std::fs::read_to_string(status).ok()?;
+/// A `kB` field (`VmRSS`, `RssAnon`, ...) of the text of a `/proc/PID/status` file.
+pub(super) fn status_kib(status: &str, field: &str) -> Option<u64> {
     let line = status.lines().find(|line| {
         line.strip_prefix(field)
             .is_some_and(|rest| rest.starts_with(':'))
