@@ -366,7 +366,7 @@ async fn read_events(
                         whisper: true,
                     },
                     None => {
-                        let (username, text) = message.split_sender_and_content();
+                        let (username, text) = crate::chat::sender_and_text(&message);
                         BotEvent::Chat {
                             username,
                             message: text,

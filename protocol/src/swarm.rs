@@ -6,6 +6,7 @@ use std::sync::Arc;
 
 use azalea::app::{App, AppExit};
 use azalea::auto_reconnect::AutoReconnectDelay;
+use azalea::ecs::schedule::{ExecutorKind, Schedules};
 use azalea::ecs::world::World;
 use parking_lot::RwLock;
 
@@ -92,8 +93,22 @@ fn run_ecs(started: std::sync::mpsc::SyncSender<Started>) {
         let (ecs, start_running, exited) = azalea::start_ecs_runner(app.main_mut());
         // A bot framework reports a lost connection; reconnecting is the caller's decision.
         ecs.write().remove_resource::<AutoReconnectDelay>();
+        run_systems_on_this_thread(&mut ecs.write());
         start_running();
         let _ = started.send(Ok((ecs, tokio::runtime::Handle::current())));
         let _ = exited.await;
     });
+}
+
+/// Every schedule runs its systems one after another on the ECS thread (in the same order
+/// as before: the executor keeps every ordering a schedule declares). bevy's default hands
+/// each schedule's systems to a pool of threads and wakes it for every run: about 8 schedules
+/// a frame, 60 frames a second, for a swarm whose systems take microseconds each. The waking
+/// was most of what an idle swarm cost.
+fn run_systems_on_this_thread(ecs: &mut World) {
+    if let Some(mut schedules) = ecs.get_resource_mut::<Schedules>() {
+        for (_, schedule) in schedules.iter_mut() {
+            schedule.set_executor_kind(ExecutorKind::SingleThreaded);
+        }
+    }
 }
