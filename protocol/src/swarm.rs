@@ -102,9 +102,10 @@ fn run_ecs(started: std::sync::mpsc::SyncSender<Started>) {
 
 /// Every schedule runs its systems one after another on the ECS thread (in the same order
 /// as before: the executor keeps every ordering a schedule declares). bevy's default hands
-/// each schedule's systems to a pool of threads and wakes it for every run: about 8 schedules
-/// a frame, 60 frames a second, for a swarm whose systems take microseconds each. The waking
-/// was most of what an idle swarm cost.
+/// each schedule's systems to a pool of threads and wakes it for every run: several schedules
+/// a frame, 60 frames a second, for systems that take microseconds each when the bots idle.
+/// Waking the pool was most of what 10 idle bots cost (debug build: 6.7-8.2% of a core with
+/// it, 1.5-2.6% without; release, 50 bots: 7.9% before, 5.2% after).
 fn run_systems_on_this_thread(ecs: &mut World) {
     if let Some(mut schedules) = ecs.get_resource_mut::<Schedules>() {
         for (_, schedule) in schedules.iter_mut() {
