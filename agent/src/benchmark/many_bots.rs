@@ -106,10 +106,14 @@ async fn measure_odyssey(
     count: usize,
     round: usize,
 ) -> anyhow::Result<Measured> {
+    // The whole built-in library beside the loop's skill: what a deployed bot carries (its
+    // files compiled at first use), not an engine with one skill in it.
     let mut child = spawn(Command::new(std::env::current_exe()?).args([
         "serve",
         "--server",
         &server.address(),
+        "--skills",
+        "builtin",
         "--skills",
         skills.to_str().unwrap_or_default(),
         "--username",
