@@ -20,7 +20,28 @@ impl Deployed {
         let binary = dir.path().join("odyssey");
         std::fs::copy(env!("CARGO_BIN_EXE_odyssey"), &binary).unwrap();
         std::fs::create_dir(dir.path().join("home")).unwrap();
-        Deployed { dir, binary }
+        let deployed = Deployed { dir, binary };
+        deployed.wait_until_executable();
+        deployed
+    }
+
+    /// Other tests of this process spawn children all the time; one forked while the copy's
+    /// file was open for writing holds that descriptor until it execs, and until then running
+    /// the copy fails with ETXTBSY (CI saw it once). Once one run has started, no process holds
+    /// it open any more and none can again, so only this first run needs to wait.
+    fn wait_until_executable(&self) {
+        for _ in 0..100 {
+            match self.command(&["--help"]).output() {
+                Err(error) if error.kind() == std::io::ErrorKind::ExecutableFileBusy => {
+                    std::thread::sleep(std::time::Duration::from_millis(50))
+                }
+                result => {
+                    result.expect("the copied binary runs");
+                    return;
+                }
+            }
+        }
+        panic!("the copied binary stayed busy (ETXTBSY) for 5 s");
     }
 
     fn command(&self, args: &[&str]) -> Command {
