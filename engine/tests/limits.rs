@@ -151,16 +151,22 @@ fn a_skill_awaiting_forever_is_stopped_and_the_next_one_runs() {
     assert_eq!(outcome.error.unwrap().kind, SkillErrorKind::Timeout);
     assert_eq!(outcome.chat, vec!["waiting"]);
     assert_eq!(bot.stops(), 1, "the bot is told to stop what it was doing");
+    assert_eq!(
+        bot.acting(),
+        (0, 1),
+        "and that no skill acts on it any more"
+    );
     let next = block_on(engine.run("say", vec![json!("after")], LIMIT)).unwrap();
     assert!(next.success, "{:?}", next.error);
+    assert_eq!(bot.acting(), (0, 2));
 }
 
 #[test]
 fn a_busy_loop_is_stopped_and_the_next_skill_runs() {
     let spin = "async function spin(bot) { bot.chat('spinning'); while (true) {} }";
     let spin_later = "async function spinLater(bot) { await bot.waitForTicks(1); for (;;) {} }";
-    let (_bot, engine, _dir) = start(&[("spin", spin), ("spinLater", spin_later), ("say", SAY)]);
-    for skill in ["spin", "spinLater"] {
+    let (bot, engine, _dir) = start(&[("spin", spin), ("spinLater", spin_later), ("say", SAY)]);
+    for (runs, skill) in [(2, "spin"), (4, "spinLater")] {
         let outcome = block_on(engine.run(skill, vec![], Duration::from_millis(300))).unwrap();
         assert_eq!(
             outcome.error.unwrap().kind,
@@ -170,6 +176,7 @@ fn a_busy_loop_is_stopped_and_the_next_skill_runs() {
         let next = block_on(engine.run("say", vec![json!("still here")], LIMIT)).unwrap();
         assert!(next.success, "after {skill}: {:?}", next.error);
         assert_eq!(next.chat, vec!["still here"]);
+        assert_eq!(bot.acting(), (0, runs), "each run said to start and to end");
     }
 }
 

@@ -77,7 +77,7 @@ pub struct Bot {
     /// The task reading this bot's events on the swarm's thread.
     event_loop: tokio::task::AbortHandle,
     /// Held so that the ECS runs while the bot lives (the last bot of a swarm stops it).
-    _swarm: Arc<Swarm>,
+    swarm: Arc<Swarm>,
 }
 
 impl Bot {
@@ -124,7 +124,7 @@ impl Bot {
             seen_containers: Default::default(),
             closed: Default::default(),
             event_loop: event_loop.abort_handle(),
-            _swarm: swarm,
+            swarm,
         };
         let failure = match tokio::time::timeout(
             opts.spawn_timeout,
@@ -243,6 +243,13 @@ impl Bot {
             }
         }
         Ok(None)
+    }
+
+    /// Says that a skill starts (`true`) or stops acting through this bot, each start matched
+    /// by a stop: while one acts, its swarm reads packets and takes up commands at azalea's
+    /// pace; while none do, once a game tick (`swarm::Pace`).
+    pub fn acting(&self, acting: bool) {
+        self.swarm.pace.acting(acting);
     }
 
     /// Leaves the server. The other bots of its swarm stay; a swarm of its own stops once

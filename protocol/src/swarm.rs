@@ -1,14 +1,22 @@
 //! Bots that share one azalea ECS, as azalea's own swarm does: one thread ticks every bot, and
 //! bots in the same world share its chunks and entities instead of each keeping a copy. Every
 //! bot is in a swarm: `Bot::connect` without one starts a swarm of its own.
+//!
+//! The swarm runs azalea's schedules itself, at azalea's pace while a bot runs a skill and at
+//! the game's (one frame a tick) while all of them wait: see [`Pace`].
 
 use std::sync::Arc;
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::time::{Duration, Instant};
 
-use azalea::app::{App, AppExit};
+use azalea::app::{App, AppExit, PluginsState};
 use azalea::auto_reconnect::AutoReconnectDelay;
-use azalea::ecs::schedule::{ExecutorKind, Schedules};
+use azalea::ecs::message::{MessageCursor, Messages};
+use azalea::ecs::schedule::{ExecutorKind, InternedScheduleLabel, Schedules};
 use azalea::ecs::world::World;
-use parking_lot::RwLock;
+use azalea::prelude::GameTick;
+use parking_lot::{Mutex, RwLock};
+use tokio::sync::Notify;
 
 use crate::ProtocolError;
 
@@ -19,6 +27,7 @@ pub struct Swarm {
     /// The ECS thread's runtime: each bot's event loop runs there, so a bot keeps reading its
     /// events whatever runtime (or none) connected it.
     pub(crate) runtime: tokio::runtime::Handle,
+    pub(crate) pace: Arc<Pace>,
 }
 
 impl Swarm {
@@ -30,15 +39,62 @@ impl Swarm {
             reason: format!("cannot start the client: {reason}"),
         };
         let (started_tx, started_rx) = std::sync::mpsc::sync_channel(1);
+        let pace = Arc::new(Pace::default());
+        let thread_pace = pace.clone();
         std::thread::Builder::new()
             .name(format!("azalea {address}"))
-            .spawn(move || run_ecs(started_tx))
+            .spawn(move || run_ecs(started_tx, thread_pace))
             .map_err(|err| error(err.to_string()))?;
         let (ecs, runtime) = started_rx
             .recv()
             .map_err(|_| error("the ECS thread stopped".to_string()))?
             .map_err(error)?;
-        Ok(Arc::new(Swarm { ecs, runtime }))
+        Ok(Arc::new(Swarm { ecs, runtime, pace }))
+    }
+}
+
+/// How fast the swarm runs azalea's `Update` schedule, where packets are read and commands
+/// (walk, dig, a path found) are taken up. azalea's loop aims at 60 frames a second and runs
+/// about 112 (see [`run_schedules`]), which costs a process a few per cent of a core with
+/// nothing to do; its `GameTick` (physics, what the server hears each tick) runs 20 times a
+/// second whatever the pace.
+///
+/// While any bot of the swarm acts (a skill runs on it, or did less than [`Pace::SETTLE`]
+/// ago), the schedules run by azalea's rule, so skills see the client exactly as azalea drives
+/// it. While all wait, `Update` runs once a tick, just before `GameTick`: packets are still
+/// read 20 times a second, as often as the server sends its ticks.
+#[derive(Default)]
+pub(crate) struct Pace {
+    acting: AtomicUsize,
+    last_acted: Mutex<Option<Instant>>,
+    woken: Notify,
+}
+
+impl Pace {
+    /// How long after its last skill ended a swarm keeps azalea's pace: a bot can still be
+    /// falling or have a path's last step to take.
+    const SETTLE: Duration = Duration::from_secs(2);
+    /// azalea's: the least time from one frame's start to the next one's, by its rule.
+    const FRAME: Duration = Duration::from_micros(1_000_000 / 60);
+    const TICK: Duration = Duration::from_millis(50);
+
+    /// A bot of the swarm starts (`true`) or stops acting.
+    pub(crate) fn acting(&self, acting: bool) {
+        if acting {
+            self.acting.fetch_add(1, Ordering::SeqCst);
+            self.woken.notify_one();
+        } else {
+            self.acting.fetch_sub(1, Ordering::SeqCst);
+            *self.last_acted.lock() = Some(Instant::now());
+        }
+    }
+
+    fn busy(&self) -> bool {
+        self.acting.load(Ordering::SeqCst) > 0
+            || self
+                .last_acted
+                .lock()
+                .is_some_and(|at| at.elapsed() < Self::SETTLE)
     }
 }
 
@@ -70,7 +126,7 @@ type Started = Result<(Arc<RwLock<World>>, tokio::runtime::Handle), String>;
 
 /// The ECS thread: azalea's plugins (those `Client::join` installs) on a LocalSet, until the
 /// swarm is dropped.
-fn run_ecs(started: std::sync::mpsc::SyncSender<Started>) {
+fn run_ecs(started: std::sync::mpsc::SyncSender<Started>, pace: Arc<Pace>) {
     let runtime = match tokio::runtime::Builder::new_current_thread()
         .enable_all()
         .build()
@@ -89,15 +145,88 @@ fn run_ecs(started: std::sync::mpsc::SyncSender<Started>) {
             azalea::bot::DefaultBotPlugins,
             azalea::swarm::DefaultSwarmPlugins,
         ));
-        // The runner spawns the schedule loop on this LocalSet.
-        let (ecs, start_running, exited) = azalea::start_ecs_runner(app.main_mut());
+        let main = app.main_mut();
+        // As azalea's `start_ecs_runner` does: the plugins finished, the world taken out of
+        // the app to be shared behind a lock.
+        while main.plugins_state() == PluginsState::Adding {
+            std::thread::yield_now();
+        }
+        if main.plugins_state() != PluginsState::Cleaned {
+            main.finish();
+            main.cleanup();
+        }
+        let Some(update) = main.update_schedule else {
+            let _ = started.send(Err("azalea's app has no update schedule".to_string()));
+            return;
+        };
+        let ecs = Arc::new(RwLock::new(std::mem::take(main.world_mut())));
         // A bot framework reports a lost connection; reconnecting is the caller's decision.
         ecs.write().remove_resource::<AutoReconnectDelay>();
         run_systems_on_this_thread(&mut ecs.write());
-        start_running();
-        let _ = started.send(Ok((ecs, tokio::runtime::Handle::current())));
-        let _ = exited.await;
+        let _ = started.send(Ok((ecs.clone(), tokio::runtime::Handle::current())));
+        run_schedules(&ecs, update, &pace).await;
     });
+}
+
+/// azalea's schedule loop (its `run_schedule_loop`) at the swarm's [`Pace`], until the swarm
+/// is dropped.
+async fn run_schedules(ecs: &RwLock<World>, update: InternedScheduleLabel, pace: &Pace) {
+    let mut last_frame: Option<Instant> = None;
+    let mut last_tick: Option<Instant> = None;
+    loop {
+        let now = Instant::now();
+        let busy = pace.busy();
+        match (last_frame, last_tick) {
+            // Waiting: the next tick, or sooner when a skill starts.
+            (Some(_), Some(last_tick)) if !busy => {
+                tokio::select! {
+                    _ = tokio::time::sleep_until((last_tick + Pace::TICK).into()) => {}
+                    _ = pace.woken.notified() => {}
+                }
+            }
+            // Acting: azalea's rule to the letter. A frame waits until FRAME has passed since
+            // the one before it began to wait (not since it ran), so a frame that slept is
+            // followed at once by one that does not: `Update` runs about 112 times a second
+            // (the unit test below counts them), not 60, and that is what the skills were
+            // written and measured against.
+            (Some(last_frame), _) => {
+                let elapsed = now.duration_since(last_frame);
+                if elapsed < Pace::FRAME {
+                    tokio::time::sleep(Pace::FRAME - elapsed).await;
+                }
+            }
+            (None, _) => {}
+        }
+        last_frame = Some(now);
+
+        let mut ecs = ecs.write();
+        ecs.run_schedule(update);
+        // Ticks keep their 50 ms rhythm; more than ten behind, it starts again from now
+        // (azalea's rule too: a burst of catch-up ticks would move the bots in jumps).
+        if last_tick.is_none_or(|last_tick| last_tick.elapsed() >= Pace::TICK) {
+            last_tick = Some(match last_tick {
+                Some(last_tick)
+                    if now.duration_since(last_tick + Pace::TICK) <= Pace::TICK * 10 =>
+                {
+                    last_tick + Pace::TICK
+                }
+                _ => now,
+            });
+            ecs.run_schedule(GameTick);
+        }
+        ecs.clear_trackers();
+        if exit_asked(&ecs) {
+            // Other holders of the world may outlive the loop: drop every bot with it.
+            ecs.clear_all();
+            return;
+        }
+    }
+}
+
+/// Whether an `AppExit` was written (by the swarm's drop) since the last frame.
+fn exit_asked(ecs: &World) -> bool {
+    ecs.get_resource::<Messages<AppExit>>()
+        .is_some_and(|messages| MessageCursor::default().read(messages).next().is_some())
 }
 
 /// Every schedule runs its systems one after another on the ECS thread (in the same order
@@ -111,5 +240,81 @@ fn run_systems_on_this_thread(ecs: &mut World) {
         for (_, schedule) in schedules.iter_mut() {
             schedule.set_executor_kind(ExecutorKind::SingleThreaded);
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use std::sync::atomic::AtomicU32;
+
+    use azalea::app::Update;
+    use azalea::ecs::schedule::{Schedule, ScheduleLabel};
+
+    use super::*;
+
+    /// Runs the swarm's loop on a world whose `Update` and `GameTick` only count their runs,
+    /// for `run_for`, with a skill acting throughout or with none; gives (frames, ticks).
+    fn runs(acting: bool, run_for: Duration) -> (u32, u32) {
+        let frames = Arc::new(AtomicU32::new(0));
+        let ticks = Arc::new(AtomicU32::new(0));
+        let mut world = World::new();
+        world.init_resource::<Messages<AppExit>>();
+        for (label, count) in [(Update.intern(), &frames), (GameTick.intern(), &ticks)] {
+            let count = count.clone();
+            let mut schedule = Schedule::new(label);
+            schedule.add_systems(move || {
+                count.fetch_add(1, Ordering::SeqCst);
+            });
+            world.add_schedule(schedule);
+        }
+        let ecs = Arc::new(RwLock::new(world));
+        let pace = Pace::default();
+        if acting {
+            pace.acting(true);
+        }
+        let runtime = tokio::runtime::Builder::new_current_thread()
+            .enable_time()
+            .build()
+            .unwrap();
+        runtime.block_on(async {
+            let stopper = ecs.clone();
+            tokio::spawn(async move {
+                tokio::time::sleep(run_for).await;
+                stopper.write().write_message(AppExit::Success);
+            });
+            run_schedules(&ecs, Update.intern(), &pace).await;
+        });
+        (frames.load(Ordering::SeqCst), ticks.load(Ordering::SeqCst))
+    }
+
+    #[test]
+    fn waiting_bots_run_one_frame_a_tick_and_acting_ones_more() {
+        let (frames, ticks) = runs(false, Duration::from_millis(500));
+        assert_eq!(frames, ticks, "idle: every frame is a tick's");
+        // A tick at once, then every 50 ms; the frame after the stop was asked for runs too.
+        assert!((2..=12).contains(&ticks), "{ticks} ticks in half a second");
+
+        let (frames, ticks) = runs(true, Duration::from_secs(1));
+        // About 112 frames (azalea's rule) and 20 ticks when the thread wakes on time; more
+        // frames than ticks unless every wake-up came two frames late.
+        assert!(
+            frames > ticks,
+            "acting: {frames} frames, {ticks} ticks in a second"
+        );
+        assert!((2..=22).contains(&ticks), "{ticks} ticks in a second");
+    }
+
+    #[test]
+    fn a_swarm_keeps_its_pace_a_while_after_the_last_skill_ends() {
+        let pace = Pace::default();
+        assert!(!pace.busy());
+        pace.acting(true);
+        pace.acting(true);
+        pace.acting(false);
+        assert!(pace.busy(), "one of two skills still runs");
+        pace.acting(false);
+        assert!(pace.busy(), "settling");
+        *pace.last_acted.lock() = Some(Instant::now() - Pace::SETTLE);
+        assert!(!pace.busy());
     }
 }

@@ -38,6 +38,8 @@ struct FakeWorld {
     containers: HashMap<BlockPos, Vec<ItemSlot>>,
     open: Option<BlockPos>,
     stops: usize,
+    /// Skills acting on the bot now, and how many began.
+    acting: (i64, usize),
 }
 
 /// A bot whose world is a map of named blocks; digging a block adds it to the inventory.
@@ -130,6 +132,11 @@ impl FakeBot {
     pub fn stops(&self) -> usize {
         self.world.lock().unwrap().stops
     }
+
+    /// How many skills the engine says act on the bot now, and how many it said began.
+    pub fn acting(&self) -> (i64, usize) {
+        self.world.lock().unwrap().acting
+    }
 }
 
 /// The first empty slot from `first` to 44 (or `first` when all are taken).
@@ -156,6 +163,16 @@ fn block_info(name: &str) -> BlockInfo {
 impl BotBackend for FakeBot {
     fn stop_actions(&self) {
         self.world.lock().unwrap().stops += 1;
+    }
+
+    fn acting(&self, acting: bool) {
+        let counts = &mut self.world.lock().unwrap().acting;
+        if acting {
+            counts.0 += 1;
+            counts.1 += 1;
+        } else {
+            counts.0 -= 1;
+        }
     }
 }
 

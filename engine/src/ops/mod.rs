@@ -127,6 +127,9 @@ macro_rules! capabilities {
             /// Stops whatever the bot is doing (walking, digging): called when a skill is
             /// cancelled.
             fn stop_actions(&self);
+            /// A skill starts (`true`) or stops running on the bot: a bot that paces its
+            /// client by what it does (`protocol::Bot::acting`) hears it here.
+            fn acting(&self, _acting: bool) {}
         }
 
         deno_core::extension!(
@@ -201,6 +204,10 @@ impl BotBackend for protocol::Bot {
     fn stop_actions(&self) {
         self.stop_moving();
         self.stop_digging();
+    }
+
+    fn acting(&self, acting: bool) {
+        protocol::Bot::acting(self, acting);
     }
 }
 

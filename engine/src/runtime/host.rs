@@ -391,7 +391,9 @@ impl SkillHost {
         *self.current.lock() = Some(stopper.clone());
         let _ = taken.send(());
 
+        let acting = Acting::start(self.backend.clone());
         let outcome = self.call_skill(skill, args, limit, &stopper.stopped).await;
+        drop(acting);
 
         // Only the watchdog and the heap limit terminate the isolate; QuickJS's heap limit
         // terminates rather than throw, since the error could not be built without memory.
@@ -625,6 +627,23 @@ fn location_in_stack(stack: &str, file: &str) -> Option<(u32, u32)> {
     let line = numbers.next()?.parse().ok()?;
     let column = numbers.next().and_then(|n| n.parse().ok()).unwrap_or(0);
     Some((line, column))
+}
+
+/// A skill running on the bot, for as long as it lives: the bot hears when it starts and, however
+/// the run ends, when it stops.
+struct Acting(Arc<dyn BotBackend>);
+
+impl Acting {
+    fn start(backend: Arc<dyn BotBackend>) -> Acting {
+        backend.acting(true);
+        Acting(backend)
+    }
+}
+
+impl Drop for Acting {
+    fn drop(&mut self) {
+        self.0.acting(false);
+    }
 }
 
 #[cfg(test)]
