@@ -6,10 +6,9 @@
 //! the game's (one frame a tick) while all of them wait: see [`Pace`].
 
 use std::sync::Arc;
-use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::{Duration, Instant};
 
-use azalea::app::{App, AppExit, PluginsState};
+use azalea::app::{App, AppExit};
 use azalea::auto_reconnect::AutoReconnectDelay;
 use azalea::ecs::message::{MessageCursor, Messages};
 use azalea::ecs::schedule::{ExecutorKind, InternedScheduleLabel, Schedules};
@@ -65,8 +64,8 @@ impl Swarm {
 /// read 20 times a second, as often as the server sends its ticks.
 #[derive(Default)]
 pub(crate) struct Pace {
-    acting: AtomicUsize,
-    last_acted: Mutex<Option<Instant>>,
+    /// Skills acting now, and when the last one stopped.
+    acting: Mutex<(usize, Option<Instant>)>,
     woken: Notify,
 }
 
@@ -80,21 +79,19 @@ impl Pace {
 
     /// A bot of the swarm starts (`true`) or stops acting.
     pub(crate) fn acting(&self, acting: bool) {
+        let (count, last) = &mut *self.acting.lock();
         if acting {
-            self.acting.fetch_add(1, Ordering::SeqCst);
+            *count += 1;
             self.woken.notify_one();
         } else {
-            self.acting.fetch_sub(1, Ordering::SeqCst);
-            *self.last_acted.lock() = Some(Instant::now());
+            *count -= 1;
+            *last = Some(Instant::now());
         }
     }
 
     fn busy(&self) -> bool {
-        self.acting.load(Ordering::SeqCst) > 0
-            || self
-                .last_acted
-                .lock()
-                .is_some_and(|at| at.elapsed() < Self::SETTLE)
+        let (count, last) = *self.acting.lock();
+        count > 0 || last.is_some_and(|at| at.elapsed() < Self::SETTLE)
     }
 }
 
@@ -146,20 +143,13 @@ fn run_ecs(started: std::sync::mpsc::SyncSender<Started>, pace: Arc<Pace>) {
             azalea::swarm::DefaultSwarmPlugins,
         ));
         let main = app.main_mut();
-        // As azalea's `start_ecs_runner` does: the plugins finished, the world taken out of
-        // the app to be shared behind a lock.
-        while main.plugins_state() == PluginsState::Adding {
-            std::thread::yield_now();
-        }
-        if main.plugins_state() != PluginsState::Cleaned {
-            main.finish();
-            main.cleanup();
-        }
         let Some(update) = main.update_schedule else {
             let _ = started.send(Err("azalea's app has no update schedule".to_string()));
             return;
         };
-        let ecs = Arc::new(RwLock::new(std::mem::take(main.world_mut())));
+        // azalea's runner finishes the plugins and takes the world out of the app; the loop it
+        // hands back to start is left unstarted: `run_schedules` runs the schedules instead.
+        let (ecs, _azalea_loop, _) = azalea::start_ecs_runner(main);
         // A bot framework reports a lost connection; reconnecting is the caller's decision.
         ecs.write().remove_resource::<AutoReconnectDelay>();
         run_systems_on_this_thread(&mut ecs.write());
@@ -245,7 +235,7 @@ fn run_systems_on_this_thread(ecs: &mut World) {
 
 #[cfg(test)]
 mod tests {
-    use std::sync::atomic::AtomicU32;
+    use std::sync::atomic::{AtomicU32, Ordering};
 
     use azalea::app::Update;
     use azalea::ecs::schedule::{Schedule, ScheduleLabel};
@@ -314,7 +304,7 @@ mod tests {
         assert!(pace.busy(), "one of two skills still runs");
         pace.acting(false);
         assert!(pace.busy(), "settling");
-        *pace.last_acted.lock() = Some(Instant::now() - Pace::SETTLE);
+        pace.acting.lock().1 = Some(Instant::now() - Pace::SETTLE);
         assert!(!pace.busy());
     }
 }
