@@ -222,9 +222,11 @@ impl Bot {
         }
     }
 
-    /// Waits for `ticks` game ticks (a twentieth of a second each on a healthy server).
+    /// Waits for `ticks` game ticks (a twentieth of a second each on a healthy server). Its
+    /// swarm runs every tick meanwhile, resting bots or not.
     pub async fn wait_ticks(&self, ticks: u32) -> Result<(), ProtocolError> {
         self.ensure_connected()?;
+        let _awaited = self.swarm.pace.awaiting_ticks();
         self.client.wait_ticks(ticks as usize).await;
         self.ensure_connected()
     }
@@ -247,7 +249,8 @@ impl Bot {
 
     /// Says that a skill starts (`true`) or stops acting through this bot, each start matched
     /// by a stop: while one acts, its swarm reads packets and takes up commands at azalea's
-    /// pace; while none do, once a game tick (`swarm::Pace`).
+    /// pace; while none do, once a game tick, with only a tick a second while all its bots
+    /// stand still (`swarm::Pace`).
     pub fn acting(&self, acting: bool) {
         self.swarm.pace.acting(acting);
     }

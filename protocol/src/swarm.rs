@@ -2,17 +2,25 @@
 //! bots in the same world share its chunks and entities instead of each keeping a copy. Every
 //! bot is in a swarm: `Bot::connect` without one starts a swarm of its own.
 //!
-//! The swarm runs azalea's schedules itself, at azalea's pace while a bot runs a skill and at
-//! the game's (one frame a tick) while all of them wait: see [`Pace`].
+//! The swarm runs azalea's schedules itself, at azalea's pace while a bot runs a skill, at the
+//! game's (one frame a tick) while all of them wait, and slower still while they wait standing
+//! still: see [`Pace`].
 
 use std::sync::Arc;
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::{Duration, Instant};
 
 use azalea::app::{App, AppExit};
 use azalea::auto_reconnect::AutoReconnectDelay;
+use azalea::connection::RawConnection;
 use azalea::ecs::message::{MessageCursor, Messages};
+use azalea::ecs::query::{Has, QueryState, With};
 use azalea::ecs::schedule::{ExecutorKind, InternedScheduleLabel, Schedules};
 use azalea::ecs::world::World;
+use azalea::entity::{Jumping, Physics};
+use azalea::mining::Mining;
+use azalea::pathfinder::ExecutingPath;
+use azalea::physics::local_player::{PhysicsState, WalkDirection};
 use azalea::prelude::GameTick;
 use parking_lot::{Mutex, RwLock};
 use tokio::sync::Notify;
@@ -53,19 +61,31 @@ impl Swarm {
 }
 
 /// How fast the swarm runs azalea's `Update` schedule, where packets are read and commands
-/// (walk, dig, a path found) are taken up. azalea's loop aims at 60 frames a second and runs
-/// about 112 (see [`run_schedules`]), which costs a process a few per cent of a core with
-/// nothing to do; its `GameTick` (physics, what the server hears each tick) runs 20 times a
-/// second whatever the pace.
+/// (walk, dig, a path found) are taken up, and its `GameTick` (physics, and what the server
+/// hears each tick: a tick-end packet from every bot). azalea's loop aims at 60 frames a second
+/// and runs about 112 (see [`run_schedules`]), with a tick every 50 ms.
 ///
 /// While any bot of the swarm acts (a skill runs on it, or did less than [`Pace::SETTLE`]
 /// ago), the schedules run by azalea's rule, so skills see the client exactly as azalea drives
 /// it. While all wait, `Update` runs once a tick, just before `GameTick`: packets are still
 /// read 20 times a second, as often as the server sends its ticks.
+///
+/// While all wait and every bot stands still on the ground (no speed, no input, no path, no
+/// digging, out of water and lava: [`all_at_rest`]), a tick changes nothing a client keeps:
+/// `Update` runs four times a second ([`Pace::REST_FRAME`]) and `GameTick` once
+/// ([`Pace::REST_TICK`]). That tick is what finds a bot whose ground went away; one that a
+/// packet set moving is seen after the frame that read it; either then ticks 20 times a
+/// second until it stands still again. A tick that something waits for
+/// ([`Pace::awaiting_ticks`]) always runs. The server hears less than from a vanilla client
+/// meanwhile: a tick-end packet a second instead of 20, the position reminder every 20 s
+/// instead of every second; neither is required of a client.
 #[derive(Default)]
 pub(crate) struct Pace {
     /// Skills acting now, and when the last one stopped.
     acting: Mutex<(usize, Option<Instant>)>,
+    /// Calls waiting for game ticks now (`Bot::wait_ticks`): while any waits, no tick is left
+    /// out.
+    tick_waiters: AtomicUsize,
     woken: Notify,
 }
 
@@ -76,6 +96,12 @@ impl Pace {
     /// azalea's: the least time from one frame's start to the next one's, by its rule.
     const FRAME: Duration = Duration::from_micros(1_000_000 / 60);
     const TICK: Duration = Duration::from_millis(50);
+    /// How often a frame (packets read, commands taken up) and a tick run while every bot
+    /// waits at rest. What a frame reads while they rest is a server's news for bots that do
+    /// nothing with it: a chat line addressed to one, a keep-alive to answer; both can wait a
+    /// quarter of a second. A skill that starts does not wait for the frame.
+    const REST_FRAME: Duration = Duration::from_millis(250);
+    const REST_TICK: Duration = Duration::from_secs(1);
 
     /// A bot of the swarm starts (`true`) or stops acting.
     pub(crate) fn acting(&self, acting: bool) {
@@ -92,6 +118,28 @@ impl Pace {
     fn busy(&self) -> bool {
         let (count, last) = *self.acting.lock();
         count > 0 || last.is_some_and(|at| at.elapsed() < Self::SETTLE)
+    }
+
+    /// Holds every tick of the swarm in place while the guard lives (a wait for ticks, ended
+    /// or dropped half-way).
+    pub(crate) fn awaiting_ticks(&self) -> TickWait<'_> {
+        self.tick_waiters.fetch_add(1, Ordering::SeqCst);
+        // Resting bots wait a rest frame for the next tick; a wait does not.
+        self.woken.notify_one();
+        TickWait(self)
+    }
+
+    fn ticks_awaited(&self) -> bool {
+        self.tick_waiters.load(Ordering::SeqCst) > 0
+    }
+}
+
+/// See [`Pace::awaiting_ticks`].
+pub(crate) struct TickWait<'a>(&'a Pace);
+
+impl Drop for TickWait<'_> {
+    fn drop(&mut self) {
+        self.0.tick_waiters.fetch_sub(1, Ordering::SeqCst);
     }
 }
 
@@ -163,14 +211,24 @@ fn run_ecs(started: std::sync::mpsc::SyncSender<Started>, pace: Arc<Pace>) {
 async fn run_schedules(ecs: &RwLock<World>, update: InternedScheduleLabel, pace: &Pace) {
     let mut last_frame: Option<Instant> = None;
     let mut last_tick: Option<Instant> = None;
+    // Whether a tick that was due was left out for the bots' rest: the next one that runs
+    // starts the 50 ms rhythm again from its own time.
+    let mut rested = false;
+    let mut bots = QueryState::<BotAtRest, With<RawConnection>>::new(&mut ecs.write());
     loop {
         let now = Instant::now();
         let busy = pace.busy();
         match (last_frame, last_tick) {
-            // Waiting: the next tick, or sooner when a skill starts.
+            // Waiting: the next tick, or while the bots rest the next rest frame; sooner when
+            // a skill starts.
             (Some(_), Some(last_tick)) if !busy => {
+                let next = if rested {
+                    now + Pace::REST_FRAME
+                } else {
+                    last_tick + Pace::TICK
+                };
                 tokio::select! {
-                    _ = tokio::time::sleep_until((last_tick + Pace::TICK).into()) => {}
+                    _ = tokio::time::sleep_until(next.into()) => {}
                     _ = pace.woken.notified() => {}
                 }
             }
@@ -191,17 +249,27 @@ async fn run_schedules(ecs: &RwLock<World>, update: InternedScheduleLabel, pace:
 
         let mut ecs = ecs.write();
         ecs.run_schedule(update);
-        // Ticks keep their 50 ms rhythm; more than ten behind, it starts again from now
-        // (azalea's rule too: a burst of catch-up ticks would move the bots in jumps).
-        if last_tick.is_none_or(|last_tick| last_tick.elapsed() >= Pace::TICK) {
+        let due = last_tick.is_none_or(|last_tick| last_tick.elapsed() >= Pace::TICK);
+        let rest = due
+            && !pace.busy()
+            && !pace.ticks_awaited()
+            && last_tick.is_some_and(|last_tick| last_tick.elapsed() < Pace::REST_TICK)
+            && all_at_rest(&mut bots, &ecs);
+        if rest {
+            rested = true;
+        } else if due {
+            // Ticks keep their 50 ms rhythm; more than ten behind, or after a rest, it starts
+            // again from now (azalea's rule too: a burst of catch-up ticks would move the bots
+            // in jumps).
             last_tick = Some(match last_tick {
                 Some(last_tick)
-                    if now.duration_since(last_tick + Pace::TICK) <= Pace::TICK * 10 =>
+                    if !rested && now.duration_since(last_tick + Pace::TICK) <= Pace::TICK * 10 =>
                 {
                     last_tick + Pace::TICK
                 }
                 _ => now,
             });
+            rested = false;
             ecs.run_schedule(GameTick);
         }
         ecs.clear_trackers();
@@ -211,6 +279,38 @@ async fn run_schedules(ecs: &RwLock<World>, update: InternedScheduleLabel, pace:
             return;
         }
     }
+}
+
+/// What says whether one of the swarm's bots (each entity with a connection) is at rest.
+type BotAtRest = (
+    Option<&'static Physics>,
+    Option<&'static Jumping>,
+    Option<&'static PhysicsState>,
+    Has<ExecutingPath>,
+    Has<Mining>,
+);
+
+/// Whether no bot of the swarm would move or change in a tick: each is in the world (a bot
+/// still joining is not: the chunks the server sends it then are read as they come, not a
+/// quarter of a second's worth at once) and stands on the ground with no horizontal speed
+/// (azalea rounds a speed under 0.003 to none) and only the pull that gravity gives a bot
+/// standing (about -0.078 a tick), out of water and lava, with no key held (walk, jump), no
+/// path to follow and nothing being dug. True for a swarm of no bots.
+fn all_at_rest(bots: &mut QueryState<BotAtRest, With<RawConnection>>, ecs: &World) -> bool {
+    bots.iter(ecs)
+        .all(|(physics, jumping, input, following, digging)| {
+            physics.is_some_and(|physics| {
+                physics.on_ground()
+                    && physics.velocity.x == 0.0
+                    && physics.velocity.z == 0.0
+                    && physics.velocity.y.abs() < 0.1
+                    && !physics.was_touching_water
+                    && physics.lava_fluid_height == 0.0
+            }) && !jumping.is_some_and(|jumping| jumping.0)
+                && input.is_none_or(|input| input.move_direction == WalkDirection::None)
+                && !following
+                && !digging
+        })
 }
 
 /// Whether an `AppExit` was written (by the swarm's drop) since the last frame.
@@ -235,16 +335,18 @@ fn run_systems_on_this_thread(ecs: &mut World) {
 
 #[cfg(test)]
 mod tests {
-    use std::sync::atomic::{AtomicU32, Ordering};
+    use std::sync::atomic::AtomicU32;
 
     use azalea::app::Update;
     use azalea::ecs::schedule::{Schedule, ScheduleLabel};
+    use azalea::protocol::packets::ConnectionProtocol;
 
     use super::*;
 
-    /// Runs the swarm's loop on a world whose `Update` and `GameTick` only count their runs,
-    /// for `run_for`, with a skill acting throughout or with none; gives (frames, ticks).
-    fn runs(acting: bool, run_for: Duration) -> (u32, u32) {
+    /// Runs the swarm's loop for `run_for` on a world whose `Update` and `GameTick` only count
+    /// their runs and that holds one bot or none (standing still or not); gives (frames,
+    /// ticks).
+    fn runs(pace: &Pace, bot: Bot, run_for: Duration) -> (u32, u32) {
         let frames = Arc::new(AtomicU32::new(0));
         let ticks = Arc::new(AtomicU32::new(0));
         let mut world = World::new();
@@ -257,11 +359,17 @@ mod tests {
             });
             world.add_schedule(schedule);
         }
-        let ecs = Arc::new(RwLock::new(world));
-        let pace = Pace::default();
-        if acting {
-            pace.acting(true);
+        let connection = || RawConnection::new_networkless(ConnectionProtocol::Game);
+        match bot {
+            Bot::None => {}
+            Bot::Joining => {
+                world.spawn(connection());
+            }
+            Bot::In(physics) => {
+                world.spawn((connection(), physics));
+            }
         }
+        let ecs = Arc::new(RwLock::new(world));
         let runtime = tokio::runtime::Builder::new_current_thread()
             .enable_time()
             .build()
@@ -272,19 +380,43 @@ mod tests {
                 tokio::time::sleep(run_for).await;
                 stopper.write().write_message(AppExit::Success);
             });
-            run_schedules(&ecs, Update.intern(), &pace).await;
+            run_schedules(&ecs, Update.intern(), pace).await;
         });
         (frames.load(Ordering::SeqCst), ticks.load(Ordering::SeqCst))
     }
 
+    /// The bot in the world of [`runs`].
+    enum Bot {
+        None,
+        /// Connected, not yet in the world (no physics).
+        Joining,
+        In(Physics),
+    }
+
+    /// A bot standing on the ground: gravity's pull only.
+    fn standing() -> Physics {
+        let mut physics = Physics::default();
+        physics.set_on_ground(true);
+        physics.velocity.y = -0.0784;
+        physics
+    }
+
     #[test]
     fn waiting_bots_run_one_frame_a_tick_and_acting_ones_more() {
-        let (frames, ticks) = runs(false, Duration::from_millis(500));
+        let mut falling = standing();
+        falling.set_on_ground(false);
+        let (frames, ticks) = runs(
+            &Pace::default(),
+            Bot::In(falling),
+            Duration::from_millis(500),
+        );
         assert_eq!(frames, ticks, "idle: every frame is a tick's");
         // A tick at once, then every 50 ms; the frame after the stop was asked for runs too.
         assert!((2..=12).contains(&ticks), "{ticks} ticks in half a second");
 
-        let (frames, ticks) = runs(true, Duration::from_secs(1));
+        let pace = Pace::default();
+        pace.acting(true);
+        let (frames, ticks) = runs(&pace, Bot::In(standing()), Duration::from_secs(1));
         // About 112 frames (azalea's rule) and 20 ticks when the thread wakes on time; more
         // frames than ticks unless every wake-up came two frames late.
         assert!(
@@ -292,6 +424,39 @@ mod tests {
             "acting: {frames} frames, {ticks} ticks in a second"
         );
         assert!((2..=22).contains(&ticks), "{ticks} ticks in a second");
+    }
+
+    #[test]
+    fn bots_at_rest_tick_once_a_second_unless_a_tick_is_awaited() {
+        for bot in [Bot::In(standing()), Bot::None] {
+            let (frames, ticks) = runs(&Pace::default(), bot, Duration::from_millis(1500));
+            // The first tick at once, one a second after; frames four times a second, and
+            // one a tick after each tick (the frame that sees the bots at rest again).
+            assert!((2..=3).contains(&ticks), "{ticks} ticks in 1.5 s at rest");
+            assert!(
+                (5..=10).contains(&frames),
+                "{frames} frames in 1.5 s at rest"
+            );
+        }
+
+        let mut pushed = standing();
+        pushed.velocity.x = 0.2;
+        for (bot, what) in [(Bot::In(pushed), "moving"), (Bot::Joining, "joining")] {
+            let (frames, ticks) = runs(&Pace::default(), bot, Duration::from_millis(500));
+            assert_eq!(frames, ticks, "a {what} bot ticks every frame");
+        }
+
+        let pace = Pace::default();
+        let awaited = pace.awaiting_ticks();
+        let (frames, ticks) = runs(&pace, Bot::In(standing()), Duration::from_millis(500));
+        // (One frame more: the wait's wake-up, taken by the first frame that sleeps.)
+        assert!(
+            frames <= ticks + 1,
+            "an awaited tick always runs: {frames} frames, {ticks} ticks"
+        );
+        assert!(ticks >= 5, "{ticks} ticks in half a second");
+        drop(awaited);
+        assert!(!pace.ticks_awaited());
     }
 
     #[test]

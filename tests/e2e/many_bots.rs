@@ -1,11 +1,14 @@
 //! Many bots in one `odyssey serve` process (`--bots N`): one azalea swarm, one engine per bot,
-//! requests routed by name; a kicked or stuck bot does not touch the others.
+//! requests routed by name; a kicked or stuck bot does not touch the others; bots that wait at
+//! rest tick once a second, and that tick still finds their ground gone.
 
 use std::collections::HashMap;
+use std::time::Duration;
 
 use agent::session::bundled_server::BundledServer;
+use protocol::BlockPos;
 
-use crate::support::Serve;
+use crate::support::{Serve, connect, runtime, wait_until};
 
 const BOTS: usize = 10;
 
@@ -150,4 +153,60 @@ fn ten_bots_in_one_process_finish_their_skills_while_one_is_kicked_and_one_spins
     let mut expected = names.clone();
     expected.sort();
     assert_eq!(all, expected);
+}
+
+/// A bot whose swarm rests (no skill runs, it stands still: `protocol::swarm::Pace`) ticks once
+/// a second instead of 20 times; the ground dug away under it while it waits, it falls at once
+/// all the same, as a client that ticks every 50 ms would.
+#[test]
+fn a_bot_waiting_at_rest_falls_when_its_ground_is_dug_away() {
+    let server = BundledServer::start().unwrap();
+    let skills = tempfile::tempdir().unwrap();
+    std::fs::write(
+        skills.path().join("whereAmI.js"),
+        "async function whereAmI(bot) { const at = bot.entity.position; return { x: at.x, y: at.y, z: at.z }; }",
+    )
+    .unwrap();
+    let mut serve = Serve::start(
+        &["serve"],
+        &server,
+        skills.path(),
+        &["--username", "rester"],
+    );
+    let before = serve.run("whereAmI");
+    assert_eq!(before["success"], true, "{before}");
+    let at = |run: &serde_json::Value, axis: &str| run["result"][axis].as_f64().unwrap();
+    let (x, y, z) = (at(&before, "x"), at(&before, "y"), at(&before, "z"));
+
+    // azalea's pace lasts 2 s after a skill; then the swarm rests (its bot stands still).
+    let runtime = runtime();
+    let operator = connect(&runtime, &server.address(), "operator");
+    std::thread::sleep(Duration::from_secs(4));
+    // Two layers of the 3x3 under it: whatever edge it stands near, nothing holds it.
+    let feet = BlockPos::new(x.floor() as i32, y.floor() as i32, z.floor() as i32);
+    for dy in 1..=2 {
+        for dx in -1..=1 {
+            for dz in -1..=1 {
+                let (bx, by, bz) = (feet.x + dx, feet.y - dy, feet.z + dz);
+                operator
+                    .chat(&format!("/setblock {bx} {by} {bz} air"))
+                    .unwrap();
+            }
+        }
+    }
+    let below = BlockPos::new(feet.x, feet.y - 2, feet.z);
+    wait_until("the ground is dug away", Duration::from_secs(10), || {
+        operator
+            .block_at(below)
+            .unwrap()
+            .is_some_and(|block| block.name == "air")
+    });
+    // Within a second its rest tick finds nothing under it; the fall takes a few ticks more.
+    std::thread::sleep(Duration::from_secs(3));
+    let after = serve.run("whereAmI");
+    assert_eq!(after["success"], true, "{after}");
+    assert!(
+        at(&after, "y") <= y - 1.5,
+        "it fell two blocks while it waited: {before} then {after}"
+    );
 }
