@@ -71,11 +71,11 @@ impl Swarm {
 /// read 20 times a second, as often as the server sends its ticks.
 ///
 /// While all wait and every bot stands still on the ground (no speed, no input, no path, no
-/// digging, out of water and lava: [`all_at_rest`]), a tick changes nothing a client keeps:
-/// `Update` runs four times a second ([`Pace::REST_FRAME`]) and `GameTick` once
-/// ([`Pace::REST_TICK`]). That tick is what finds a bot whose ground went away; one that a
-/// packet set moving is seen after the frame that read it; either then ticks 20 times a
-/// second until it stands still again. A tick that something waits for
+/// digging, out of water and lava, none still joining: [`all_at_rest`]), a tick changes
+/// nothing a client keeps: `Update` runs four times a second ([`Pace::REST_FRAME`]) and
+/// `GameTick` once ([`Pace::REST_TICK`]). That tick is what finds a bot whose ground went
+/// away; one that a packet set moving is seen after the frame that read it; either then ticks
+/// 20 times a second until it stands still again. A tick that something waits for
 /// ([`Pace::awaiting_ticks`]) always runs. The server hears less than from a vanilla client
 /// meanwhile: a tick-end packet a second instead of 20, the position reminder every 20 s
 /// instead of every second; neither is required of a client.
