@@ -113,46 +113,6 @@ globalThis.__odysseyInvoke = async (name, args, voyagerFormat) => {
   return await skill(voyagerFormat ? botForVoyager : bot, ...args);
 };
 
-// Skill files that only declare their own functions are evaluated when one of those functions
-// is first read, not at load (engine/src/runtime/deferred.rs says why and which). The engine
-// takes these two functions once, then removes them from the global scope.
-const deferred = new Map();
-globalThis.__odysseyDefer = (path, names) => {
-  // A function an evaluated script declared is a non-configurable global: it cannot become a
-  // getter again, so such a file is evaluated at once instead.
-  if (!names.every((name) => Object.getOwnPropertyDescriptor(globalThis, name)?.configurable ?? true)) return false;
-  const define = () => {
-    for (const name of names) {
-      delete globalThis[name];
-      deferred.delete(name);
-    }
-    try {
-      ops.op_odyssey_define_skill_file(path);
-    } catch (err) {
-      for (const name of names) if (!Object.hasOwn(globalThis, name)) putGetter(name);
-      throw err;
-    }
-  };
-  const putGetter = (name) => {
-    deferred.set(name, path);
-    Object.defineProperty(globalThis, name, {
-      configurable: true,
-      enumerable: true,
-      get() {
-        define();
-        return globalThis[name];
-      },
-      set(value) {
-        deferred.delete(name);
-        Object.defineProperty(globalThis, name, { value, writable: true, enumerable: true, configurable: true });
-      },
-    });
-  };
-  for (const name of names) putGetter(name);
-  return true;
-};
-globalThis.__odysseyIsDeferred = (name) => deferred.has(name);
-
 // Atomics.wait blocks the engine thread in native code, where neither a run's time limit nor
 // a stop can reach it.
 Atomics.wait = () => {

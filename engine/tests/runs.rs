@@ -154,7 +154,7 @@ fn a_promise_nothing_can_settle_is_reported_at_once() {
 fn skills_reach_no_file_system_network_or_process() {
     let probe = r#"
 async function probe(bot) {
-  return ["Deno", "require", "process", "fetch", "XMLHttpRequest", "WebSocket", "__odysseyInvoke", "__odysseyDefer", "__odysseyIsDeferred"]
+  return ["Deno", "require", "process", "fetch", "XMLHttpRequest", "WebSocket", "__odysseyInvoke"]
     .filter((name) => typeof globalThis[name] !== "undefined");
 }"#;
     let (_bot, engine, _dir) = start(&[("probe", probe)]);

@@ -139,7 +139,6 @@ macro_rules! capabilities {
                 $( $( $name::$op, )* )*
                 op_odyssey_log,
                 op_odyssey_sleep,
-                crate::runtime::deferred::op_odyssey_define_skill_file,
             ],
         );
 

@@ -5,21 +5,29 @@
 //!
 //! Only files whose evaluation does nothing but bind their own functions are deferred
 //! ([`deferrable`]): evaluating them later cannot change what they do, and what fails in them
-//! is a syntax error the graph's parser has already reported. The bootstrap's
-//! `__odysseyDefer(path, names)` puts a getter on each name; the first read (a call, `typeof`,
-//! the invoke function) evaluates the file here, under the file's own name, so errors and
-//! stacks name it as an eagerly evaluated one would.
+//! is a syntax error the graph's parser has already reported. Each of a deferred file's names is
+//! a lazy data property of the global object ([`defer`]); the first read of one (a call,
+//! `typeof`, the invoke function) evaluates the file here, under the file's own name, so
+//! errors and stacks name it as an eagerly evaluated one would.
+//!
+//! The property is V8's lazy data property, not a JavaScript getter: one native callback
+//! serves every name (it is told which was read), so a name waiting costs its property and no
+//! function objects. Getters written in the bootstrap cost 320 KiB of each engine's memory for
+//! the built-in library's 239 names (two closures a name, one a file, and their captures).
 
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, BTreeSet};
 use std::path::Path;
 use std::sync::Arc;
 
-use deno_core::{JsRuntime, op2, serde_v8, v8};
-use deno_error::JsErrorBox;
+use deno_core::{JsRuntime, serde_v8, v8};
 
 /// The library the engine has loaded, in its op state: where a deferred file's source is
 /// read from when it is first used (the version the last swap deferred).
 pub(crate) struct LoadedLibrary(pub Arc<graph::SkillGraph>);
+
+/// The names whose files wait for their first read, in the op state.
+#[derive(Default)]
+pub(crate) struct Deferred(BTreeSet<String>);
 
 /// Whether `file` can wait for its first use: it runs nothing at load but its function
 /// declarations and `skill({...})`, and every name it declares is its own (no other file of
@@ -47,26 +55,152 @@ pub(super) fn script_name(path: &Path) -> String {
     path.display().to_string()
 }
 
-/// Evaluates the deferred file `path` in the global scope, checks that it defined each
-/// function it declares and attaches each skill's metadata (`NAME.meta`). What the file throws
-/// is thrown on to the reader, whose getter puts itself back so a later read tries again.
-#[op2(nofast, reentrant)]
-pub(crate) fn op_odyssey_define_skill_file<'s, 'i>(
-    scope: &mut v8::PinScope<'s, 'i>,
-    #[string] path: String,
-) -> Result<(), JsErrorBox> {
+/// Makes each of `file`'s functions a lazy property of the global object that evaluates the
+/// file when first read; false, and nothing changed, when one of its names is already a
+/// function an evaluated script declared (a non-configurable global, which stays put).
+pub(super) fn defer(scope: &mut v8::PinScope<'_, '_>, file: &graph::SourceFile) -> bool {
+    let global = scope.get_current_context().global(scope);
+    let state = JsRuntime::op_state_from(scope);
+    for name in &file.functions {
+        if is_deferred(scope, name) {
+            continue;
+        }
+        let Some(key) = v8::String::new(scope, name) else {
+            return false;
+        };
+        let configurable = global
+            .get_own_property_descriptor(scope, key.into())
+            .and_then(|descriptor| descriptor.to_object(scope))
+            .and_then(|descriptor| {
+                let field = v8::String::new(scope, "configurable")?;
+                descriptor.get(scope, field.into())
+            })
+            .is_none_or(|configurable| configurable.is_undefined() || configurable.is_true());
+        if !configurable {
+            return false;
+        }
+    }
+    for name in &file.functions {
+        let Some(key) = v8::String::new(scope, name) else {
+            return false;
+        };
+        if global.set_lazy_data_property(scope, key.into(), evaluate_on_first_read) != Some(true) {
+            return false;
+        }
+        state
+            .borrow_mut()
+            .borrow_mut::<Deferred>()
+            .0
+            .insert(name.clone());
+    }
+    true
+}
+
+/// Whether `name` is a deferred file's function not yet evaluated.
+pub(super) fn is_deferred(scope: &mut v8::PinScope<'_, '_>, name: &str) -> bool {
+    JsRuntime::op_state_from(scope)
+        .borrow()
+        .borrow::<Deferred>()
+        .0
+        .contains(name)
+}
+
+/// `name` no longer waits for its file: the file is being evaluated, or the name is gone.
+pub(super) fn forget(scope: &mut v8::PinScope<'_, '_>, name: &str) {
+    JsRuntime::op_state_from(scope)
+        .borrow_mut()
+        .borrow_mut::<Deferred>()
+        .0
+        .remove(name);
+}
+
+/// The lazy property's callback: evaluates the file that declares `key` in the global scope,
+/// and gives its function. What the evaluation throws is thrown on to the reader, and the
+/// file's names wait again, so a later read tries again.
+fn evaluate_on_first_read<'s>(
+    scope: &mut v8::PinScope<'s, '_>,
+    key: v8::Local<'s, v8::Name>,
+    _args: v8::PropertyCallbackArguments<'s>,
+    mut value: v8::ReturnValue<v8::Value>,
+) {
+    let name = key.to_rust_string_lossy(scope);
     let graph = JsRuntime::op_state_from(scope)
         .borrow()
         .borrow::<LoadedLibrary>()
         .0
         .clone();
-    let file = graph
+    let Some(file) = graph
         .library
         .files
         .iter()
-        .find(|file| script_name(&file.path) == path)
-        .ok_or_else(|| JsErrorBox::generic(format!("{path} is no longer in the skill library")))?;
-    let too_long = || JsErrorBox::generic(format!("{path} is too long to evaluate"));
+        .rev()
+        .find(|file| file.functions.contains(&name))
+    else {
+        return;
+    };
+    let global = scope.get_current_context().global(scope);
+    // The lazy properties go first: the file's declarations then define plain globals, as an
+    // eagerly evaluated file's do.
+    for function in &file.functions {
+        forget(scope, function);
+        if let Some(function) = v8::String::new(scope, function) {
+            global.delete(scope, function.into());
+        }
+    }
+    let left_out = {
+        v8::tc_scope!(let scope, scope);
+        match evaluate(scope, &graph, file) {
+            Ok(()) => None,
+            Err(None) => {
+                wait_again(scope, file);
+                scope.rethrow();
+                return;
+            }
+            Err(Some(message)) => Some(message),
+        }
+    };
+    if let Some(message) = left_out {
+        wait_again(scope, file);
+        let message = v8::String::new(scope, &message).unwrap_or_else(|| v8::String::empty(scope));
+        let error = v8::Exception::error(scope, message);
+        scope.throw_exception(error);
+        return;
+    }
+    if let Some(function) = global.get(scope, key.into()) {
+        value.set(function);
+    }
+}
+
+/// After a failed evaluation: each of `file`'s names that it did not define waits again.
+fn wait_again(scope: &mut v8::PinScope<'_, '_>, file: &graph::SourceFile) {
+    let global = scope.get_current_context().global(scope);
+    for name in &file.functions {
+        let Some(key) = v8::String::new(scope, name) else {
+            continue;
+        };
+        if global.has_own_property(scope, key.into()) == Some(false)
+            && global.set_lazy_data_property(scope, key.into(), evaluate_on_first_read)
+                == Some(true)
+        {
+            JsRuntime::op_state_from(scope)
+                .borrow_mut()
+                .borrow_mut::<Deferred>()
+                .0
+                .insert(name.clone());
+        }
+    }
+}
+
+/// Evaluates `file` (a deferred one) in the global scope, checks that it defined each function
+/// it declares and attaches each skill's metadata (`NAME.meta`). `Err(None)`: the file threw,
+/// and the exception is the scope's; `Err(Some(message))`: it ran but left a function out.
+fn evaluate(
+    scope: &mut v8::PinScope<'_, '_>,
+    graph: &graph::SkillGraph,
+    file: &graph::SourceFile,
+) -> Result<(), Option<String>> {
+    let path = script_name(&file.path);
+    let too_long = || Some(format!("{path} is too long to evaluate"));
     let source = v8::String::new(scope, &file.source).ok_or_else(too_long)?;
     let name = v8::String::new(scope, &path).ok_or_else(too_long)?;
     let origin = v8::ScriptOrigin::new(
@@ -82,13 +216,9 @@ pub(crate) fn op_odyssey_define_skill_file<'s, 'i>(
         false,
         None,
     );
-    v8::tc_scope!(let scope, scope);
-    let evaluated =
-        v8::Script::compile(scope, source, Some(&origin)).and_then(|script| script.run(scope));
-    if evaluated.is_none() {
-        scope.rethrow();
-        return Ok(());
-    }
+    v8::Script::compile(scope, source, Some(&origin))
+        .and_then(|script| script.run(scope))
+        .ok_or(None)?;
     let global = scope.get_current_context().global(scope);
     let meta_key = v8::String::new(scope, "meta").expect("a short string");
     for name in &file.functions {
@@ -98,7 +228,7 @@ pub(crate) fn op_odyssey_define_skill_file<'s, 'i>(
             .and_then(|value| v8::Local::<v8::Object>::try_from(value).ok())
             .filter(|value| value.is_function())
             .ok_or_else(|| {
-                JsErrorBox::generic(format!(
+                Some(format!(
                     "{path} declares function {name} but evaluating it left none"
                 ))
             })?;

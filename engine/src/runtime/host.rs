@@ -11,7 +11,7 @@ use deno_core::error::{CoreErrorKind, JsError};
 use deno_core::{JsRuntime, PollEventLoopOptions, RuntimeOptions, serde_v8, v8};
 use tokio_util::sync::CancellationToken;
 
-use super::deferred::{self, LoadedLibrary};
+use super::deferred::{self, Deferred, LoadedLibrary};
 use super::watchdog::{Alarm, Watchdog};
 use super::{CurrentRun, EngineError};
 use crate::ops::{OpBot, RunScope};
@@ -24,9 +24,6 @@ pub(super) struct SkillHost {
     runtime: JsRuntime,
     backend: Arc<dyn BotBackend>,
     invoke: v8::Global<v8::Function>,
-    /// The bootstrap's `__odysseyDefer` and `__odysseyIsDeferred` (see `deferred.rs`).
-    defer: v8::Global<v8::Function>,
-    is_deferred: v8::Global<v8::Function>,
     /// The library evaluated: its files and sources (a swap evaluates only what changed), the
     /// file each skill comes from, and the problems that say why a skill asked for is missing.
     library: SkillLibrary,
@@ -62,6 +59,7 @@ impl SkillHost {
             state.put(OpBot(op_backend));
             state.put(RunScope::default());
             state.put(LoadedLibrary(SkillLibrary::empty().graph));
+            state.put(Deferred::default());
         }));
         let mut runtime = JsRuntime::try_new(RuntimeOptions {
             extensions: vec![extension],
@@ -70,15 +68,11 @@ impl SkillHost {
         })
         .map_err(|err| EngineError::Start(err.to_string()))?;
         let invoke = take_function(&mut runtime, "__odysseyInvoke")?;
-        let defer = take_function(&mut runtime, "__odysseyDefer")?;
-        let is_deferred = take_function(&mut runtime, "__odysseyIsDeferred")?;
         let bot_api = take_bot_api(&mut runtime)?;
         let mut host = SkillHost {
             runtime,
             backend,
             invoke,
-            defer,
-            is_deferred,
             library: SkillLibrary::empty(),
             current,
             limits,
@@ -189,40 +183,30 @@ impl SkillHost {
             .put(LoadedLibrary(graph));
     }
 
-    /// Puts getters on `file`'s functions that evaluate it on first use; false when one of
-    /// its names is already a function an evaluated script declared (which stays put).
+    /// Makes `file`'s functions evaluate it on first use; false when one of its names is
+    /// already a function an evaluated script declared (which stays put).
     fn defer(&mut self, file: &graph::SourceFile) -> bool {
         deno_core::scope!(scope, &mut self.runtime);
-        let defer = v8::Local::new(scope, &self.defer);
-        let (Ok(path), Ok(names)) = (
-            serde_v8::to_v8(scope, deferred::script_name(&file.path)),
-            serde_v8::to_v8(scope, &file.functions),
-        ) else {
-            return false;
-        };
-        let undefined = v8::undefined(scope).into();
-        defer
-            .call(scope, undefined, &[path, names])
-            .is_some_and(|done| done.is_true())
+        deferred::defer(scope, file)
     }
 
     /// Whether `name` is a deferred file's function not yet evaluated.
     fn deferred(&mut self, name: &str) -> bool {
         deno_core::scope!(scope, &mut self.runtime);
-        let is_deferred = v8::Local::new(scope, &self.is_deferred);
-        let Ok(name) = serde_v8::to_v8(scope, name) else {
-            return false;
-        };
-        let undefined = v8::undefined(scope).into();
-        is_deferred
-            .call(scope, undefined, &[name])
-            .is_some_and(|deferred| deferred.is_true())
+        deferred::is_deferred(scope, name)
     }
 
     /// Runs each file's top-level code, under the watchdog: a file that spins there would
     /// otherwise hold the engine thread, and with it `quit` and every reload, for ever.
     fn evaluate(&mut self, files: &[&graph::SourceFile]) -> Result<(), LoadError> {
         for file in files {
+            {
+                // Its declarations replace what waited under its names.
+                deno_core::scope!(scope, &mut self.runtime);
+                for name in &file.functions {
+                    deferred::forget(scope, name);
+                }
+            }
             self.runtime.v8_isolate().cancel_terminate_execution();
             let watchdog = Watchdog::arm(
                 self.runtime.v8_isolate().thread_safe_handle(),
@@ -309,6 +293,11 @@ impl SkillHost {
         let Some(key) = v8::String::new(scope, name) else {
             return;
         };
+        // A name still waiting for its file is a lazy property, which a write does not replace.
+        if deferred::is_deferred(scope, name) {
+            deferred::forget(scope, name);
+            global.delete(scope, key.into());
+        }
         let value = match value {
             Some(value) => v8::Local::new(scope, value),
             None => v8::undefined(scope).into(),
