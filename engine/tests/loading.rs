@@ -154,6 +154,36 @@ fn a_file_that_only_declares_functions_is_evaluated_at_its_first_use() {
 }
 
 #[test]
+fn a_swap_removes_a_skill_never_used_and_adds_a_new_one_unevaluated() {
+    let dir = tempfile::tempdir().unwrap();
+    let probe = "async function probe(bot) {
+        const added = Object.getOwnPropertyDescriptor(globalThis, 'fresh');
+        return [typeof gone, typeof added.get, await fresh(bot)];
+    }";
+    write_skills(
+        dir.path(),
+        &[
+            ("probe", probe),
+            ("gone", "async function gone(bot) { return 'old'; }"),
+        ],
+    );
+    let engine = start_in(dir.path());
+    std::fs::remove_file(dir.path().join("gone.js")).unwrap();
+    write_skills(
+        dir.path(),
+        &[("fresh", "async function fresh(bot) { return 'new'; }")],
+    );
+    block_on(engine.swap(SkillLibrary::load_dir(dir.path()).unwrap())).unwrap();
+    assert_eq!(
+        result_of(&engine, "probe"),
+        json!(["undefined", "function", "new"]),
+        "the removed name reads as nothing; the added one waits for its first use"
+    );
+    let unknown = block_on(engine.run("gone", vec![], LIMIT)).unwrap();
+    assert!(!unknown.success, "{unknown:?}");
+}
+
+#[test]
 fn a_file_with_code_at_load_is_evaluated_when_the_library_loads() {
     let counter = "globalThis.loadedAt = 'load';\nasync function counter(bot) { return 1; }";
     let probe = "async function probe(bot) { return [globalThis.loadedAt, typeof Object.getOwnPropertyDescriptor(globalThis, 'counter').value]; }";

@@ -7,7 +7,7 @@ use agent::session::bundled_server::BundledServer;
 use engine::{Engine, SkillLibrary};
 use serde_json::json;
 
-use crate::support::{connect, run_skill, runtime};
+use crate::support::{connect, run_skill, runtime, skill_folder};
 
 const GEAR_UP: &str = r#"
 async function gearUp(bot) {
@@ -128,8 +128,7 @@ async function listen(bot) {
 
 #[test]
 fn skills_hear_chat_and_entity_events_from_the_server() {
-    let skills = tempfile::tempdir().unwrap();
-    std::fs::write(skills.path().join("listen.js"), LISTEN).unwrap();
+    let skills = skill_folder(&[("listen", LISTEN)]);
     let server = BundledServer::start().unwrap();
     let runtime = runtime();
     let bot = Arc::new(connect(&runtime, &server.address(), "listener"));

@@ -4,7 +4,7 @@ use std::time::Duration;
 
 use serde_json::json;
 
-use crate::support::run_skill;
+use crate::support::{run_skill, skill_folder};
 
 const KILL_ZOMBIE: &str = r#"
 async function killZombie(bot) {
@@ -108,8 +108,7 @@ async function bowFight(bot) {
 
 #[test]
 fn a_bow_kills_a_skeleton_from_a_distance() {
-    let dir = tempfile::tempdir().unwrap();
-    std::fs::write(dir.path().join("bowFight.js"), BOW_FIGHT).unwrap();
+    let dir = skill_folder(&[("bowFight", BOW_FIGHT)]);
     let dirs = [
         std::path::PathBuf::from(graph::builtin::DIR),
         dir.path().to_path_buf(),
@@ -159,8 +158,7 @@ async function arenaRound(bot) {
 /// The long-term planning benchmark's set-up: an arena, mobs summoned into it, a clean reset.
 #[test]
 fn an_arena_round_builds_the_arena_summons_into_it_and_resets_the_bot() {
-    let skills = tempfile::tempdir().unwrap();
-    std::fs::write(skills.path().join("arenaRound.js"), ARENA_ROUND).unwrap();
+    let skills = skill_folder(&[("arenaRound", ARENA_ROUND)]);
     let dirs = [
         std::path::PathBuf::from(graph::builtin::DIR),
         skills.path().to_path_buf(),

@@ -5,7 +5,7 @@ use std::time::Duration;
 use agent::session::bundled_server::BundledServer;
 use protocol::BlockPos;
 
-use crate::support::{connect, count_of, exec_report, odyssey, runtime, wait_until};
+use crate::support::{connect, count_of, exec_report, odyssey, runtime, skill_folder, wait_until};
 
 #[test]
 fn exec_walks_to_a_block_digs_it_and_picks_up_the_drop() {
@@ -71,18 +71,17 @@ fn exec_of_an_unknown_skill_lists_the_closest_names() {
 
 #[test]
 fn exec_of_a_throwing_skill_reports_file_and_line_and_a_busy_one_is_stopped() {
-    let skills = tempfile::tempdir().unwrap();
+    let skills = skill_folder(&[
+        (
+            "thrower",
+            "async function thrower(bot) {\n  bot.chat('about to fail');\n  null.dig();\n}\n",
+        ),
+        (
+            "spinner",
+            "async function spinner(bot) { while (true) {} }\n",
+        ),
+    ]);
     let thrower = skills.path().join("thrower.js");
-    std::fs::write(
-        &thrower,
-        "async function thrower(bot) {\n  bot.chat('about to fail');\n  null.dig();\n}\n",
-    )
-    .unwrap();
-    std::fs::write(
-        skills.path().join("spinner.js"),
-        "async function spinner(bot) { while (true) {} }\n",
-    )
-    .unwrap();
     let server = BundledServer::start().unwrap();
     let skills_dir = skills.path().to_str().unwrap();
 

@@ -10,7 +10,7 @@ use protocol::{Bot, ConnectOptions};
 use tokio::io::{AsyncReadExt, AsyncWriteExt};
 use tokio::net::{TcpListener, TcpStream};
 
-use crate::support::{Serve, runtime};
+use crate::support::{Serve, runtime, skill_folder};
 
 /// What the proxy does to the bytes now; it can be changed while connections are open.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -197,12 +197,10 @@ fn serve_through_a_cut_connection_reconnects_and_runs_the_next_request() {
     let server = BundledServer::start().unwrap();
     let runtime = runtime();
     let proxy = FaultProxy::start(&runtime, server.address());
-    let skills = tempfile::tempdir().unwrap();
-    std::fs::write(
-        skills.path().join("where.js"),
+    let skills = skill_folder(&[(
+        "where",
         "async function where(bot) { return bot.entity.position.y; }",
-    )
-    .unwrap();
+    )]);
     // `Serve` connects to a bundled server's address; here it is the proxy's.
     let mut serve = Serve::start_at(
         &["serve"],

@@ -5,7 +5,7 @@ use std::time::Duration;
 
 use agent::session::bundled_server::BundledServer;
 
-use crate::support::{Serve, connect, runtime, wait_until};
+use crate::support::{Serve, connect, runtime, skill_folder, wait_until};
 
 fn probe(version: u32) -> String {
     format!(
@@ -16,9 +16,8 @@ fn probe(version: u32) -> String {
 #[test]
 fn edits_take_effect_on_the_next_call_without_a_reconnect() {
     let server = BundledServer::start().unwrap();
-    let skills = tempfile::tempdir().unwrap();
+    let skills = skill_folder(&[("probe", &probe(1))]);
     let file = skills.path().join("probe.js");
-    std::fs::write(&file, probe(1)).unwrap();
     let mut serve = Serve::start(
         &["serve"],
         &server,
@@ -117,9 +116,8 @@ fn edits_take_effect_on_the_next_call_without_a_reconnect() {
 #[test]
 fn sighup_and_an_operator_s_private_message_trigger_a_reload_and_spoofers_are_ignored() {
     let server = BundledServer::start().unwrap();
-    let skills = tempfile::tempdir().unwrap();
+    let skills = skill_folder(&[("probe", &probe(1))]);
     let file = skills.path().join("probe.js");
-    std::fs::write(&file, probe(1)).unwrap();
     let mut serve = Serve::start(
         &["serve"],
         &server,
@@ -174,9 +172,8 @@ fn sighup_and_an_operator_s_private_message_trigger_a_reload_and_spoofers_are_ig
 #[test]
 fn exec_watch_runs_the_skill_again_after_each_reload() {
     let server = BundledServer::start().unwrap();
-    let skills = tempfile::tempdir().unwrap();
+    let skills = skill_folder(&[("probe", &probe(1))]);
     let file = skills.path().join("probe.js");
-    std::fs::write(&file, probe(1)).unwrap();
     let mut watching = Serve::start(
         &["exec", "probe", "--watch"],
         &server,
@@ -200,8 +197,7 @@ fn serve_comes_back_after_the_server_restarts_and_runs_what_was_queued() {
     let dir = BundledServer::default_dir();
     let server = BundledServer::start().unwrap();
     let port = server.port();
-    let skills = tempfile::tempdir().unwrap();
-    std::fs::write(skills.path().join("probe.js"), probe(1)).unwrap();
+    let skills = skill_folder(&[("probe", &probe(1))]);
     let mut serve = Serve::start(
         &["serve"],
         &server,
@@ -240,13 +236,13 @@ fn serve_comes_back_after_the_server_restarts_and_runs_what_was_queued() {
 #[test]
 fn stop_all_drops_the_queued_runs_and_a_full_queue_refuses_with_why() {
     let server = BundledServer::start().unwrap();
-    let skills = tempfile::tempdir().unwrap();
-    std::fs::write(skills.path().join("probe.js"), probe(1)).unwrap();
-    std::fs::write(
-        skills.path().join("linger.js"),
-        "async function linger(bot) { await bot.waitForTicks(100000); }",
-    )
-    .unwrap();
+    let skills = skill_folder(&[
+        ("probe", &probe(1)),
+        (
+            "linger",
+            "async function linger(bot) { await bot.waitForTicks(100000); }",
+        ),
+    ]);
     let mut serve = Serve::start(
         &["serve"],
         &server,

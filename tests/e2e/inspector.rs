@@ -12,7 +12,7 @@ use agent::session::bundled_server::BundledServer;
 use serde_json::{Value, json};
 use tungstenite::{Message, WebSocket};
 
-use crate::support::{Serve, runtime};
+use crate::support::{Serve, runtime, skill_folder};
 
 /// A WebSocket viewer of the inspector at `page` (`http://HOST:PORT/`).
 struct Viewer {
@@ -92,6 +92,7 @@ fn about_skill<'a>(skill: &'a str) -> impl Fn(&Value) -> bool + 'a {
     move |event| event["skill"] == skill
 }
 
+/// Rewrites skill `name` in `dir` (an edit a reload then takes up).
 fn write(dir: &Path, name: &str, source: &str) {
     std::fs::write(dir.join(format!("{name}.js")), source).unwrap();
 }
@@ -99,22 +100,20 @@ fn write(dir: &Path, name: &str, source: &str) {
 #[test]
 fn serve_streams_runs_plans_inventory_chat_and_reloads_and_obeys_run_stop_and_reload() {
     let server = BundledServer::start().unwrap();
-    let skills = tempfile::tempdir().unwrap();
-    write(
-        skills.path(),
-        "say",
-        "async function say(bot, text) {\n  bot.chat(text);\n  return text.length;\n}\n",
-    );
-    write(
-        skills.path(),
-        "broken",
-        "async function broken(bot) {\n  throw new Error('no pickaxe');\n}\n",
-    );
-    write(
-        skills.path(),
-        "hang",
-        "async function hang(bot) {\n  await bot.waitForTicks(1000000);\n}\n",
-    );
+    let skills = skill_folder(&[
+        (
+            "say",
+            "async function say(bot, text) {\n  bot.chat(text);\n  return text.length;\n}\n",
+        ),
+        (
+            "broken",
+            "async function broken(bot) {\n  throw new Error('no pickaxe');\n}\n",
+        ),
+        (
+            "hang",
+            "async function hang(bot) {\n  await bot.waitForTicks(1000000);\n}\n",
+        ),
+    ]);
     let serve = Serve::start(
         &["serve"],
         &server,
@@ -168,13 +167,25 @@ fn serve_streams_runs_plans_inventory_chat_and_reloads_and_obeys_run_stop_and_re
     let finished = viewer.until("skill_finished", about_skill("say"));
     assert_eq!(finished["result"], 13);
     assert!(finished["seconds"].as_f64().unwrap() > 0.0);
-    assert!(viewer.until("inventory", |_| true)["items"].is_object());
-    let chat = viewer.until("chat", |event| {
-        event["message"]
-            .as_str()
-            .is_some_and(|message| message.contains("hello viewers"))
-    });
-    assert!(chat["seq"].as_u64().unwrap() > plan["seq"].as_u64().unwrap());
+    // The server's echo of the chat line and the inventory sent when the run ended come in
+    // either order.
+    let (mut inventory, mut chat) = (None, None);
+    while inventory.is_none() || chat.is_none() {
+        let event = viewer.next().expect("the bot stays connected");
+        match event["type"].as_str() {
+            Some("inventory") => inventory = Some(event),
+            Some("chat")
+                if event["message"]
+                    .as_str()
+                    .is_some_and(|message| message.contains("hello viewers")) =>
+            {
+                chat = Some(event)
+            }
+            _ => {}
+        }
+    }
+    assert!(inventory.unwrap()["items"].is_object());
+    assert!(chat.unwrap()["seq"].as_u64().unwrap() > plan["seq"].as_u64().unwrap());
 
     viewer.command(json!({"command": "run", "skill": "broken"}));
     let failed = viewer.until("skill_failed", about_skill("broken"));
@@ -225,12 +236,10 @@ fn serve_streams_runs_plans_inventory_chat_and_reloads_and_obeys_run_stop_and_re
 #[test]
 fn serve_with_two_bots_gives_each_its_own_stream_and_commands_on_one_port() {
     let server = BundledServer::start().unwrap();
-    let skills = tempfile::tempdir().unwrap();
-    write(
-        skills.path(),
+    let skills = skill_folder(&[(
         "whoami",
         "async function whoami(bot) {\n  await bot.waitForTicks(2);\n  return bot.username;\n}\n",
-    );
+    )]);
     let mut serve = Serve::start(
         &["serve"],
         &server,
@@ -343,12 +352,10 @@ fn inspected(args: &[&str]) -> (std::process::Child, String) {
 
 #[test]
 fn exec_streams_its_one_skill_and_takes_only_stop() {
-    let skills = tempfile::tempdir().unwrap();
-    write(
-        skills.path(),
+    let skills = skill_folder(&[(
         "slowSay",
         "async function slowSay(bot) {\n  await bot.waitForTicks(60);\n  bot.chat('done');\n  return 7;\n}\n",
-    );
+    )]);
     let (mut child, page) = inspected(&[
         "exec",
         "slowSay",

@@ -8,7 +8,7 @@ use std::time::Duration;
 use agent::session::bundled_server::BundledServer;
 use protocol::BlockPos;
 
-use crate::support::{Serve, connect, runtime, wait_until};
+use crate::support::{Serve, connect, runtime, skill_folder, wait_until};
 
 const BOTS: usize = 10;
 
@@ -26,17 +26,14 @@ const LOOK: &str = "async function look(bot) {
 #[test]
 fn ten_bots_in_one_process_finish_their_skills_while_one_is_kicked_and_one_spins() {
     let server = BundledServer::start().unwrap();
-    let skills = tempfile::tempdir().unwrap();
-    for (name, source) in [
+    let skills = skill_folder(&[
         ("look", LOOK),
         (
             "kickMe",
             "async function kickMe(bot) { bot.chat('/kick ' + bot.username); await bot.waitForTicks(200); }",
         ),
         ("spin", "async function spin(bot) { for (;;) {} }"),
-    ] {
-        std::fs::write(skills.path().join(format!("{name}.js")), source).unwrap();
-    }
+    ]);
     let bots = BOTS.to_string();
     let mut serve = Serve::start(
         &["serve"],
@@ -161,12 +158,10 @@ fn ten_bots_in_one_process_finish_their_skills_while_one_is_kicked_and_one_spins
 #[test]
 fn a_bot_waiting_at_rest_falls_when_its_ground_is_dug_away() {
     let server = BundledServer::start().unwrap();
-    let skills = tempfile::tempdir().unwrap();
-    std::fs::write(
-        skills.path().join("whereAmI.js"),
+    let skills = skill_folder(&[(
+        "whereAmI",
         "async function whereAmI(bot) { const at = bot.entity.position; return { x: at.x, y: at.y, z: at.z }; }",
-    )
-    .unwrap();
+    )]);
     let mut serve = Serve::start(
         &["serve"],
         &server,

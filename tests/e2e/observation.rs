@@ -7,19 +7,14 @@ use std::time::Duration;
 use agent::play::observation::{ChestContents, Observer};
 use agent::session::bundled_server::BundledServer;
 
-use crate::support::{connect, runtime, wait_until};
+use crate::support::{connect, runtime, skill_folder, wait_until};
 
 #[test]
 fn an_observation_shows_the_chest_the_bot_filled_and_the_cow_beside_it() {
     let server = BundledServer::start().unwrap();
     let runtime = runtime();
     let bot = Arc::new(connect(&runtime, &server.address(), "watcher"));
-    let skills = tempfile::tempdir().unwrap();
-    std::fs::write(
-        skills.path().join("useChest.js"),
-        crate::containers::USE_CHEST,
-    )
-    .unwrap();
+    let skills = skill_folder(&[("useChest", crate::containers::USE_CHEST)]);
     let engine = engine::Engine::start(
         bot.clone(),
         engine::SkillLibrary::load_dir(skills.path()).unwrap(),

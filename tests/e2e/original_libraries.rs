@@ -1,7 +1,7 @@
 //! Skill libraries in Voyager's and Odyssey's own layouts and style, loaded from their roots
 //! and run unchanged (the fixtures in `tests/fixtures/libraries/`).
 
-use crate::support::{count_of, exec_report, odyssey};
+use crate::support::{count_of, exec_report, odyssey, skill_folder};
 
 fn library(path: &str) -> String {
     format!(
@@ -106,13 +106,13 @@ fn a_folder_with_no_skills_is_an_error_not_an_empty_library() {
 
 #[test]
 fn a_broken_file_is_reported_and_the_rest_of_the_library_runs() {
-    let skills = tempfile::tempdir().unwrap();
-    std::fs::write(
-        skills.path().join("broken.js"),
-        "async function broken(bot) {\n  return (;\n}\n",
-    )
-    .unwrap();
-    std::fs::write(skills.path().join("hello.js"), "async function hello(bot) {\n  console.log('to the log, not stdout');\n  bot.chat('hello');\n  return 1;\n}\n").unwrap();
+    let skills = skill_folder(&[
+        ("broken", "async function broken(bot) {\n  return (;\n}\n"),
+        (
+            "hello",
+            "async function hello(bot) {\n  console.log('to the log, not stdout');\n  bot.chat('hello');\n  return 1;\n}\n",
+        ),
+    ]);
     let output = odyssey(&[
         "exec",
         "hello",

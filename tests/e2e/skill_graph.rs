@@ -6,7 +6,7 @@ use std::process::{Command, Stdio};
 
 use agent::session::bundled_server::BundledServer;
 
-use crate::support::{count_of, exec_report, odyssey};
+use crate::support::{count_of, exec_report, odyssey, skill_folder};
 
 /// The chain below mineDiamond, providers first, each once.
 const MINE_DIAMOND_CHAIN: [&str; 13] = [
@@ -55,9 +55,16 @@ fn the_bundled_library_checks_clean() {
 
 #[test]
 fn check_reports_a_broken_folder_with_file_and_line() {
-    let skills = tempfile::tempdir().unwrap();
-    std::fs::write(skills.path().join("a.js"), "skill({ requires: [{ item: \"x\", via: \"b\" }] });\nasync function a(bot) { await b(bot); }\n").unwrap();
-    std::fs::write(skills.path().join("b.js"), "skill({ requires: [{ item: \"y\", via: \"a\" }] });\nasync function b(bot) {\n  await a(bot);\n  await mineBlok(bot);\n}\n").unwrap();
+    let skills = skill_folder(&[
+        (
+            "a",
+            "skill({ requires: [{ item: \"x\", via: \"b\" }] });\nasync function a(bot) { await b(bot); }\n",
+        ),
+        (
+            "b",
+            "skill({ requires: [{ item: \"y\", via: \"a\" }] });\nasync function b(bot) {\n  await a(bot);\n  await mineBlok(bot);\n}\n",
+        ),
+    ]);
     let output = odyssey(&["check", "--skills", skills.path().to_str().unwrap()]);
     assert_eq!(output.status.code(), Some(1));
     let report = String::from_utf8(output.stdout).unwrap();

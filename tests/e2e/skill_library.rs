@@ -3,7 +3,7 @@
 
 use std::path::Path;
 
-use crate::support::{count_of, exec_report, odyssey};
+use crate::support::{count_of, exec_report, odyssey, skill_folder};
 
 /// The world these tests play on; mineDiamond's test uses it too.
 const SEED: &str = "5";
@@ -60,12 +60,10 @@ fn wrapped(name: &str, body: &str) -> serde_json::Value {
 }
 
 fn wrapped_on(seed: &str, name: &str, body: &str) -> serde_json::Value {
-    let dir = tempfile::tempdir().unwrap();
-    std::fs::write(
-        dir.path().join(format!("{name}.js")),
-        format!("async function {name}(bot) {{\n{body}\n}}\n"),
-    )
-    .unwrap();
+    let dir = skill_folder(&[(
+        name,
+        &format!("async function {name}(bot) {{\n{body}\n}}\n"),
+    )]);
     run_on(seed, name, Some(dir.path()))
 }
 

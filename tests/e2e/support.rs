@@ -102,8 +102,7 @@ pub fn run_skill_in(
     source: &str,
     limit: Duration,
 ) -> serde_json::Value {
-    let skills = tempfile::tempdir().unwrap();
-    std::fs::write(skills.path().join(format!("{skill}.js")), source).unwrap();
+    let skills = skill_folder(&[(skill, source)]);
     let server = agent::session::bundled_server::BundledServer::start_in(
         &agent::session::bundled_server::BundledServer::default_dir(),
         world,
@@ -121,6 +120,15 @@ pub fn run_skill_in(
         server.log()
     );
     outcome.result
+}
+
+/// A temporary skill folder with a file `NAME.js` for each `(NAME, source)`.
+pub fn skill_folder(files: &[(&str, &str)]) -> tempfile::TempDir {
+    let folder = tempfile::tempdir().unwrap();
+    for (name, source) in files {
+        std::fs::write(folder.path().join(format!("{name}.js")), source).unwrap();
+    }
+    folder
 }
 
 /// `odyssey serve` with its stdin to write requests to and its JSON lines to read.
