@@ -11,9 +11,10 @@
 //! errors and stacks name it as an eagerly evaluated one would.
 //!
 //! The property is V8's lazy data property, not a JavaScript getter: one native callback
-//! serves every name (it is told which was read), so a name waiting costs its property and no
-//! function objects. Getters written in the bootstrap cost 320 KiB of each engine's memory for
-//! the built-in library's 239 names (two closures a name, one a file, and their captures).
+//! serves every name (it is told which was read), so a name waiting costs its property (and,
+//! on QuickJS, the small native function v8x makes for it). Getters written in the bootstrap
+//! cost 320 KiB of each engine's memory for the built-in library's 239 names (two closures a
+//! name, two a file, and their captures); the lazy properties about 65 KiB.
 
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::Path;
