@@ -61,7 +61,6 @@ pub(super) fn script_name(path: &Path) -> String {
 /// function an evaluated script declared (a non-configurable global, which stays put).
 pub(super) fn defer(scope: &mut v8::PinScope<'_, '_>, file: &graph::SourceFile) -> bool {
     let global = scope.get_current_context().global(scope);
-    let state = JsRuntime::op_state_from(scope);
     for name in &file.functions {
         if is_deferred(scope, name) {
             continue;
@@ -81,19 +80,23 @@ pub(super) fn defer(scope: &mut v8::PinScope<'_, '_>, file: &graph::SourceFile) 
             return false;
         }
     }
-    for name in &file.functions {
-        let Some(key) = v8::String::new(scope, name) else {
-            return false;
-        };
-        if global.set_lazy_data_property(scope, key.into(), evaluate_on_first_read) != Some(true) {
-            return false;
-        }
-        state
-            .borrow_mut()
-            .borrow_mut::<Deferred>()
-            .0
-            .insert(name.clone());
+    file.functions.iter().all(|name| wait(scope, global, name))
+}
+
+/// Puts the lazy property on global `name` and counts the name as waiting; false when the
+/// property could not be put.
+fn wait(scope: &mut v8::PinScope<'_, '_>, global: v8::Local<'_, v8::Object>, name: &str) -> bool {
+    let Some(key) = v8::String::new(scope, name) else {
+        return false;
+    };
+    if global.set_lazy_data_property(scope, key.into(), evaluate_on_first_read) != Some(true) {
+        return false;
     }
+    JsRuntime::op_state_from(scope)
+        .borrow_mut()
+        .borrow_mut::<Deferred>()
+        .0
+        .insert(name.to_string());
     true
 }
 
@@ -179,15 +182,8 @@ fn wait_again(scope: &mut v8::PinScope<'_, '_>, file: &graph::SourceFile) {
         let Some(key) = v8::String::new(scope, name) else {
             continue;
         };
-        if global.has_own_property(scope, key.into()) == Some(false)
-            && global.set_lazy_data_property(scope, key.into(), evaluate_on_first_read)
-                == Some(true)
-        {
-            JsRuntime::op_state_from(scope)
-                .borrow_mut()
-                .borrow_mut::<Deferred>()
-                .0
-                .insert(name.clone());
+        if global.has_own_property(scope, key.into()) == Some(false) {
+            wait(scope, global, name);
         }
     }
 }
