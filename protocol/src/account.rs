@@ -85,7 +85,12 @@ pub async fn cached(cache_file: &Path, email: &str) -> Option<CachedAccount> {
 }
 
 /// Stores `account` under `email`, in a file only its owner can read, in a folder only its
-/// owner can enter.
+/// owner can enter. The other accounts in it stay; a file that cannot be read as a cache is
+/// left as it is and named in the error, not replaced by one holding this account alone.
+///
+/// Written here, not by azalea-auth's `set_account_in_cache`: that writes through tokio's
+/// `File` and drops it unflushed, so a read soon after can find the file still empty (seen
+/// as a cached account missing right after it was stored, in a loaded test run).
 pub async fn store(
     cache_file: &Path,
     email: &str,
@@ -101,14 +106,28 @@ pub async fn store(
         set_mode(dir, 0o700)
             .map_err(|err| fail(format!("cannot make its folder private: {err}")))?;
     }
-    if !cache_file.exists() {
-        // Created private before any token is written to it.
-        std::fs::write(cache_file, "[]").map_err(|err| fail(format!("cannot create it: {err}")))?;
-    }
-    set_mode(cache_file, 0o600).map_err(|err| fail(format!("cannot make it private: {err}")))?;
-    azalea::auth::cache::set_account_in_cache(cache_file, email, account)
-        .await
-        .map_err(|err| fail(err.to_string()))
+    let mut accounts: Vec<CachedAccount> = match std::fs::read_to_string(cache_file) {
+        Ok(text) => serde_json::from_str(&text).map_err(|err| {
+            fail(format!(
+                "cannot read it as an account cache ({err}); remove it to sign in afresh"
+            ))
+        })?,
+        Err(err) if err.kind() == std::io::ErrorKind::NotFound => Vec::new(),
+        Err(err) => return Err(fail(format!("cannot read it: {err}"))),
+    };
+    accounts.retain(|cached| cached.cache_key != email);
+    accounts.push(account);
+    let text = serde_json::to_string_pretty(&accounts)
+        .map_err(|err| fail(format!("cannot write the accounts: {err}")))?;
+    // A whole file or none: written beside it, private before any token is in it, then
+    // renamed over it.
+    let partial = cache_file.with_extension("json.partial");
+    std::fs::write(&partial, "")
+        .and_then(|()| set_mode(&partial, 0o600))
+        .and_then(|()| std::fs::write(&partial, text))
+        .and_then(|()| std::fs::rename(&partial, cache_file))
+        .map_err(|err| fail(format!("cannot write it: {err}")))?;
+    set_mode(cache_file, 0o600).map_err(|err| fail(format!("cannot make it private: {err}")))
 }
 
 #[cfg(unix)]
@@ -398,6 +417,21 @@ mod tests {
             assert_eq!(mode(&cache), 0o600);
             assert_eq!(mode(cache.parent().unwrap()), 0o700);
         }
+    }
+
+    #[tokio::test]
+    async fn a_cache_that_cannot_be_read_is_kept_and_named() {
+        let dir = tempfile::tempdir().unwrap();
+        let cache = dir.path().join("accounts.json");
+        std::fs::write(&cache, "{ not a cache").unwrap();
+        let err = store(&cache, "a@b", entry("a@b", 1, 1)).await.unwrap_err();
+        assert!(
+            err.to_string()
+                .contains("cannot read it as an account cache")
+                && err.to_string().contains("remove it to sign in afresh"),
+            "{err}"
+        );
+        assert_eq!(std::fs::read_to_string(&cache).unwrap(), "{ not a cache");
     }
 
     #[tokio::test]
