@@ -249,8 +249,8 @@ impl Bot {
 
     /// Says that a skill starts (`true`) or stops acting through this bot, each start matched
     /// by a stop: while one acts, its swarm reads packets and takes up commands at azalea's
-    /// pace; while none do, once a game tick, with only a tick a second while all its bots
-    /// stand still (`swarm::Pace`).
+    /// pace; while none do, once a game tick, and while all its bots stand still four frames
+    /// a second, with a tick only when what they read can move them (`swarm::Pace`).
     pub fn acting(&self, acting: bool) {
         self.swarm.pace.acting(acting);
     }
@@ -332,17 +332,26 @@ async fn read_events(
     events: Arc<crate::events::EventHub>,
 ) {
     // azalea waits for ever on a server that stops sending (a dead route, a hung
-    // process): without word from it for `silence`, the connection is over.
+    // process): without word from it for `silence`, the connection is over. One timer, moved
+    // on only when it rings: a timer a second for each bot woke a swarm's thread as many
+    // times a second as it has bots, most of an idle swarm's wake-ups.
     let mut last_heard = std::time::Instant::now();
-    let mut check = tokio::time::interval(Duration::from_secs(1).min(silence));
+    let deadline = tokio::time::sleep(silence);
+    tokio::pin!(deadline);
     loop {
         let event = tokio::select! {
             event = client_events.recv() => match event {
                 Some(event) => event,
                 None => break,
             },
-            _ = check.tick() => {
-                if last_heard.elapsed() > silence && link_tx.borrow().lost.is_none() {
+            _ = &mut deadline => {
+                let now = std::time::Instant::now();
+                let quiet_until = last_heard + silence;
+                if quiet_until > now {
+                    deadline.as_mut().reset(quiet_until.into());
+                    continue;
+                }
+                if link_tx.borrow().lost.is_none() {
                     let reason = format!(
                         "the server sent nothing for {:.0} s",
                         silence.as_secs_f64()
@@ -353,6 +362,7 @@ async fn read_events(
                     });
                     handle.disconnect();
                 }
+                deadline.as_mut().reset((now + silence).into());
                 continue;
             }
         };

@@ -13,15 +13,18 @@ use std::time::{Duration, Instant};
 use azalea::app::{App, AppExit};
 use azalea::auto_reconnect::AutoReconnectDelay;
 use azalea::connection::RawConnection;
+use azalea::core::entity_id::MinecraftEntityId;
 use azalea::ecs::message::{MessageCursor, Messages};
 use azalea::ecs::query::{Has, QueryState, With};
 use azalea::ecs::schedule::{ExecutorKind, InternedScheduleLabel, Schedules};
 use azalea::ecs::world::World;
 use azalea::entity::{Jumping, Physics};
 use azalea::mining::Mining;
+use azalea::packet::game::ReceiveGamePacketEvent;
 use azalea::pathfinder::ExecutingPath;
 use azalea::physics::local_player::{PhysicsState, WalkDirection};
 use azalea::prelude::GameTick;
+use azalea::protocol::packets::game::ClientboundGamePacket;
 use parking_lot::{Mutex, RwLock};
 use tokio::sync::Notify;
 
@@ -72,13 +75,15 @@ impl Swarm {
 ///
 /// While all wait and every bot stands still on the ground (no speed, no input, no path, no
 /// digging, out of water and lava, none still joining: [`all_at_rest`]), a tick changes
-/// nothing a client keeps: `Update` runs four times a second ([`Pace::REST_FRAME`]) and
-/// `GameTick` once ([`Pace::REST_TICK`]). That tick is what finds a bot whose ground went
-/// away; one that a packet set moving is seen after the frame that read it; either then ticks
-/// 20 times a second until it stands still again. A tick that something waits for
-/// ([`Pace::awaiting_ticks`]) always runs. The server hears less than from a vanilla client
-/// meanwhile: a tick-end packet a second instead of 20, the position reminder every 20 s
-/// instead of every second; neither is required of a client.
+/// nothing a client keeps: `Update` runs four times a second ([`Pace::REST_FRAME`]), and
+/// `GameTick` only after a frame that read what can set a bot at rest moving ([`stirs`]: a
+/// block changed, a chunk loaded or dropped, a push, a teleport, an effect or attribute of the
+/// bot's own), and otherwise once every [`Pace::REST_TICK`], for what that list leaves out (a
+/// boat moving under a bot). A bot that a tick finds moving ticks 20 times a second until it
+/// stands still again. A tick that something waits for ([`Pace::awaiting_ticks`]) always runs.
+/// The server hears less than from a vanilla client meanwhile: a tick-end packet every few
+/// seconds instead of 20 a second, the position reminder every 100 s instead of every second;
+/// neither is required of a client.
 #[derive(Default)]
 pub(crate) struct Pace {
     /// Skills acting now, and when the last one stopped.
@@ -101,7 +106,7 @@ impl Pace {
     /// nothing with it: a chat line addressed to one, a keep-alive to answer; both can wait a
     /// quarter of a second. A skill that starts does not wait for the frame.
     const REST_FRAME: Duration = Duration::from_millis(250);
-    const REST_TICK: Duration = Duration::from_secs(1);
+    const REST_TICK: Duration = Duration::from_secs(5);
 
     /// A bot of the swarm starts (`true`) or stops acting.
     pub(crate) fn acting(&self, acting: bool) {
@@ -215,6 +220,9 @@ async fn run_schedules(ecs: &RwLock<World>, update: InternedScheduleLabel, pace:
     // starts the 50 ms rhythm again from its own time.
     let mut rested = false;
     let mut bots = QueryState::<BotAtRest, With<RawConnection>>::new(&mut ecs.write());
+    // What the frames read, and whether any of it since the last tick can move a bot at rest.
+    let mut packets = MessageCursor::<ReceiveGamePacketEvent>::default();
+    let mut stirred = false;
     loop {
         let now = Instant::now();
         let busy = pace.busy();
@@ -249,10 +257,12 @@ async fn run_schedules(ecs: &RwLock<World>, update: InternedScheduleLabel, pace:
 
         let mut ecs = ecs.write();
         ecs.run_schedule(update);
+        stirred |= stirring_read(&mut packets, &ecs);
         let due = last_tick.is_none_or(|last_tick| last_tick.elapsed() >= Pace::TICK);
         let rest = due
             && !pace.busy()
             && !pace.ticks_awaited()
+            && !stirred
             && last_tick.is_some_and(|last_tick| last_tick.elapsed() < Pace::REST_TICK)
             && all_at_rest(&mut bots, &ecs);
         if rest {
@@ -270,6 +280,7 @@ async fn run_schedules(ecs: &RwLock<World>, update: InternedScheduleLabel, pace:
                 _ => now,
             });
             rested = false;
+            stirred = false;
             ecs.run_schedule(GameTick);
         }
         ecs.clear_trackers();
@@ -313,6 +324,57 @@ fn all_at_rest(bots: &mut QueryState<BotAtRest, With<RawConnection>>, ecs: &Worl
         })
 }
 
+/// Whether a game packet the frames read since the cursor last looked can set a bot at rest
+/// moving (see [`stirs`]). Reads every one, so that a later look sees only newer ones.
+fn stirring_read(cursor: &mut MessageCursor<ReceiveGamePacketEvent>, ecs: &World) -> bool {
+    let Some(messages) = ecs.get_resource::<Messages<ReceiveGamePacketEvent>>() else {
+        return false;
+    };
+    let mut stirred = false;
+    for event in cursor.read(messages) {
+        stirred |= stirs(
+            &event.packet,
+            ecs.get::<MinecraftEntityId>(event.entity).copied(),
+        );
+    }
+    stirred
+}
+
+/// Whether `packet`, read by the bot whose entity id is `own`, can set it moving while it
+/// stands at rest: its ground or the blocks around it change, the world it is in changes, or
+/// the server moves or pushes it or changes how it moves. What the server says about other
+/// entities does not, except by a boat or shulker it stands on (the slow rest tick finds that);
+/// neither do the clock, the tab list, chat, keep-alives, sounds or the inventory, which are
+/// most of what a server sends a bot that waits.
+fn stirs(packet: &ClientboundGamePacket, own: Option<MinecraftEntityId>) -> bool {
+    use ClientboundGamePacket as P;
+    let own = |id: MinecraftEntityId| own == Some(id);
+    match packet {
+        P::BlockUpdate(_)
+        | P::SectionBlocksUpdate(_)
+        | P::LevelChunkWithLight(_)
+        | P::ForgetLevelChunk(_)
+        | P::Explode(_)
+        | P::PlayerPosition(_)
+        | P::PlayerAbilities(_)
+        | P::GameEvent(_)
+        | P::Respawn(_)
+        | P::Login(_)
+        | P::SetPassengers(_)
+        | P::MoveVehicle(_)
+        | P::TickingState(_)
+        | P::TickingStep(_) => true,
+        P::SetEntityMotion(packet) => own(packet.id),
+        P::SetEntityData(packet) => own(packet.id),
+        P::TeleportEntity(packet) => own(packet.id),
+        P::EntityPositionSync(packet) => own(packet.id),
+        P::UpdateAttributes(packet) => own(packet.entity_id),
+        P::UpdateMobEffect(packet) => own(packet.entity_id),
+        P::RemoveMobEffect(packet) => own(packet.entity_id),
+        _ => false,
+    }
+}
+
 /// Whether an `AppExit` was written (by the swarm's drop) since the last frame.
 fn exit_asked(ecs: &World) -> bool {
     ecs.get_resource::<Messages<AppExit>>()
@@ -340,6 +402,9 @@ mod tests {
     use azalea::app::Update;
     use azalea::ecs::schedule::{Schedule, ScheduleLabel};
     use azalea::protocol::packets::ConnectionProtocol;
+    use azalea::protocol::packets::game::{
+        ClientboundBlockUpdate, ClientboundKeepAlive, ClientboundSetEntityMotion,
+    };
 
     use super::*;
 
@@ -347,28 +412,50 @@ mod tests {
     /// their runs and that holds one bot or none (standing still or not); gives (frames,
     /// ticks).
     fn runs(pace: &Pace, bot: Bot, run_for: Duration) -> (u32, u32) {
+        runs_reading(pace, bot, run_for, None)
+    }
+
+    /// [`runs`], where the third frame reads `packet` for the bot (or for no bot).
+    fn runs_reading(
+        pace: &Pace,
+        bot: Bot,
+        run_for: Duration,
+        packet: Option<ClientboundGamePacket>,
+    ) -> (u32, u32) {
         let frames = Arc::new(AtomicU32::new(0));
         let ticks = Arc::new(AtomicU32::new(0));
         let mut world = World::new();
         world.init_resource::<Messages<AppExit>>();
-        for (label, count) in [(Update.intern(), &frames), (GameTick.intern(), &ticks)] {
-            let count = count.clone();
-            let mut schedule = Schedule::new(label);
-            schedule.add_systems(move || {
-                count.fetch_add(1, Ordering::SeqCst);
-            });
-            world.add_schedule(schedule);
-        }
+        world.init_resource::<Messages<ReceiveGamePacketEvent>>();
         let connection = || RawConnection::new_networkless(ConnectionProtocol::Game);
-        match bot {
-            Bot::None => {}
-            Bot::Joining => {
-                world.spawn(connection());
+        let entity = match bot {
+            Bot::None => world.spawn_empty().id(),
+            Bot::Joining => world.spawn(connection()).id(),
+            Bot::In(physics) => world.spawn((connection(), physics)).id(),
+        };
+        let mut packet = packet.map(Arc::new);
+        let frame = {
+            let frames = frames.clone();
+            move |mut read: azalea::ecs::message::MessageWriter<ReceiveGamePacketEvent>| {
+                if frames.fetch_add(1, Ordering::SeqCst) == 2
+                    && let Some(packet) = packet.take()
+                {
+                    read.write(ReceiveGamePacketEvent { entity, packet });
+                }
             }
-            Bot::In(physics) => {
-                world.spawn((connection(), physics));
+        };
+        let tick = {
+            let ticks = ticks.clone();
+            move || {
+                ticks.fetch_add(1, Ordering::SeqCst);
             }
-        }
+        };
+        let mut schedule = Schedule::new(Update.intern());
+        schedule.add_systems(frame);
+        world.add_schedule(schedule);
+        let mut schedule = Schedule::new(GameTick.intern());
+        schedule.add_systems(tick);
+        world.add_schedule(schedule);
         let ecs = Arc::new(RwLock::new(world));
         let runtime = tokio::runtime::Builder::new_current_thread()
             .enable_time()
@@ -427,17 +514,39 @@ mod tests {
     }
 
     #[test]
-    fn bots_at_rest_tick_once_a_second_unless_a_tick_is_awaited() {
+    fn bots_at_rest_tick_only_when_stirred_unless_a_tick_is_awaited() {
         for bot in [Bot::In(standing()), Bot::None] {
             let (frames, ticks) = runs(&Pace::default(), bot, Duration::from_millis(1500));
-            // The first tick at once, one a second after; frames four times a second, and
-            // one a tick after each tick (the frame that sees the bots at rest again).
-            assert!((2..=3).contains(&ticks), "{ticks} ticks in 1.5 s at rest");
+            // The first tick at once, the next rest tick not for 5 s; frames four times a
+            // second, and one a tick after the tick (the frame that sees the bots at rest).
+            assert_eq!(ticks, 1, "{ticks} ticks in 1.5 s at rest");
             assert!(
                 (5..=10).contains(&frames),
                 "{frames} frames in 1.5 s at rest"
             );
         }
+
+        // A block changed: the frame that read it is followed by a tick.
+        let (_, ticks) = runs_reading(
+            &Pace::default(),
+            Bot::In(standing()),
+            Duration::from_millis(1500),
+            Some(ClientboundGamePacket::BlockUpdate(ClientboundBlockUpdate {
+                pos: azalea::BlockPos::new(0, 64, 0),
+                block_state: Default::default(),
+            })),
+        );
+        assert_eq!(ticks, 2, "a block update read at rest: {ticks} ticks");
+        // The server's clock is not news to a bot at rest.
+        let (_, ticks) = runs_reading(
+            &Pace::default(),
+            Bot::In(standing()),
+            Duration::from_millis(1500),
+            Some(ClientboundGamePacket::KeepAlive(ClientboundKeepAlive {
+                id: 7,
+            })),
+        );
+        assert_eq!(ticks, 1, "a keep-alive read at rest: {ticks} ticks");
 
         let mut pushed = standing();
         pushed.velocity.x = 0.2;
@@ -457,6 +566,20 @@ mod tests {
         assert!(ticks >= 5, "{ticks} ticks in half a second");
         drop(awaited);
         assert!(!pace.ticks_awaited());
+    }
+
+    #[test]
+    fn only_a_push_of_its_own_stirs_a_bot() {
+        let push = |id| {
+            ClientboundGamePacket::SetEntityMotion(ClientboundSetEntityMotion {
+                id: MinecraftEntityId(id),
+                delta: Default::default(),
+            })
+        };
+        let own = Some(MinecraftEntityId(5));
+        assert!(stirs(&push(5), own));
+        assert!(!stirs(&push(6), own), "another entity's push");
+        assert!(!stirs(&push(5), None), "a bot not yet in the world");
     }
 
     #[test]
