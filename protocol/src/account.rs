@@ -79,9 +79,24 @@ fn now() -> u64 {
         .map_or(0, |since| since.as_secs())
 }
 
-/// The cached account of `email`, if the cache holds one.
+/// The cached account of `email`, if the cache holds one (none if the file cannot be read:
+/// the sign-in that follows says why when it stores the new account).
 pub async fn cached(cache_file: &Path, email: &str) -> Option<CachedAccount> {
-    azalea::auth::cache::get_account_in_cache(cache_file, email).await
+    read_accounts(cache_file)
+        .ok()?
+        .into_iter()
+        .find(|account| account.cache_key == email)
+}
+
+/// Every account in the cache (none if there is no file yet), in azalea-auth's format.
+fn read_accounts(cache_file: &Path) -> Result<Vec<CachedAccount>, String> {
+    match std::fs::read_to_string(cache_file) {
+        Ok(text) => serde_json::from_str(&text).map_err(|err| {
+            format!("cannot read it as an account cache ({err}); remove it to sign in afresh")
+        }),
+        Err(err) if err.kind() == std::io::ErrorKind::NotFound => Ok(Vec::new()),
+        Err(err) => Err(format!("cannot read it: {err}")),
+    }
 }
 
 /// Stores `account` under `email`, in a file only its owner can read, in a folder only its
@@ -106,28 +121,19 @@ pub async fn store(
         set_mode(dir, 0o700)
             .map_err(|err| fail(format!("cannot make its folder private: {err}")))?;
     }
-    let mut accounts: Vec<CachedAccount> = match std::fs::read_to_string(cache_file) {
-        Ok(text) => serde_json::from_str(&text).map_err(|err| {
-            fail(format!(
-                "cannot read it as an account cache ({err}); remove it to sign in afresh"
-            ))
-        })?,
-        Err(err) if err.kind() == std::io::ErrorKind::NotFound => Vec::new(),
-        Err(err) => return Err(fail(format!("cannot read it: {err}"))),
-    };
+    let mut accounts = read_accounts(cache_file).map_err(fail)?;
     accounts.retain(|cached| cached.cache_key != email);
     accounts.push(account);
     let text = serde_json::to_string_pretty(&accounts)
         .map_err(|err| fail(format!("cannot write the accounts: {err}")))?;
     // A whole file or none: written beside it, private before any token is in it, then
-    // renamed over it.
+    // renamed over it (the rename keeps its mode).
     let partial = cache_file.with_extension("json.partial");
     std::fs::write(&partial, "")
         .and_then(|()| set_mode(&partial, 0o600))
         .and_then(|()| std::fs::write(&partial, text))
         .and_then(|()| std::fs::rename(&partial, cache_file))
-        .map_err(|err| fail(format!("cannot write it: {err}")))?;
-    set_mode(cache_file, 0o600).map_err(|err| fail(format!("cannot make it private: {err}")))
+        .map_err(|err| fail(format!("cannot write it: {err}")))
 }
 
 #[cfg(unix)]
