@@ -249,8 +249,9 @@ impl Bot {
 
     /// Says that a skill starts (`true`) or stops acting through this bot, each start matched
     /// by a stop: while one acts, its swarm reads packets and takes up commands at azalea's
-    /// pace; while none do, once a game tick, and while all its bots stand still four frames
-    /// a second, with a tick only when what they read can move them (`swarm::Pace`).
+    /// pace; while none do, once a game tick, and while all its bots stand still when one of
+    /// their sockets has something to read, with a tick only when what they read can move
+    /// them (`swarm::Pace`).
     pub fn acting(&self, acting: bool) {
         self.swarm.pace.acting(acting);
     }
@@ -263,6 +264,7 @@ impl Bot {
         }
         if self.is_connected() {
             self.client.disconnect();
+            self.swarm.pace.wake();
         }
         self.event_loop.abort();
         self.events.close();
@@ -309,6 +311,7 @@ async fn join(
         },
         start_join_callback_tx: Some(entity_tx),
     });
+    swarm.pace.wake();
     let entity = entity_rx
         .recv()
         .await

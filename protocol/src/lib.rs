@@ -17,6 +17,7 @@ mod pathfinder;
 mod placing;
 pub mod registry;
 mod sleeping;
+mod sockets;
 mod state;
 mod swarm;
 mod time;

@@ -19,6 +19,7 @@ use azalea::ecs::query::{Has, QueryState, With};
 use azalea::ecs::schedule::{ExecutorKind, InternedScheduleLabel, Schedules};
 use azalea::ecs::world::World;
 use azalea::entity::{Jumping, Physics};
+use azalea::join::CreateConnectionTask;
 use azalea::mining::Mining;
 use azalea::packet::game::ReceiveGamePacketEvent;
 use azalea::pathfinder::ExecutingPath;
@@ -29,6 +30,7 @@ use parking_lot::{Mutex, RwLock};
 use tokio::sync::Notify;
 
 use crate::ProtocolError;
+use crate::sockets::Sockets;
 
 /// One azalea ECS and the thread that runs it. The bots in it hold it; when the last holder
 /// lets go, the ECS stops and its thread ends.
@@ -75,15 +77,16 @@ impl Swarm {
 ///
 /// While all wait and every bot stands still on the ground (no speed, no input, no path, no
 /// digging, out of water and lava, none still joining: [`all_at_rest`]), a tick changes
-/// nothing a client keeps: `Update` runs four times a second ([`Pace::REST_FRAME`]), and
-/// `GameTick` only after a frame that read what can set a bot at rest moving ([`stirs`]: a
-/// block changed, a chunk loaded or dropped, a push, a teleport, an effect or attribute of the
-/// bot's own), and otherwise once every [`Pace::REST_TICK`], for what that list leaves out (a
-/// boat moving under a bot). A bot that a tick finds moving ticks 20 times a second until it
-/// stands still again. A tick that something waits for ([`Pace::awaiting_ticks`]) always runs.
-/// The server hears less than from a vanilla client meanwhile: a tick-end packet every few
-/// seconds instead of 20 a second, the position reminder every 100 s instead of every second;
-/// neither is required of a client.
+/// nothing a client keeps. `Update` runs when a bot's socket has something to read or closes
+/// ([`Sockets`]), at most once a [`Pace::REST_FRAME`] (every one where the sockets cannot be
+/// watched), and `GameTick` only after a frame that read what can set a bot at rest moving
+/// ([`stirs`]: a block changed, a chunk loaded or dropped, a push, a teleport, an effect or
+/// attribute of the bot's own), and otherwise once every [`Pace::REST_TICK`], for what that
+/// list leaves out (a boat moving under a bot). A bot that a tick finds moving ticks 20 times
+/// a second until it stands still again. A tick that something waits for
+/// ([`Pace::awaiting_ticks`]) always runs. The server hears less than from a vanilla client
+/// meanwhile: a tick-end packet every few seconds instead of 20 a second, the position
+/// reminder every 100 s instead of every second; neither is required of a client.
 #[derive(Default)]
 pub(crate) struct Pace {
     /// Skills acting now, and when the last one stopped.
@@ -101,10 +104,12 @@ impl Pace {
     /// azalea's: the least time from one frame's start to the next one's, by its rule.
     const FRAME: Duration = Duration::from_micros(1_000_000 / 60);
     const TICK: Duration = Duration::from_millis(50);
-    /// How often a frame (packets read, commands taken up) and a tick run while every bot
-    /// waits at rest. What a frame reads while they rest is a server's news for bots that do
-    /// nothing with it: a chat line addressed to one, a keep-alive to answer; both can wait a
-    /// quarter of a second. A skill that starts does not wait for the frame.
+    /// The least time between two frames (packets read, commands taken up) while every bot
+    /// waits at rest, and how often they run where no socket is watched. What a frame reads
+    /// while they rest is a server's news for bots that do nothing with it: a chat line
+    /// addressed to one, a keep-alive to answer; both can wait a quarter of a second, and what
+    /// 50 bots hear meanwhile (about 40 packets) is read in one frame. A skill that starts
+    /// does not wait for the frame. `REST_TICK`: how often a tick runs at rest unstirred.
     const REST_FRAME: Duration = Duration::from_millis(250);
     const REST_TICK: Duration = Duration::from_secs(5);
 
@@ -118,6 +123,13 @@ impl Pace {
             *count -= 1;
             *last = Some(Instant::now());
         }
+    }
+
+    /// Something outside the frames asked for what a frame does (a bot to join or to leave, the
+    /// swarm to stop): a resting swarm runs its next frame now, not when a socket next has
+    /// something to read.
+    pub(crate) fn wake(&self) {
+        self.woken.notify_one();
     }
 
     fn busy(&self) -> bool {
@@ -169,6 +181,7 @@ impl std::fmt::Debug for Swarm {
 impl Drop for Swarm {
     fn drop(&mut self) {
         self.ecs.write().write_message(AppExit::Success);
+        self.pace.wake();
     }
 }
 
@@ -195,6 +208,7 @@ fn run_ecs(started: std::sync::mpsc::SyncSender<Started>, pace: Arc<Pace>) {
             azalea::bot::DefaultBotPlugins,
             azalea::swarm::DefaultSwarmPlugins,
         ));
+        Sockets::install(&mut app);
         let main = app.main_mut();
         let Some(update) = main.update_schedule else {
             let _ = started.send(Err("azalea's app has no update schedule".to_string()));
@@ -223,6 +237,13 @@ async fn run_schedules(ecs: &RwLock<World>, update: InternedScheduleLabel, pace:
     // What the frames read, and whether any of it since the last tick can move a bot at rest.
     let mut packets = MessageCursor::<ReceiveGamePacketEvent>::default();
     let mut stirred = false;
+    // Bots whose connection is still being made: no socket of theirs wakes a resting swarm
+    // when it is, so the swarm does not rest meanwhile.
+    let mut joining = QueryState::<(), With<CreateConnectionTask>>::new(&mut ecs.write());
+    // The bots' sockets, where the ECS watches them, and whether the rest frames wait for one
+    // of them to have something to read (every connected bot's is watched).
+    let sockets = ecs.read().get_resource::<Sockets>().cloned();
+    let mut on_sockets = false;
     loop {
         let now = Instant::now();
         let busy = pace.busy();
@@ -235,9 +256,19 @@ async fn run_schedules(ecs: &RwLock<World>, update: InternedScheduleLabel, pace:
                 } else {
                     last_tick + Pace::TICK
                 };
-                tokio::select! {
-                    _ = tokio::time::sleep_until(next.into()) => {}
-                    _ = pace.woken.notified() => {}
+                let woken = tokio::select! {
+                    _ = tokio::time::sleep_until(next.into()) => false,
+                    _ = pace.woken.notified() => true,
+                };
+                // At rest, a quarter of a second at least between frames (a burst of packets
+                // is read at once), and then none until a socket has something to read or the
+                // rest tick is due.
+                if let Some(sockets) = sockets.as_ref().filter(|_| rested && on_sockets && !woken) {
+                    tokio::select! {
+                        _ = sockets.readable() => {}
+                        _ = tokio::time::sleep_until((last_tick + Pace::REST_TICK).into()) => {}
+                        _ = pace.woken.notified() => {}
+                    }
                 }
             }
             // Acting: azalea's rule to the letter. A frame waits until FRAME has passed since
@@ -264,9 +295,13 @@ async fn run_schedules(ecs: &RwLock<World>, update: InternedScheduleLabel, pace:
             && !pace.ticks_awaited()
             && !stirred
             && last_tick.is_some_and(|last_tick| last_tick.elapsed() < Pace::REST_TICK)
+            && joining.iter(&ecs).next().is_none()
             && all_at_rest(&mut bots, &ecs);
         if rest {
             rested = true;
+            on_sockets = sockets
+                .as_ref()
+                .is_some_and(|sockets| sockets.watch_all(bots.iter(&ecs).count()));
         } else if due {
             // Ticks keep their 50 ms rhythm; more than ten behind, or after a rest, it starts
             // again from now (azalea's rule too: a burst of catch-up ticks would move the bots
@@ -400,7 +435,8 @@ mod tests {
     use std::sync::atomic::AtomicU32;
 
     use azalea::app::Update;
-    use azalea::ecs::schedule::{Schedule, ScheduleLabel};
+    use azalea::ecs::schedule::{IntoScheduleConfigs, Schedule, ScheduleLabel};
+    use azalea::ecs::system::ScheduleSystem;
     use azalea::protocol::packets::ConnectionProtocol;
     use azalea::protocol::packets::game::{
         ClientboundBlockUpdate, ClientboundKeepAlive, ClientboundSetEntityMotion,
@@ -450,26 +486,37 @@ mod tests {
                 ticks.fetch_add(1, Ordering::SeqCst);
             }
         };
-        let mut schedule = Schedule::new(Update.intern());
-        schedule.add_systems(frame);
-        world.add_schedule(schedule);
         let mut schedule = Schedule::new(GameTick.intern());
         schedule.add_systems(tick);
         world.add_schedule(schedule);
+        run_world(world, frame, pace, run_for);
+        (frames.load(Ordering::SeqCst), ticks.load(Ordering::SeqCst))
+    }
+
+    /// Runs the swarm's loop on `world` (which holds a `GameTick` schedule) with `frame` as its
+    /// `Update`, for `run_for`; then stops it as a swarm's drop does.
+    fn run_world<M>(
+        mut world: World,
+        frame: impl IntoScheduleConfigs<ScheduleSystem, M>,
+        pace: &Pace,
+        run_for: Duration,
+    ) {
+        let mut schedule = Schedule::new(Update.intern());
+        schedule.add_systems(frame);
+        world.add_schedule(schedule);
         let ecs = Arc::new(RwLock::new(world));
         let runtime = tokio::runtime::Builder::new_current_thread()
-            .enable_time()
+            .enable_all()
             .build()
             .unwrap();
         runtime.block_on(async {
-            let stopper = ecs.clone();
-            tokio::spawn(async move {
+            let stop = async {
                 tokio::time::sleep(run_for).await;
-                stopper.write().write_message(AppExit::Success);
-            });
-            run_schedules(&ecs, Update.intern(), pace).await;
+                ecs.write().write_message(AppExit::Success);
+                pace.wake();
+            };
+            tokio::join!(run_schedules(&ecs, Update.intern(), pace), stop);
         });
-        (frames.load(Ordering::SeqCst), ticks.load(Ordering::SeqCst))
     }
 
     /// The bot in the world of [`runs`].
@@ -497,8 +544,12 @@ mod tests {
             Bot::In(falling),
             Duration::from_millis(500),
         );
-        assert_eq!(frames, ticks, "idle: every frame is a tick's");
-        // A tick at once, then every 50 ms; the frame after the stop was asked for runs too.
+        // (The stop wakes the loop for a frame of its own, tick or not.)
+        assert!(
+            (ticks..=ticks + 1).contains(&frames),
+            "idle: every frame but the stop's is a tick's: {frames} frames, {ticks} ticks"
+        );
+        // A tick at once, then every 50 ms.
         assert!((2..=12).contains(&ticks), "{ticks} ticks in half a second");
 
         let pace = Pace::default();
@@ -552,15 +603,19 @@ mod tests {
         pushed.velocity.x = 0.2;
         for (bot, what) in [(Bot::In(pushed), "moving"), (Bot::Joining, "joining")] {
             let (frames, ticks) = runs(&Pace::default(), bot, Duration::from_millis(500));
-            assert_eq!(frames, ticks, "a {what} bot ticks every frame");
+            assert!(
+                (ticks..=ticks + 1).contains(&frames),
+                "a {what} bot ticks every frame but the stop's: {frames} frames, {ticks} ticks"
+            );
         }
 
         let pace = Pace::default();
         let awaited = pace.awaiting_ticks();
         let (frames, ticks) = runs(&pace, Bot::In(standing()), Duration::from_millis(500));
-        // (One frame more: the wait's wake-up, taken by the first frame that sleeps.)
+        // (Two frames more: the wait's wake-up, taken by the first frame that sleeps, and the
+        // stop's.)
         assert!(
-            frames <= ticks + 1,
+            frames <= ticks + 2,
             "an awaited tick always runs: {frames} frames, {ticks} ticks"
         );
         assert!(ticks >= 5, "{ticks} ticks in half a second");
@@ -580,6 +635,67 @@ mod tests {
         assert!(stirs(&push(5), own));
         assert!(!stirs(&push(6), own), "another entity's push");
         assert!(!stirs(&push(5), None), "a bot not yet in the world");
+    }
+
+    #[cfg(target_os = "linux")]
+    #[test]
+    fn a_resting_swarm_reads_when_a_socket_has_something_to_read() {
+        use std::io::{Read, Write};
+        use std::os::fd::AsFd;
+        use std::os::unix::net::UnixStream;
+
+        // The bot's connection: the frames read what the server end writes, as azalea does.
+        let (bot_end, mut server_end) = UnixStream::pair().unwrap();
+        bot_end.set_nonblocking(true).unwrap();
+        let copy = bot_end.as_fd().try_clone_to_owned().unwrap();
+        let mut world = World::new();
+        world.init_resource::<Messages<AppExit>>();
+        world.add_schedule(Schedule::new(GameTick.intern()));
+        let bot = world
+            .spawn((
+                RawConnection::new_networkless(ConnectionProtocol::Game),
+                standing(),
+            ))
+            .id();
+        let sockets = Sockets::new().unwrap();
+        sockets.watch(bot, copy);
+        world.insert_resource(sockets);
+        let started = Instant::now();
+        let frames = Arc::new(Mutex::new(Vec::<(Duration, usize)>::new()));
+        let frame = {
+            let frames = frames.clone();
+            let mut bot_end = bot_end;
+            move || {
+                let mut read = [0; 16];
+                let got = bot_end.read(&mut read).unwrap_or(0);
+                frames.lock().push((started.elapsed(), got));
+            }
+        };
+        let writer = std::thread::spawn(move || {
+            std::thread::sleep(Duration::from_millis(700));
+            server_end.write_all(b"news").unwrap();
+            server_end
+        });
+        run_world(world, frame, &Pace::default(), Duration::from_millis(2000));
+        drop(writer.join());
+        let frames = frames.lock();
+        // A frame and a tick at once, the frame of the next tick that finds the bot at rest,
+        // then none until the server writes, one that reads it, and the stop's: on the rest
+        // timer two seconds are eight frames or more.
+        assert!(
+            frames.len() <= 5,
+            "{} frames in 2 s at rest: {frames:?}",
+            frames.len()
+        );
+        let (read_at, _) = frames
+            .iter()
+            .find(|(_, got)| *got > 0)
+            .expect("a frame read what the server wrote");
+        // The rest tick is 5 s away: only the socket can have woken the loop this soon.
+        assert!(
+            *read_at < Duration::from_millis(1900),
+            "read {read_at:?} after the start, 700 ms after the write"
+        );
     }
 
     #[test]
