@@ -32,6 +32,8 @@ struct FaultProxy {
     fault: Arc<parking_lot::Mutex<Fault>>,
     /// Bumped by a cut: connections opened before it end.
     cuts: Arc<std::sync::atomic::AtomicU64>,
+    /// When bytes from the server were last passed on to a bot.
+    passed: Arc<parking_lot::Mutex<Instant>>,
 }
 
 impl FaultProxy {
@@ -40,7 +42,9 @@ impl FaultProxy {
         let address = listener.local_addr().unwrap().to_string();
         let fault = Arc::new(parking_lot::Mutex::new(Fault::Pass));
         let cuts = Arc::new(std::sync::atomic::AtomicU64::new(0));
-        let (shared_fault, shared_cuts) = (fault.clone(), cuts.clone());
+        let passed = Arc::new(parking_lot::Mutex::new(Instant::now()));
+        let (shared_fault, shared_cuts, shared_passed) =
+            (fault.clone(), cuts.clone(), passed.clone());
         runtime.spawn(async move {
             while let Ok((client, _)) = listener.accept().await {
                 let Ok(server) = TcpStream::connect(&upstream).await else {
@@ -58,7 +62,8 @@ impl FaultProxy {
                     (Box::new(server_read), Box::new(client_write), true),
                 ] {
                     let (fault, cuts) = (shared_fault.clone(), shared_cuts.clone());
-                    tokio::spawn(pump(from, to, from_server, fault, cuts, generation));
+                    let passed = from_server.then(|| shared_passed.clone());
+                    tokio::spawn(pump(from, to, fault, cuts, generation, passed));
                 }
             }
         });
@@ -66,6 +71,7 @@ impl FaultProxy {
             address,
             fault,
             cuts,
+            passed,
         }
     }
 
@@ -80,14 +86,16 @@ impl FaultProxy {
 }
 
 /// Passes one direction's bytes on, as the fault says, until either side closes or a cut.
+/// The server's direction has `passed`, set to when it last passed bytes on.
 async fn pump(
     mut from: Box<dyn tokio::io::AsyncRead + Unpin + Send>,
     mut to: Box<dyn tokio::io::AsyncWrite + Unpin + Send>,
-    from_server: bool,
     fault: Arc<parking_lot::Mutex<Fault>>,
     cuts: Arc<std::sync::atomic::AtomicU64>,
     generation: u64,
+    passed: Option<Arc<parking_lot::Mutex<Instant>>>,
 ) {
+    let from_server = passed.is_some();
     let mut buffer = vec![0u8; 16 * 1024];
     let cut = || cuts.load(std::sync::atomic::Ordering::SeqCst) != generation;
     loop {
@@ -117,6 +125,9 @@ async fn pump(
         }
         if to.write_all(chunk).await.is_err() {
             return;
+        }
+        if let Some(passed) = &passed {
+            *passed.lock() = Instant::now();
         }
     }
 }
@@ -168,10 +179,15 @@ fn each_fault_on_the_wire_ends_in_a_clear_error_or_is_survived() {
     // A server that stops answering: given up after the silence allowed.
     let hushed = connect_through(&runtime, &proxy, "hushed", Duration::from_secs(3)).unwrap();
     proxy.set(Fault::Silence);
-    let started = Instant::now();
     let reason = lost_within(&runtime, &hushed, Duration::from_secs(20));
     assert!(reason.contains("sent nothing for 3 s"), "{reason}");
-    assert!(started.elapsed() >= Duration::from_secs(3));
+    // Counted from the last bytes it was sent, not from the fault: a bot standing still may
+    // have heard its last packet (the clock, once a second) a second before the silence began.
+    let quiet = proxy.passed.lock().elapsed();
+    assert!(
+        quiet >= Duration::from_secs(3),
+        "given up {quiet:?} after the last bytes"
+    );
     proxy.set(Fault::Cut);
 
     // Garbled bytes from the server: the connection ends (the stream cannot be read) and
