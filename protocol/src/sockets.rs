@@ -139,6 +139,9 @@ mod epoll {
             return;
         };
         let bot = insert.entity;
+        // A copy from a connection made before this one and never taken up (it was replaced
+        // by this attempt) would otherwise keep that connection open should this one fail.
+        drop(sockets.0.watched.lock().made.remove(&bot));
         let sockets = sockets.clone();
         let pool = IoTaskPool::get();
         let connecting = std::mem::replace(&mut task.0, pool.spawn(std::future::pending()));
